@@ -1,0 +1,44 @@
+//! The GUID of an FMU: a hash of its model-description template, so that the binary
+//! (which computes it at build time) and the packaged XML can never disagree.
+
+/// 64-bit FNV-1a with a chosen offset basis.
+fn fnv1a(bytes: &[u8], offset_basis: u64) -> u64 {
+    let mut hash = offset_basis;
+    for byte in bytes {
+        hash ^= u64::from(*byte);
+        hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    hash
+}
+
+/// A GUID in the registry form `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`, derived from
+/// the template text (line endings normalised, so a checkout on Windows agrees).
+pub fn guid_of_template(template: &str) -> String {
+    let normalised = template.replace("\r\n", "\n");
+    let high = fnv1a(normalised.as_bytes(), 0xcbf2_9ce4_8422_2325);
+    let low = fnv1a(normalised.as_bytes(), 0x6c62_272e_07bb_0142);
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        high >> 32,
+        (high >> 16) & 0xffff,
+        high & 0xffff,
+        low >> 48,
+        low & 0xffff_ffff_ffff
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn guid_is_stable_and_sensitive_to_the_text() {
+        let a = guid_of_template("<a/>");
+        assert_eq!(a, guid_of_template("<a/>"));
+        assert_eq!(a, guid_of_template("<a/>".replace('\n', "\r\n").as_str()));
+        assert_ne!(a, guid_of_template("<b/>"));
+        assert_eq!(a.len(), 38);
+        assert!(a.starts_with('{') && a.ends_with('}'));
+        assert_eq!(a.matches('-').count(), 4);
+    }
+}

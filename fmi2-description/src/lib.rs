@@ -1,0 +1,118 @@
+//! The FMI 2.0 interface of an FMU, read from its `modelDescription.xml` template in
+//! `model-descriptions/`. That file is the one source of truth: the export layer reads
+//! the variable table from it at instantiation, each FMU crate's build script turns it
+//! into value-reference constants, and `build-fmu` fills in its placeholders.
+//!
+//! The template carries three placeholders that `build-fmu` replaces when it packages
+//! the FMU: `@GUID@`, `@GENERATION_TOOL@` and `@GENERATION_DATE@`. The GUID is a hash of
+//! the template text, so the binary and the packaged XML always agree, and any change
+//! of the interface gives a new GUID.
+
+mod codegen;
+mod guid;
+mod parse;
+
+pub use codegen::rust_constants;
+pub use guid::guid_of_template;
+pub use parse::{parse, ParseError};
+
+/// The FMI 2.0 base type of a scalar variable. Enumerations are read and written
+/// through the Integer functions, as the standard says.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BaseType {
+    Real,
+    Integer,
+    Enumeration,
+    Boolean,
+    String,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// A start value, typed like its variable.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StartValue {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+/// One `ScalarVariable` of the model description.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub value_reference: u32,
+    pub description: String,
+    pub base_type: BaseType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub start: Option<StartValue>,
+    /// Inclusive bounds from the variable's own `min`/`max` attributes, or for an
+    /// enumeration the smallest and largest item value.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// For an enumeration: the allowed item values.
+    pub enumeration_items: Vec<(String, i32)>,
+    pub unit: Option<String>,
+    pub display_unit: Option<String>,
+}
+
+impl Variable {
+    /// The type family of the FMI get/set functions that reach this variable.
+    pub fn access_type(&self) -> BaseType {
+        match self.base_type {
+            BaseType::Enumeration => BaseType::Integer,
+            other => other,
+        }
+    }
+}
+
+/// What the export layer and `build-fmu` need to know of a model description.
+#[derive(Debug, Clone)]
+pub struct ModelDescription {
+    pub model_name: String,
+    pub model_identifier: String,
+    pub guid: String,
+    pub description: String,
+    pub log_categories: Vec<String>,
+    pub variables: Vec<Variable>,
+    pub default_stop_time: Option<f64>,
+}
+
+impl ModelDescription {
+    pub fn variable(&self, value_reference: u32, access: BaseType) -> Option<&Variable> {
+        self.variables
+            .iter()
+            .find(|v| v.value_reference == value_reference && v.access_type() == access)
+    }
+
+    pub fn by_name(&self, name: &str) -> Option<&Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+}

@@ -1,0 +1,223 @@
+//! One FMU instance in safe Rust: the model, its variable table, the FMI state and the
+//! experiment. The C functions in `abi` only translate pointers into calls of these
+//! methods; every check of the standard lives here or in `values`.
+
+use crate::logger::Logger;
+use crate::machine::{allowed, Call, State};
+use crate::model::Model;
+use crate::values::apply_start_values;
+use fmi2_description::ModelDescription;
+use std::sync::Arc;
+
+/// The outcome of a call that can fail: the message is logged by the caller.
+pub type CallResult<T = ()> = Result<T, CallError>;
+
+#[derive(Debug)]
+pub enum CallError {
+    /// A bad argument or an illegal call: fmi2Error, the instance is left as it was.
+    Refused(String),
+    /// fmi2Discard with the reason (a request the FMU cannot honour right now).
+    Discarded(String),
+    /// The computation failed: fmi2Error and the instance goes to the error state.
+    Failed(String),
+}
+
+/// The experiment set up by fmi2SetupExperiment.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Experiment {
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+}
+
+impl Default for Experiment {
+    fn default() -> Self {
+        Experiment { start_time: 0.0, stop_time: None }
+    }
+}
+
+pub struct Instance<M: Model> {
+    pub(crate) description: Arc<ModelDescription>,
+    pub(crate) model: M,
+    pub(crate) state: State,
+    pub(crate) experiment: Experiment,
+    /// The communication point the next fmi2DoStep starts from.
+    pub(crate) time: f64,
+    /// In initialization mode: the model as exit would make it, so that outputs and
+    /// calculated parameters read before exit are computed from the current knowns.
+    pub(crate) initialized_view: Option<M>,
+    pub logger: Logger,
+}
+
+impl<M: Model> Instance<M> {
+    /// A fresh instance: the model with every start value of the model description.
+    pub fn new(description: Arc<ModelDescription>, logger: Logger) -> Result<Self, String> {
+        let model = fresh_model::<M>(&description)?;
+        Ok(Instance {
+            description,
+            model,
+            state: State::Instantiated,
+            experiment: Experiment::default(),
+            time: 0.0,
+            initialized_view: None,
+            logger,
+        })
+    }
+
+    pub fn state(&self) -> State {
+        self.state
+    }
+
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn description(&self) -> &ModelDescription {
+        &self.description
+    }
+
+    pub(crate) fn require(&self, call: Call) -> CallResult {
+        if allowed(call, self.state) {
+            Ok(())
+        } else {
+            Err(CallError::Refused(format!(
+                "{} is not allowed in the {} state",
+                call.name(),
+                self.state.name()
+            )))
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[String]) -> CallResult {
+        self.require(Call::SetDebugLogging)?;
+        self.logger
+            .set_debug_logging(logging_on, categories)
+            .map_err(CallError::Refused)
+    }
+
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> CallResult {
+        self.require(Call::SetupExperiment)?;
+        if !start_time.is_finite() {
+            return Err(CallError::Refused(format!("startTime must be finite, got {start_time}")));
+        }
+        if let Some(stop) = stop_time {
+            if !stop.is_finite() || stop < start_time {
+                return Err(CallError::Refused(format!(
+                    "stopTime must be finite and >= startTime ({start_time}), got {stop}"
+                )));
+            }
+        }
+        self.experiment = Experiment { start_time, stop_time };
+        self.time = start_time;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        self.require(Call::EnterInitializationMode)?;
+        self.state = State::InitializationMode;
+        self.initialized_view = None;
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        self.require(Call::ExitInitializationMode)?;
+        let mut model = self.model.clone();
+        model
+            .initialize(self.experiment.start_time)
+            .map_err(|rule| CallError::Refused(format!("cannot initialize: {rule}")))?;
+        self.model = model;
+        self.initialized_view = None;
+        self.time = self.experiment.start_time;
+        self.state = State::StepComplete;
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> CallResult {
+        self.require(Call::Terminate)?;
+        self.state = State::Terminated;
+        Ok(())
+    }
+
+    /// fmi2Reset: back to the freshly instantiated state, start values and all.
+    pub fn reset(&mut self) -> CallResult {
+        self.require(Call::Reset)?;
+        let model = fresh_model::<M>(&self.description).map_err(CallError::Failed)?;
+        self.model = model;
+        self.state = State::Instantiated;
+        self.experiment = Experiment::default();
+        self.time = 0.0;
+        self.initialized_view = None;
+        self.logger.reset();
+        Ok(())
+    }
+
+    /// fmi2DoStep from `current_time` by `step_size`.
+    pub fn do_step(&mut self, current_time: f64, step_size: f64) -> CallResult {
+        self.require(Call::DoStep)?;
+        if !step_size.is_finite() || step_size <= 0.0 {
+            return Err(CallError::Refused(format!(
+                "communicationStepSize must be finite and > 0, got {step_size}"
+            )));
+        }
+        let tolerance = time_tolerance(self.time);
+        if !current_time.is_finite() || (current_time - self.time).abs() > tolerance {
+            return Err(CallError::Refused(format!(
+                "currentCommunicationPoint {current_time} is not the current time {} of the FMU",
+                self.time
+            )));
+        }
+        let end = current_time + step_size;
+        if let Some(stop) = self.experiment.stop_time {
+            if end > stop + time_tolerance(stop) {
+                return Err(CallError::Refused(format!(
+                    "a step to {end} would pass the stopTime {stop} set in fmi2SetupExperiment"
+                )));
+            }
+        }
+        if let Err(reason) = self.model.step(self.time, step_size) {
+            self.state = State::Error;
+            return Err(CallError::Failed(format!("step from t = {} failed: {reason}", self.time)));
+        }
+        if let Some(name) = self.first_non_finite_real().map(str::to_owned) {
+            self.state = State::Error;
+            return Err(CallError::Failed(format!(
+                "step from t = {} gave a non-finite value of '{name}'",
+                self.time
+            )));
+        }
+        self.time = end;
+        Ok(())
+    }
+
+    fn first_non_finite_real(&self) -> Option<&str> {
+        self.description
+            .variables
+            .iter()
+            .filter(|v| v.access_type() == fmi2_description::BaseType::Real)
+            .find(|v| self.model.get_real(v.value_reference).is_some_and(|x| !x.is_finite()))
+            .map(|v| v.name.as_str())
+    }
+
+    /// Puts the instance into the error state after an internal failure (a panic).
+    pub fn fail(&mut self) {
+        if self.state != State::Fatal {
+            self.state = State::Error;
+        }
+    }
+}
+
+/// How far a communication point may be from the FMU's time and still count as the
+/// same: rounding drift of a master that adds step sizes up, nothing more.
+pub fn time_tolerance(time: f64) -> f64 {
+    1e-9 * time.abs().max(1.0)
+}
+
+/// A new model with the start values of the model description applied.
+pub(crate) fn fresh_model<M: Model>(description: &ModelDescription) -> Result<M, String> {
+    let mut model = M::new();
+    apply_start_values(&mut model, description)?;
+    Ok(model)
+}

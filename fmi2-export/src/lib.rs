@@ -1,0 +1,62 @@
+//! The FMI 2.0 Co-Simulation export layer shared by every FMU of this workspace.
+//!
+//! An FMU crate implements [`Model`] for its plain-Rust model and invokes
+//! [`export_fmi2!`] once; this crate supplies everything FMI: the exported C functions,
+//! the state machine of the standard, the variable table read from the model
+//! description (value references, types, causality, variability, bounds, start
+//! values), logging through the importer's callback, FMU state and its serialization.
+//! There is no global state: every instance owns all it uses.
+
+pub mod abi;
+mod export;
+pub mod ffi;
+pub mod instance;
+pub mod logger;
+pub mod machine;
+pub mod model;
+pub mod snapshot;
+pub mod values;
+
+pub use instance::{CallError, CallResult, Instance};
+pub use model::Model;
+pub use values::Value;
+
+/// FNV-1a of a byte string, usable in constants.
+pub const fn const_hash(bytes: &[u8]) -> u64 {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut i = 0;
+    while i < bytes.len() {
+        hash ^= bytes[i] as u64;
+        hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
+        i += 1;
+    }
+    hash
+}
+
+trait ModelTag {
+    const TAG: u64;
+}
+
+impl<M: Model> ModelTag for M {
+    const TAG: u64 = const_hash(M::MODEL_DESCRIPTION.as_bytes());
+}
+
+/// A number that tells the models of this layer apart, computed at compile time from
+/// the model description template; it guards component and FMU-state pointers.
+pub fn model_tag<M: Model>() -> u64 {
+    <M as ModelTag>::TAG
+}
+
+/// The model description of `M` with the GUID that `build-fmu` writes into the
+/// packaged XML.
+pub fn description_of<M: Model>() -> Result<fmi2_description::ModelDescription, String> {
+    let mut description =
+        fmi2_description::parse(M::MODEL_DESCRIPTION).map_err(|e| e.to_string())?;
+    description.guid = fmi2_description::guid_of_template(M::MODEL_DESCRIPTION);
+    for category in logger::REQUIRED_CATEGORIES {
+        if !description.log_categories.iter().any(|c| c == category) {
+            return Err(format!("the model description does not declare the log category '{category}'"));
+        }
+    }
+    Ok(description)
+}

@@ -1,0 +1,119 @@
+//! Log lines through the importer's logger callback, filtered by the log categories of
+//! the model description and by fmi2SetDebugLogging.
+
+use crate::ffi::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use std::ffi::CString;
+
+/// The categories this layer writes to. Every model description must declare them.
+pub const CATEGORY_ERROR: &str = "logStatusError";
+pub const CATEGORY_WARNING: &str = "logStatusWarning";
+pub const CATEGORY_CALLS: &str = "logCalls";
+pub const REQUIRED_CATEGORIES: [&str; 3] = [CATEGORY_ERROR, CATEGORY_WARNING, CATEGORY_CALLS];
+
+pub struct Logger {
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: CString,
+    /// Each declared category and whether it is on.
+    categories: Vec<(String, bool)>,
+    logging_on_at_instantiation: bool,
+}
+
+// The environment pointer is the importer's; FMI lets an instance move between threads
+// as long as it is not used by two at once, which the importer guarantees.
+unsafe impl Send for Logger {}
+
+impl Logger {
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        declared: &[String],
+        logging_on: bool,
+    ) -> Logger {
+        let mut logger = Logger {
+            callback,
+            environment,
+            instance_name: to_c_string(instance_name),
+            categories: declared.iter().map(|c| (c.clone(), false)).collect(),
+            logging_on_at_instantiation: logging_on,
+        };
+        logger.reset();
+        logger
+    }
+
+    /// The settings of a fresh instance: errors and warnings on, call tracing only with
+    /// loggingOn.
+    pub fn reset(&mut self) {
+        let logging_on = self.logging_on_at_instantiation;
+        for (name, on) in &mut self.categories {
+            *on = name != CATEGORY_CALLS || logging_on;
+        }
+    }
+
+    /// fmi2SetDebugLogging. An empty list applies to every category. An unknown name
+    /// changes nothing and is returned as the error.
+    pub fn set_debug_logging(&mut self, logging_on: bool, names: &[String]) -> Result<(), String> {
+        if let Some(unknown) = names.iter().find(|n| !self.categories.iter().any(|(c, _)| c == *n)) {
+            let known: Vec<&str> = self.categories.iter().map(|(c, _)| c.as_str()).collect();
+            return Err(format!(
+                "unknown log category '{unknown}' (declared: {})",
+                known.join(", ")
+            ));
+        }
+        for (name, on) in &mut self.categories {
+            if names.is_empty() || names.contains(name) {
+                *on = logging_on;
+            }
+        }
+        Ok(())
+    }
+
+    pub fn is_on(&self, category: &str) -> bool {
+        self.categories.iter().any(|(c, on)| c == category && *on)
+    }
+
+    pub fn error(&self, message: &str) {
+        self.log(fmi2Status::fmi2Error, CATEGORY_ERROR, message);
+    }
+
+    pub fn warning(&self, message: &str) {
+        self.log(fmi2Status::fmi2Warning, CATEGORY_WARNING, message);
+    }
+
+    pub fn call(&self, message: &str) {
+        self.log(fmi2Status::fmi2OK, CATEGORY_CALLS, message);
+    }
+
+    pub fn log(&self, status: fmi2Status, category: &str, message: &str) {
+        if !self.is_on(category) {
+            return;
+        }
+        log_with(self.callback, self.environment, &self.instance_name, status, category, message);
+    }
+}
+
+/// Calls the logger callback once, if there is one.
+pub fn log_with(
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: &CString,
+    status: fmi2Status,
+    category: &str,
+    message: &str,
+) {
+    let Some(callback) = callback else { return };
+    let category = to_c_string(category);
+    let message = to_c_string(&message.replace('%', "%%"));
+    // SAFETY: the callback is the importer's logger, called with valid NUL-terminated
+    // strings that outlive the call and no variadic arguments (the message contains no
+    // conversion specifications: every '%' is doubled).
+    unsafe {
+        callback(environment, instance_name.as_ptr(), status, category.as_ptr(), message.as_ptr());
+    }
+}
+
+/// A C string from any text; interior NULs become spaces.
+pub fn to_c_string(text: &str) -> CString {
+    CString::new(text.replace('\0', " ")).expect("no interior NUL left")
+}

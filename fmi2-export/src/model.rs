@@ -1,0 +1,56 @@
+//! What an FMU crate provides to the export layer: its model, behind one trait.
+//!
+//! The layer owns everything FMI: the state machine, the variable table read from the
+//! model description, type/causality/variability/range checks, start values, logging,
+//! FMU state and its serialization. A model only maps value references to its own
+//! fields, says which values its physics forbids, and steps.
+
+use serde::{de::DeserializeOwned, Serialize};
+
+/// A model that the export layer can expose as an FMI 2.0 Co-Simulation FMU.
+///
+/// Before any `set_*` reaches the model, the layer has checked that the value
+/// reference exists with that type, that the variable may be set in the current state,
+/// that a Real is finite and that every value lies within the `min`/`max` of the model
+/// description. An `Err(rule)` from a setter is reported to the user as
+/// "`<variable>`: `<rule>`" and the instance keeps its previous values (the layer rolls
+/// the whole call back).
+pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
+    /// The model description template (`include_str!` of `model-descriptions/<id>.xml`).
+    const MODEL_DESCRIPTION: &'static str;
+
+    /// A fresh model. The layer then applies every start value of the model
+    /// description through the setters, so the defaults live in the XML only.
+    fn new() -> Self;
+
+    /// The value of a Real variable, `None` if `vr` is not one of the model's.
+    fn get_real(&self, vr: u32) -> Option<f64>;
+    /// The value of an Integer or Enumeration variable.
+    fn get_integer(&self, _vr: u32) -> Option<i32> {
+        None
+    }
+    /// The value of a Boolean variable.
+    fn get_boolean(&self, _vr: u32) -> Option<bool> {
+        None
+    }
+
+    /// Sets a Real parameter or input. `Err` carries the rule that the value breaks.
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;
+    /// Sets an Integer or Enumeration parameter or input.
+    fn set_integer(&mut self, _vr: u32, _value: i32) -> Result<(), String> {
+        Err("this model has no settable Integer variables".into())
+    }
+    /// Sets a Boolean parameter or input.
+    fn set_boolean(&mut self, _vr: u32, _value: bool) -> Result<(), String> {
+        Err("this model has no settable Boolean variables".into())
+    }
+
+    /// Called by fmi2ExitInitializationMode: check rules that involve several
+    /// parameters, compute calculated parameters and initial outputs, start the states.
+    fn initialize(&mut self, start_time: f64) -> Result<(), String>;
+
+    /// Advance the model from `time` by `step_size` (> 0) with the inputs as set.
+    /// An `Err` is a failure of the computation, not of the caller: the instance goes
+    /// to the FMI error state.
+    fn step(&mut self, time: f64, step_size: f64) -> Result<(), String>;
+}

@@ -1,0 +1,204 @@
+//! fmi2Get*/fmi2Set*: the variable table of the model description decides which value
+//! reference exists, with which type, whether it may be set in the current state, and
+//! its bounds. A refused call changes nothing.
+
+use crate::instance::{CallError, CallResult, Instance};
+use crate::machine::{Call, State};
+use crate::model::Model;
+use fmi2_description::{BaseType, Causality, ModelDescription, StartValue, Variability, Variable};
+
+/// A value on its way into the model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+impl Value {
+    fn access_type(self) -> BaseType {
+        match self {
+            Value::Real(_) => BaseType::Real,
+            Value::Integer(_) => BaseType::Integer,
+            Value::Boolean(_) => BaseType::Boolean,
+        }
+    }
+}
+
+fn type_name(t: BaseType) -> &'static str {
+    match t {
+        BaseType::Real => "Real",
+        BaseType::Integer | BaseType::Enumeration => "Integer",
+        BaseType::Boolean => "Boolean",
+        BaseType::String => "String",
+    }
+}
+
+/// The variable behind `vr` for a get or set of type `access`.
+pub(crate) fn lookup(description: &ModelDescription, vr: u32, access: BaseType) -> CallResult<&Variable> {
+    description.variable(vr, access).ok_or_else(|| {
+        CallError::Refused(format!(
+            "value reference {vr} is not a {} variable of {}",
+            type_name(access),
+            description.model_identifier
+        ))
+    })
+}
+
+/// Whether the standard lets `variable` be set in `state` (FMI 2.0.4, 4.2.4 and the
+/// table of 2.2.7): before initialization every non-constant parameter and input with
+/// an exact or approx start, in step mode only inputs and tunable parameters.
+fn settable(variable: &Variable, state: State) -> Result<(), String> {
+    let kind = match variable.causality {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::CalculatedParameter => return Err("is a calculated parameter and cannot be set".into()),
+        Causality::Output => return Err("is an output and cannot be set".into()),
+        Causality::Local => return Err("is a local variable and cannot be set".into()),
+        Causality::Independent => return Err("is the independent variable and cannot be set".into()),
+    };
+    if variable.variability == Variability::Constant {
+        return Err("is a constant and cannot be set".into());
+    }
+    match state {
+        State::Instantiated | State::InitializationMode => Ok(()),
+        State::StepComplete => {
+            if variable.causality == Causality::Input || variable.variability == Variability::Tunable {
+                Ok(())
+            } else {
+                Err(format!(
+                    "is a {} {kind}: it can only be set before fmi2ExitInitializationMode",
+                    variability_name(variable.variability)
+                ))
+            }
+        }
+        other => Err(format!("cannot be set in the {} state", other.name())),
+    }
+}
+
+fn variability_name(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+/// The bounds and finiteness of the model description.
+fn check_value(variable: &Variable, value: Value) -> Result<(), String> {
+    let number = match value {
+        Value::Real(x) => {
+            if !x.is_finite() {
+                return Err(format!("must be a finite number, got {x}"));
+            }
+            x
+        }
+        Value::Integer(i) => {
+            if variable.base_type == BaseType::Enumeration
+                && !variable.enumeration_items.iter().any(|(_, v)| *v == i)
+            {
+                let items: Vec<String> =
+                    variable.enumeration_items.iter().map(|(n, v)| format!("{v} ({n})")).collect();
+                return Err(format!("{i} is not one of the enumeration items {}", items.join(", ")));
+            }
+            f64::from(i)
+        }
+        Value::Boolean(_) => return Ok(()),
+    };
+    let unit = variable.unit.as_deref().map(|u| format!(" {u}")).unwrap_or_default();
+    if let Some(min) = variable.min {
+        if number < min {
+            return Err(format!("must be >= {min}{unit} (min of the model description), got {number}"));
+        }
+    }
+    if let Some(max) = variable.max {
+        if number > max {
+            return Err(format!("must be <= {max}{unit} (max of the model description), got {number}"));
+        }
+    }
+    Ok(())
+}
+
+fn set_one<M: Model>(model: &mut M, vr: u32, value: Value) -> Result<(), String> {
+    match value {
+        Value::Real(x) => model.set_real(vr, x),
+        Value::Integer(i) => model.set_integer(vr, i),
+        Value::Boolean(b) => model.set_boolean(vr, b),
+    }
+}
+
+fn get_one<M: Model>(model: &M, vr: u32, access: BaseType) -> Option<Value> {
+    match access {
+        BaseType::Real => model.get_real(vr).map(Value::Real),
+        BaseType::Integer => model.get_integer(vr).map(Value::Integer),
+        BaseType::Boolean => model.get_boolean(vr).map(Value::Boolean),
+        _ => None,
+    }
+}
+
+/// Applies every start value of the model description to a fresh model.
+pub(crate) fn apply_start_values<M: Model>(model: &mut M, description: &ModelDescription) -> Result<(), String> {
+    for variable in &description.variables {
+        if !matches!(variable.causality, Causality::Parameter | Causality::Input) {
+            continue;
+        }
+        let value = match &variable.start {
+            Some(StartValue::Real(x)) => Value::Real(*x),
+            Some(StartValue::Integer(i)) => Value::Integer(*i),
+            Some(StartValue::Boolean(b)) => Value::Boolean(*b),
+            Some(StartValue::String(_)) | None => continue,
+        };
+        check_value(variable, value)
+            .and_then(|_| set_one(model, variable.value_reference, value))
+            .map_err(|rule| format!("start value of '{}' {rule}", variable.name))?;
+    }
+    Ok(())
+}
+
+impl<M: Model> Instance<M> {
+    /// fmi2Set*: all values or none.
+    pub fn set_values(&mut self, references: &[u32], value_at: impl Fn(usize) -> Value) -> CallResult {
+        self.require(Call::Set)?;
+        let description = self.description.clone();
+        let mut updated = self.model.clone();
+        for (i, &vr) in references.iter().enumerate() {
+            let value = value_at(i);
+            let variable = lookup(&description, vr, value.access_type())?;
+            let refuse = |rule: String| CallError::Refused(format!("'{}' {rule}", variable.name));
+            settable(variable, self.state).map_err(refuse)?;
+            check_value(variable, value).map_err(refuse)?;
+            set_one(&mut updated, vr, value).map_err(refuse)?;
+        }
+        self.model = updated;
+        self.initialized_view = None;
+        Ok(())
+    }
+
+    /// fmi2Get*: in initialization mode the values are those that fmi2ExitInitializationMode
+    /// would give, computed from the current parameters and inputs.
+    pub fn get_values(
+        &mut self,
+        references: &[u32],
+        access: BaseType,
+        mut store: impl FnMut(usize, Value),
+    ) -> CallResult {
+        self.require(Call::Get)?;
+        if self.state == State::InitializationMode && self.initialized_view.is_none() {
+            let mut view = self.model.clone();
+            view.initialize(self.experiment.start_time)
+                .map_err(|rule| CallError::Refused(format!("cannot compute initial values: {rule}")))?;
+            self.initialized_view = Some(view);
+        }
+        let model = self.initialized_view.as_ref().unwrap_or(&self.model);
+        for (i, &vr) in references.iter().enumerate() {
+            let variable = lookup(&self.description, vr, access)?;
+            let value = get_one(model, vr, access).ok_or_else(|| {
+                CallError::Failed(format!("the model does not provide '{}'", variable.name))
+            })?;
+            store(i, value);
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,298 @@
+//! The export layer through its C functions, with a small test model: the state
+//! machine, argument checks that change nothing, logging, FMU state, panics.
+
+mod common;
+
+use common::*;
+use fmi2_export::abi;
+use fmi2_export::ffi::*;
+use std::ffi::CString;
+
+type C = Counter;
+
+#[test]
+fn a_full_life_cycle_steps_and_reads_values() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = ready(&f);
+    assert_eq!(get_real(c, 1), 0.5, "y starts at offset");
+    ok(set_real(c, 0, 3.0));
+    unsafe {
+        ok(abi::do_step::<C>(c, 0.0, 0.5, 1));
+        ok(abi::do_step::<C>(c, 0.5, 0.25, 1));
+    }
+    assert!((get_real(c, 1) - (0.5 + 2.0 * 3.0 * 0.75)).abs() < 1e-12);
+    let mut steps = 0;
+    unsafe {
+        ok(abi::get_integer::<C>(c, &1, 1, &mut steps));
+        assert_eq!(steps, 2);
+        let mut time = 0.0;
+        ok(abi::get_real_status::<C>(c, fmi2LastSuccessfulTime, &mut time));
+        assert_eq!(time, 0.75);
+        ok(abi::terminate::<C>(c));
+        abi::free_instance::<C>(c);
+    }
+    assert!(log.errors().is_empty(), "{:?}", log.errors());
+}
+
+#[test]
+fn instantiate_checks_guid_and_type_and_logs_why() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let name = CString::new("x").unwrap();
+    let wrong = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
+    let c = unsafe { abi::instantiate::<C>(name.as_ptr(), fmi2CoSimulation, wrong.as_ptr(), std::ptr::null(), &f, 0, 0) };
+    assert!(c.is_null());
+    assert!(log.errors()[0].contains("does not match"), "{:?}", log.errors());
+    log.clear();
+    let c = unsafe { abi::instantiate::<C>(name.as_ptr(), fmi2ModelExchange, guid().as_ptr(), std::ptr::null(), &f, 0, 0) };
+    assert!(c.is_null());
+    assert!(log.errors()[0].contains("Model Exchange"));
+    let resources = CString::new("file:///tmp/some%20where/resources").unwrap();
+    let c = unsafe { abi::instantiate::<C>(name.as_ptr(), fmi2CoSimulation, guid().as_ptr(), resources.as_ptr(), &f, 0, 0) };
+    assert!(!c.is_null());
+    unsafe { abi::free_instance::<C>(c) };
+    assert!(unsafe { abi::instantiate::<C>(name.as_ptr(), fmi2CoSimulation, guid().as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0) }.is_null());
+}
+
+#[test]
+fn illegal_calls_in_a_state_are_refused_and_logged() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = instantiate(&f);
+    unsafe {
+        assert_eq!(abi::do_step::<C>(c, 0.0, 0.1, 1), fmi2Status::fmi2Error);
+        assert_eq!(abi::exit_initialization_mode::<C>(c), fmi2Status::fmi2Error);
+        assert_eq!(abi::terminate::<C>(c), fmi2Status::fmi2Error);
+        let mut y = 0.0;
+        assert_eq!(abi::get_real::<C>(c, &1, 1, &mut y), fmi2Status::fmi2Error);
+        let errors = log.errors();
+        assert_eq!(errors.len(), 4);
+        assert!(errors[0].contains("fmi2DoStep is not allowed in the instantiated state"), "{errors:?}");
+        // The instance still works.
+        ok(abi::enter_initialization_mode::<C>(c));
+        assert_eq!(abi::setup_experiment::<C>(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status::fmi2Error);
+        ok(abi::exit_initialization_mode::<C>(c));
+        ok(abi::do_step::<C>(c, 0.0, 0.1, 1));
+        ok(abi::terminate::<C>(c));
+        assert_eq!(abi::do_step::<C>(c, 0.1, 0.1, 1), fmi2Status::fmi2Error);
+        assert_eq!(set_real(c, 0, 1.0), fmi2Status::fmi2Error);
+        ok(abi::reset::<C>(c));
+        assert_eq!(abi::cancel_step::<C>(c), fmi2Status::fmi2Error);
+        abi::free_instance::<C>(c);
+    }
+}
+
+#[test]
+fn bad_values_are_refused_naming_the_variable_and_nothing_changes() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = instantiate(&f);
+    unsafe {
+        // The second value is out of range: the first must not be applied either.
+        let refs = [0u32, 2];
+        let values = [7.0, 11.0];
+        assert_eq!(abi::set_real::<C>(c, refs.as_ptr(), 2, values.as_ptr()), fmi2Status::fmi2Error);
+        assert!(log.errors()[0].contains("'gain' must be <= 10"), "{:?}", log.errors());
+        assert_eq!(set_real(c, 2, f64::NAN), fmi2Status::fmi2Error);
+        assert!(log.errors()[1].contains("'gain' must be a finite number"));
+        assert_eq!(set_real(c, 2, 0.0), fmi2Status::fmi2Error);
+        assert!(log.errors()[2].contains("'gain' must be > 0"), "{:?}", log.errors());
+        assert_eq!(set_real(c, 99, 1.0), fmi2Status::fmi2Error);
+        assert!(log.errors()[3].contains("value reference 99 is not a Real variable"));
+        assert_eq!(set_real(c, 1, 1.0), fmi2Status::fmi2Error);
+        assert!(log.errors()[4].contains("'y' is an output"));
+        let bad_mode = 1;
+        assert_eq!(abi::set_integer::<C>(c, &0, 1, &bad_mode), fmi2Status::fmi2Error);
+        assert!(log.errors()[5].contains("'mode' 1 is not one of the enumeration items"));
+        assert_eq!(abi::set_real::<C>(c, std::ptr::null(), 1, values.as_ptr()), fmi2Status::fmi2Error);
+        assert!(log.errors()[6].contains("vr is NULL"));
+        let two = 2;
+        assert_eq!(abi::set_boolean::<C>(c, &0, 1, &two), fmi2Status::fmi2Error);
+        ok(abi::enter_initialization_mode::<C>(c));
+        assert_eq!(get_real(c, 0), 1.0, "u kept its start value");
+        assert_eq!(get_real(c, 2), 2.0, "gain kept its start value");
+        // In initialization mode outputs follow the parameters set.
+        ok(set_real(c, 3, 4.0));
+        assert_eq!(get_real(c, 1), 4.0);
+        assert_eq!(get_real(c, 4), 4.0, "calculated parameter 2 * gain");
+        ok(abi::exit_initialization_mode::<C>(c));
+        // Fixed parameter after initialization; tunable is fine.
+        assert_eq!(set_real(c, 3, 1.0), fmi2Status::fmi2Error);
+        assert!(log.errors().last().unwrap().contains("'offset' is a fixed parameter"));
+        ok(set_real(c, 2, 5.0));
+        abi::free_instance::<C>(c);
+    }
+}
+
+#[test]
+fn do_step_checks_its_arguments_and_the_stop_time() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = ready(&f);
+    unsafe {
+        for (t, h) in [(0.0, 0.0), (0.0, -1.0), (0.0, f64::NAN), (0.3, 0.1), (f64::INFINITY, 0.1), (0.0, 10.5)] {
+            assert_eq!(abi::do_step::<C>(c, t, h, 1), fmi2Status::fmi2Error, "t={t} h={h}");
+        }
+        assert_eq!(log.errors().len(), 6);
+        assert!(log.errors()[3].contains("not the current time"));
+        assert!(log.errors()[5].contains("stopTime"));
+        // Rounding drift of a master is tolerated; the instance still works.
+        let mut t = 0.0;
+        for _ in 0..100 {
+            ok(abi::do_step::<C>(c, t, 0.1, 1));
+            t += 0.1;
+        }
+        assert_eq!(abi::do_step::<C>(c, t, 0.1, 1), fmi2Status::fmi2Error, "past the stop time 10");
+        abi::free_instance::<C>(c);
+    }
+}
+
+#[test]
+fn a_panic_in_the_model_becomes_an_error_not_an_abort() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = ready(&f);
+    unsafe {
+        ok(abi::set_boolean::<C>(c, &0, 1, &fmi2True));
+        assert_eq!(abi::do_step::<C>(c, 0.0, 0.1, 1), fmi2Status::fmi2Error);
+        assert!(log.errors()[0].contains("internal error"), "{:?}", log.errors());
+        assert!(log.errors()[0].contains("explode was set"));
+        assert_eq!(abi::do_step::<C>(c, 0.0, 0.1, 1), fmi2Status::fmi2Error, "error state");
+        get_real(c, 1);
+        ok(abi::reset::<C>(c));
+        ok(abi::enter_initialization_mode::<C>(c));
+        ok(abi::exit_initialization_mode::<C>(c));
+        ok(abi::do_step::<C>(c, 0.0, 0.1, 1));
+        abi::free_instance::<C>(c);
+    }
+}
+
+#[test]
+fn debug_logging_follows_the_declared_categories() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = ready(&f);
+    unsafe {
+        ok(abi::do_step::<C>(c, 0.0, 0.1, 1));
+        assert!(log.lines().is_empty(), "no call tracing without loggingOn");
+        let calls = CString::new("logCalls").unwrap();
+        ok(abi::set_debug_logging::<C>(c, 1, 1, &calls.as_ptr()));
+        ok(abi::do_step::<C>(c, 0.1, 0.1, 1));
+        let lines = log.lines();
+        assert_eq!(lines.len(), 1);
+        assert_eq!(lines[0].0, "counter");
+        assert_eq!(lines[0].2, "logCalls");
+        let unknown = CString::new("logEverything").unwrap();
+        assert_eq!(abi::set_debug_logging::<C>(c, 1, 1, &unknown.as_ptr()), fmi2Status::fmi2Error);
+        assert!(log.errors()[0].contains("unknown log category 'logEverything'"));
+        ok(abi::set_debug_logging::<C>(c, 0, 0, std::ptr::null()));
+        log.clear();
+        assert_eq!(abi::do_step::<C>(c, 0.0, 0.1, 1), fmi2Status::fmi2Error);
+        assert!(log.lines().is_empty(), "all categories off");
+        abi::free_instance::<C>(c);
+    }
+}
+
+#[test]
+fn fmu_state_round_trips_and_refuses_bad_buffers() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = ready(&f);
+    unsafe {
+        ok(abi::do_step::<C>(c, 0.0, 1.0, 1));
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::get_fmu_state::<C>(c, &mut state));
+        let y1 = get_real(c, 1);
+        ok(abi::do_step::<C>(c, 1.0, 1.0, 1));
+        let y2 = get_real(c, 1);
+        ok(abi::set_fmu_state::<C>(c, state));
+        assert_eq!(get_real(c, 1), y1);
+        ok(abi::do_step::<C>(c, 1.0, 1.0, 1));
+        assert_eq!(get_real(c, 1), y2);
+
+        let mut size = 0;
+        ok(abi::serialized_fmu_state_size::<C>(c, state, &mut size));
+        let mut bytes = vec![0 as fmi2Byte; size];
+        ok(abi::serialize_fmu_state::<C>(c, state, bytes.as_mut_ptr(), size));
+        let mut restored: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::de_serialize_fmu_state::<C>(c, bytes.as_ptr(), size, &mut restored));
+        ok(abi::set_fmu_state::<C>(c, restored));
+        assert_eq!(get_real(c, 1), y1);
+
+        let mut scratch: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(abi::de_serialize_fmu_state::<C>(c, bytes.as_ptr(), size - 3, &mut scratch), fmi2Status::fmi2Error);
+        let mut corrupt = bytes.clone();
+        corrupt[size / 2] ^= 0x10;
+        assert_eq!(abi::de_serialize_fmu_state::<C>(c, corrupt.as_ptr(), size, &mut scratch), fmi2Status::fmi2Error);
+        let mut older = bytes.clone();
+        older[8] = 0;
+        assert_eq!(abi::de_serialize_fmu_state::<C>(c, older.as_ptr(), size, &mut scratch), fmi2Status::fmi2Error);
+        assert!(scratch.is_null());
+        let errors = log.errors();
+        assert!(errors[0].contains("truncated"), "{errors:?}");
+        assert!(errors[1].contains("checksum"), "{errors:?}");
+        assert!(errors[2].contains("format version 0"), "{errors:?}");
+        let garbage = [7u64; 4];
+        assert_eq!(abi::set_fmu_state::<C>(c, garbage.as_ptr() as fmi2FMUstate), fmi2Status::fmi2Error);
+
+        ok(abi::free_fmu_state::<C>(c, &mut state));
+        assert!(state.is_null());
+        ok(abi::free_fmu_state::<C>(c, &mut restored));
+        abi::free_instance::<C>(c);
+    }
+}
+
+#[test]
+fn reset_returns_to_the_start_values() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = ready(&f);
+    unsafe {
+        ok(set_real(c, 2, 9.0));
+        ok(abi::do_step::<C>(c, 0.0, 1.0, 1));
+        ok(abi::reset::<C>(c));
+        ok(abi::enter_initialization_mode::<C>(c));
+        assert_eq!(get_real(c, 2), 2.0);
+        assert_eq!(get_real(c, 1), 0.5);
+        abi::free_instance::<C>(c);
+    }
+}
+
+#[test]
+fn instances_in_threads_are_independent() {
+    let results: Vec<f64> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..8)
+            .map(|k| {
+                scope.spawn(move || {
+                    let log = Log::default();
+                    let f = callbacks(&log);
+                    let c = ready(&f);
+                    ok(set_real(c, 0, k as f64));
+                    let mut t = 0.0;
+                    for _ in 0..1000 {
+                        ok(unsafe { abi::do_step::<C>(c, t, 0.01, 1) });
+                        t += 0.01;
+                    }
+                    let y = get_real(c, 1);
+                    unsafe { abi::free_instance::<C>(c) };
+                    y
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    for (k, y) in results.iter().enumerate() {
+        assert!((y - (0.5 + 2.0 * k as f64 * 10.0)).abs() < 1e-9, "instance {k}: {y}");
+    }
+}
+
+#[test]
+fn null_and_foreign_components_are_refused() {
+    unsafe {
+        assert_eq!(abi::do_step::<C>(std::ptr::null_mut(), 0.0, 0.1, 1), fmi2Status::fmi2Error);
+        let mut junk = [0u64; 16];
+        assert_eq!(abi::terminate::<C>(junk.as_mut_ptr() as fmi2Component), fmi2Status::fmi2Error);
+        abi::free_instance::<C>(std::ptr::null_mut());
+    }
+}

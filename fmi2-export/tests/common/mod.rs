@@ -1,0 +1,194 @@
+//! A small test model with its own model description, exported through the layer
+//! under test, and a logger that records every line.
+
+#![allow(dead_code)]
+
+use fmi2_export::ffi::*;
+use fmi2_export::{abi, Model};
+use serde::{Deserialize, Serialize};
+use std::ffi::{CStr, CString};
+use std::os::raw::c_char;
+use std::sync::Mutex;
+
+pub const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Counter" guid="@GUID@">
+  <CoSimulation modelIdentifier="Counter" canHandleVariableCommunicationStepSize="true"/>
+  <TypeDefinitions>
+    <SimpleType name="Mode"><Enumeration><Item name="off" value="0"/><Item name="on" value="2"/></Enumeration></SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError"/><Category name="logStatusWarning"/><Category name="logCalls"/>
+  </LogCategories>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="0" causality="input" variability="continuous"><Real start="1"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="gain" valueReference="2" causality="parameter" variability="tunable"><Real start="2" min="0" max="10"/></ScalarVariable>
+    <ScalarVariable name="offset" valueReference="3" causality="parameter" variability="fixed"><Real start="0.5"/></ScalarVariable>
+    <ScalarVariable name="doubleGain" valueReference="4" causality="calculatedParameter" variability="fixed" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="mode" valueReference="0" causality="parameter" variability="fixed"><Enumeration declaredType="Mode" start="2"/></ScalarVariable>
+    <ScalarVariable name="steps" valueReference="1" causality="output" variability="discrete" initial="calculated"><Integer/></ScalarVariable>
+    <ScalarVariable name="explode" valueReference="0" causality="input" variability="discrete"><Boolean start="false"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="2"/><Unknown index="7"/></Outputs></ModelStructure>
+</fmiModelDescription>"#;
+
+/// y' = gain * u, y(0) = offset; `steps` counts doSteps; `explode` panics in step.
+#[derive(Clone, Serialize, Deserialize, Debug, PartialEq)]
+pub struct Counter {
+    pub u: f64,
+    pub y: f64,
+    pub gain: f64,
+    pub offset: f64,
+    pub mode: i32,
+    pub steps: i32,
+    pub explode: bool,
+}
+
+impl Model for Counter {
+    const MODEL_DESCRIPTION: &'static str = XML;
+    fn new() -> Self {
+        Counter { u: 0.0, y: 0.0, gain: 0.0, offset: 0.0, mode: 0, steps: 0, explode: false }
+    }
+    fn get_real(&self, vr: u32) -> Option<f64> {
+        Some(match vr {
+            0 => self.u,
+            1 => self.y,
+            2 => self.gain,
+            3 => self.offset,
+            4 => 2.0 * self.gain,
+            _ => return None,
+        })
+    }
+    fn get_integer(&self, vr: u32) -> Option<i32> {
+        match vr {
+            0 => Some(self.mode),
+            1 => Some(self.steps),
+            _ => None,
+        }
+    }
+    fn get_boolean(&self, vr: u32) -> Option<bool> {
+        (vr == 0).then_some(self.explode)
+    }
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        match vr {
+            0 => self.u = value,
+            2 if value == 0.0 => return Err("must be > 0".into()),
+            2 => self.gain = value,
+            3 => self.offset = value,
+            _ => return Err("not settable".into()),
+        }
+        Ok(())
+    }
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+        if vr != 0 {
+            return Err("not settable".into());
+        }
+        self.mode = value;
+        Ok(())
+    }
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String> {
+        if vr != 0 {
+            return Err("not settable".into());
+        }
+        self.explode = value;
+        Ok(())
+    }
+    fn initialize(&mut self, _start_time: f64) -> Result<(), String> {
+        self.y = self.offset;
+        Ok(())
+    }
+    fn step(&mut self, _time: f64, step_size: f64) -> Result<(), String> {
+        if self.explode {
+            panic!("explode was set");
+        }
+        self.y += self.gain * self.u * step_size;
+        self.steps += 1;
+        if self.u > 1e300 {
+            return Err("u too large".into());
+        }
+        Ok(())
+    }
+}
+
+/// Everything the logger received, per test (the environment pointer is the log).
+#[derive(Default)]
+pub struct Log {
+    pub lines: Mutex<Vec<(String, i32, String, String)>>,
+}
+
+impl Log {
+    pub fn lines(&self) -> Vec<(String, i32, String, String)> {
+        self.lines.lock().unwrap().clone()
+    }
+    pub fn clear(&self) {
+        self.lines.lock().unwrap().clear();
+    }
+    pub fn errors(&self) -> Vec<String> {
+        self.lines().into_iter().filter(|l| l.1 == 3).map(|l| l.3).collect()
+    }
+}
+
+unsafe extern "C" fn record(
+    env: fmi2ComponentEnvironment,
+    name: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    message: fmi2String,
+) {
+    let log = &*(env as *const Log);
+    let text = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
+    log.lines.lock().unwrap().push((text(name), status as i32, text(category), text(message)));
+}
+
+pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
+    type Plain = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
+    // SAFETY: the layer calls the logger with exactly these five arguments and no
+    // variadic ones; on the C ABIs FMI targets a non-variadic callee receives them alike.
+    let logger = unsafe {
+        std::mem::transmute::<Plain, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(record)
+    };
+    fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: log as *const Log as *mut _,
+    }
+}
+
+pub fn guid() -> CString {
+    CString::new(fmi2_description::guid_of_template(XML)).unwrap()
+}
+
+pub fn instantiate(functions: &fmi2CallbackFunctions) -> fmi2Component {
+    let name = CString::new("counter").unwrap();
+    unsafe {
+        abi::instantiate::<Counter>(name.as_ptr(), fmi2CoSimulation, guid().as_ptr(), std::ptr::null(), functions, 0, 0)
+    }
+}
+
+pub fn ok(status: fmi2Status) {
+    assert_eq!(status, fmi2Status::fmi2OK);
+}
+
+pub fn get_real(c: fmi2Component, vr: u32) -> f64 {
+    let mut value = f64::NAN;
+    ok(unsafe { abi::get_real::<Counter>(c, &vr, 1, &mut value) });
+    value
+}
+
+pub fn set_real(c: fmi2Component, vr: u32, value: f64) -> fmi2Status {
+    unsafe { abi::set_real::<Counter>(c, &vr, 1, &value) }
+}
+
+/// Instantiated, initialized with defaults, in step-complete.
+pub fn ready(functions: &fmi2CallbackFunctions) -> fmi2Component {
+    let c = instantiate(functions);
+    assert!(!c.is_null());
+    unsafe {
+        ok(abi::setup_experiment::<Counter>(c, 0, 0.0, 0.0, 1, 10.0));
+        ok(abi::enter_initialization_mode::<Counter>(c));
+        ok(abi::exit_initialization_mode::<Counter>(c));
+    }
+    c
+}

@@ -1,0 +1,215 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- NomotoShip: the interface of the ship FMU. This file is the one source of truth:
+     the FMU's build script derives value references from it, the export layer reads
+     the variable table and start values from it, and build-fmu fills in the three
+     @...@ placeholders when it packages the FMU. Keep min/max on the variables (not on
+     types): the export layer enforces them. -->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="NomotoShip"
+  guid="@GUID@"
+  description="First-order Nomoto ship with rate- and angle-limited steering machine and Pierson-Moskowitz wave disturbance (Li, Cao, Li 2018, eqs. 1-11)"
+  version="0.1.0"
+  generationTool="@GENERATION_TOOL@"
+  generationDateAndTime="@GENERATION_DATE@"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+
+  <CoSimulation
+    modelIdentifier="NomotoShip"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+
+  <UnitDefinitions>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/><DisplayUnit name="deg/s2" factor="57.29577951308232"/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="rad/m"><BaseUnit rad="1" m="-1"/></Unit>
+    <Unit name="1/(m.s2)"><BaseUnit m="-1" s="-2"/></Unit>
+  </UnitDefinitions>
+
+  <TypeDefinitions>
+    <SimpleType name="LoadingCondition" description="Loading condition of the 57,000 dwt bulk carrier, Table 5 of the paper, by increasing draft">
+      <Enumeration>
+        <Item name="custom" value="0" description="use nomotoGain and nomotoTimeConstant"/>
+        <Item name="ballast_6_3m" value="1" description="draft 6.3 m, 7.2 m/s"/>
+        <Item name="ballast_6_8m" value="2" description="draft 6.8 m, 7.2 m/s"/>
+        <Item name="ballast_8_0m" value="3" description="draft 8.0 m, 7.2 m/s"/>
+        <Item name="half_9_5m" value="4" description="draft 9.5 m, 7.07 m/s"/>
+        <Item name="half_10_0m" value="5" description="draft 10.0 m, 7.07 m/s"/>
+        <Item name="half_10_5m" value="6" description="draft 10.5 m, 7.07 m/s"/>
+        <Item name="full_10_9m" value="7" description="draft 10.9 m, 6.945 m/s"/>
+        <Item name="full_11_4m" value="8" description="draft 11.4 m, 6.945 m/s"/>
+        <Item name="full_12_8m" value="9" description="draft 12.8 m, 6.945 m/s"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal, with the reason"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard, with the reason"/>
+    <Category name="logCalls" description="Every FMI function call (debug)"/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0" stopTime="600" stepSize="0.1"/>
+
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="rudderCommand" valueReference="0" causality="input" variability="continuous" description="Commanded rudder angle delta_r to the steering machine; positive turns to increasing heading">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="heading" valueReference="1" causality="output" variability="continuous" initial="calculated" description="Measured heading: low-frequency plus wave-frequency motion, wrapped to [0, 2 pi) like a gyrocompass">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="yawRate" valueReference="2" causality="output" variability="continuous" initial="calculated" description="Total yaw rate: low-frequency rate plus the rate of the wave-frequency heading (without the white-noise feedthrough of the wave model)">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="rudderAngle" valueReference="3" causality="output" variability="continuous" initial="calculated" description="Actual rudder angle delta of the steering machine">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="lowFrequencyHeading" valueReference="4" causality="output" variability="continuous" initial="calculated" description="Low-frequency (Nomoto) heading psi_LF, wrapped to [0, 2 pi)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="waveHeading" valueReference="5" causality="output" variability="continuous" initial="calculated" description="Wave-frequency heading waveHeadingGain * y_w">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="waveYawAcceleration" valueReference="6" causality="output" variability="continuous" initial="calculated" description="Wave yaw-acceleration disturbance w(t) = waveYawGain * y_w of eq. 3">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="lowFrequencyYawRate" valueReference="7" causality="output" variability="continuous" initial="calculated" description="Low-frequency yaw rate r_LF">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="waveElevationResponse" valueReference="8" causality="output" variability="continuous" initial="calculated" description="Output y_w = x_w2 of the linear wave model (eq. 10), in the units of the spectrum">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="loadingCondition" valueReference="1" causality="parameter" variability="fixed" description="Table 5 loading condition (1..9 by increasing draft); 0 = custom nomotoGain and nomotoTimeConstant">
+      <Enumeration declaredType="LoadingCondition" start="9"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="nomotoGain" valueReference="20" causality="parameter" variability="fixed" description="Nomoto gain K, used when loadingCondition = custom (must be > 0)">
+      <Real unit="1/s" start="0.0702" min="0" max="10"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="nomotoTimeConstant" valueReference="21" causality="parameter" variability="fixed" description="Nomoto time constant T, used when loadingCondition = custom (must be > 0)">
+      <Real unit="s" start="141.6738" min="0" max="100000"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="steeringTimeConstant" valueReference="22" causality="parameter" variability="fixed" description="Time constant T_E of the steering machine (eq. 5, must be > 0)">
+      <Real unit="s" start="2.5" min="0" max="100"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="rudderLimit" valueReference="23" causality="parameter" variability="fixed" description="Mechanical rudder angle limit (must be > 0)">
+      <Real unit="rad" displayUnit="deg" start="0.6108652381980153" min="0" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="rudderRateLimit" valueReference="24" causality="parameter" variability="fixed" description="Mechanical rudder rate limit (must be > 0; 3..6 deg/s on real ships)">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.06981317007977318" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="significantWaveHeight" valueReference="25" causality="parameter" variability="fixed" description="Significant wave height Hs of the Pierson-Moskowitz sea; 0 = calm water">
+      <Real unit="m" start="0" min="0" max="20"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="waveDamping" valueReference="26" causality="parameter" variability="fixed" description="Relative damping lambda of the linear wave model (eq. 10, must be > 0)">
+      <Real start="0.2567" min="0" max="10"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="waveSeed" valueReference="0" causality="parameter" variability="fixed" description="Seed of the white noise that drives the waves">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="waveHeadingGain" valueReference="27" causality="parameter" variability="fixed" description="Gain from y_w to the wave-frequency heading (default: about 1 deg standard deviation at Hs = 7 m)">
+      <Real unit="rad/m" start="0.0164" min="-1" max="1"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="waveYawGain" valueReference="28" causality="parameter" variability="fixed" description="Gain from y_w to the yaw-acceleration disturbance w(t) of eq. 3">
+      <Real unit="1/(m.s2)" start="0.001" min="-1" max="1"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="initialHeading" valueReference="29" causality="parameter" variability="fixed" description="Low-frequency heading at the start time">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="initialYawRate" valueReference="30" causality="parameter" variability="fixed" description="Low-frequency yaw rate at the start time">
+      <Real unit="rad/s" displayUnit="deg/s" start="0" min="-1" max="1"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="internalStepSize" valueReference="31" causality="parameter" variability="fixed" description="Fixed internal integration step and white-noise sample period; trajectories are identical for communication steps that are multiples of it">
+      <Real unit="s" start="0.01" min="0.0001" max="1"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="effectiveNomotoGain" valueReference="40" causality="calculatedParameter" variability="fixed" initial="calculated" description="Nomoto gain K in use (from the loading condition, or nomotoGain when custom)">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="effectiveNomotoTimeConstant" valueReference="41" causality="calculatedParameter" variability="fixed" initial="calculated" description="Nomoto time constant T in use">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="draft" valueReference="42" causality="calculatedParameter" variability="fixed" initial="calculated" description="Draft of the loading condition (0 when custom)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="shipSpeed" valueReference="43" causality="calculatedParameter" variability="fixed" initial="calculated" description="Speed of the loading condition (0 when custom)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="wavePeakFrequency" valueReference="44" causality="calculatedParameter" variability="fixed" initial="calculated" description="Peak frequency wp of the Pierson-Moskowitz spectrum (eq. 9; 0 in calm water)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="waveGain" valueReference="45" causality="calculatedParameter" variability="fixed" initial="calculated" description="Gain Kw = 2 lambda wp sqrt(S(wp)) of the linear wave model (0 in calm water)">
+      <Real/>
+    </ScalarVariable>
+  </ModelVariables>
+
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
