@@ -1,0 +1,106 @@
+//! `documentation/index.html`: every variable with its causality, variability, unit,
+//! start value and description.
+
+use fmi2_description::{BaseType, Causality, ModelDescription, StartValue, Variability};
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+        Causality::Independent => "independent",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn type_name(t: BaseType) -> &'static str {
+    match t {
+        BaseType::Real => "Real",
+        BaseType::Integer => "Integer",
+        BaseType::Enumeration => "Enumeration",
+        BaseType::Boolean => "Boolean",
+        BaseType::String => "String",
+    }
+}
+
+fn start(value: &Option<StartValue>) -> String {
+    match value {
+        None => String::new(),
+        Some(StartValue::Real(x)) => format!("{x}"),
+        Some(StartValue::Integer(i)) => format!("{i}"),
+        Some(StartValue::Boolean(b)) => format!("{b}"),
+        Some(StartValue::String(s)) => s.clone(),
+    }
+}
+
+pub fn index_html(description: &ModelDescription) -> String {
+    let mut rows = String::new();
+    for v in &description.variables {
+        let bounds = match (v.min, v.max) {
+            (None, None) => String::new(),
+            (min, max) => format!(
+                "{} .. {}",
+                min.map(|x| x.to_string()).unwrap_or_default(),
+                max.map(|x| x.to_string()).unwrap_or_default()
+            ),
+        };
+        let unit = match (&v.unit, &v.display_unit) {
+            (Some(u), Some(d)) => format!("{u} (shown in {d})"),
+            (Some(u), None) => u.clone(),
+            _ => String::new(),
+        };
+        let mut text = v.description.clone();
+        if !v.enumeration_items.is_empty() {
+            let items: Vec<String> = v.enumeration_items.iter().map(|(n, i)| format!("{i} = {n}")).collect();
+            text.push_str(&format!(" [{}]", items.join(", ")));
+        }
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(&v.name),
+            v.value_reference,
+            type_name(v.base_type),
+            causality(v.causality),
+            variability(v.variability),
+            escape(&unit),
+            escape(&start(&v.start)),
+            escape(&bounds),
+            escape(&text)
+        ));
+    }
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head><meta charset="utf-8"><title>{name}</title>
+<style>body{{font-family:sans-serif;margin:2em}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:4px 8px;vertical-align:top}}th{{background:#eee}}</style>
+</head>
+<body>
+<h1>{name}</h1>
+<p>{description}</p>
+<p>FMI 2.0 Co-Simulation, model identifier <code>{id}</code>, GUID <code>{guid}</code>. All values in SI units.</p>
+<table>
+<tr><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>
+{rows}</table>
+</body>
+</html>
+"#,
+        name = escape(&description.model_name),
+        description = escape(&description.description),
+        id = escape(&description.model_identifier),
+        guid = escape(&description.guid),
+    )
+}
