@@ -143,8 +143,8 @@
       <Real unit="rad/m" start="0.0164" min="-1" max="1"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="waveYawGain" valueReference="28" causality="parameter" variability="fixed" description="Gain from y_w to the yaw-acceleration disturbance w(t) of eq. 3">
-      <Real unit="1/(m.s2)" start="0.001" min="-1" max="1"/>
+    <ScalarVariable name="waveYawGain" valueReference="28" causality="parameter" variability="fixed" description="Gain from y_w to the yaw-acceleration disturbance w(t) of eq. 3 (default: about 0.5 deg standard deviation of low-frequency heading at Hs = 7 m, full load, rudder amidships)">
+      <Real unit="1/(m.s2)" start="0.0003" min="-1" max="1"/>
     </ScalarVariable>
     <!-- 21 -->
     <ScalarVariable name="initialHeading" valueReference="29" causality="parameter" variability="fixed" description="Low-frequency heading at the start time">

@@ -94,7 +94,7 @@ impl Logger {
 }
 
 /// Calls the logger callback once, if there is one.
-pub fn log_with(
+pub(crate) fn log_with(
     callback: fmi2CallbackLogger,
     environment: fmi2ComponentEnvironment,
     instance_name: &CString,

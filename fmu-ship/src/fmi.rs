@@ -1,0 +1,265 @@
+//! The ship behind the export layer's [`Model`] trait: value references of
+//! NomotoShip.xml (as constants in [`crate::vr`]) mapped to fields. Real and Integer
+//! value references are separate namespaces (`heading` and `loadingCondition` are
+//! both 1).
+
+use crate::loading::check_loading_condition;
+use crate::parameters::{must_be_finite, must_be_non_negative, must_be_positive, ShipParameters};
+use crate::ship::Ship;
+use crate::vr;
+use fmi2_export::model::Model;
+
+/// The single-parameter rule of a Real parameter.
+type Rule = fn(f64) -> Result<(), String>;
+
+impl Model for Ship {
+    const MODEL_DESCRIPTION: &'static str = include_str!("../../model-descriptions/NomotoShip.xml");
+
+    fn new() -> Self {
+        Ship::new()
+    }
+
+    fn get_real(&self, value_reference: u32) -> Option<f64> {
+        let p = self.parameters();
+        let c = self.calculated();
+        Some(match value_reference {
+            vr::RUDDER_COMMAND => self.rudder_command(),
+            vr::HEADING => self.heading(),
+            vr::YAW_RATE => self.yaw_rate(),
+            vr::RUDDER_ANGLE => self.rudder_angle(),
+            vr::LOW_FREQUENCY_HEADING => self.low_frequency_heading(),
+            vr::WAVE_HEADING => self.wave_heading(),
+            vr::WAVE_YAW_ACCELERATION => self.wave_yaw_acceleration(),
+            vr::LOW_FREQUENCY_YAW_RATE => self.low_frequency_yaw_rate(),
+            vr::WAVE_ELEVATION_RESPONSE => self.wave_elevation_response(),
+            vr::NOMOTO_GAIN => p.nomoto_gain,
+            vr::NOMOTO_TIME_CONSTANT => p.nomoto_time_constant,
+            vr::STEERING_TIME_CONSTANT => p.steering_time_constant,
+            vr::RUDDER_LIMIT => p.rudder_limit,
+            vr::RUDDER_RATE_LIMIT => p.rudder_rate_limit,
+            vr::SIGNIFICANT_WAVE_HEIGHT => p.significant_wave_height,
+            vr::WAVE_DAMPING => p.wave_damping,
+            vr::WAVE_HEADING_GAIN => p.wave_heading_gain,
+            vr::WAVE_YAW_GAIN => p.wave_yaw_gain,
+            vr::INITIAL_HEADING => p.initial_heading,
+            vr::INITIAL_YAW_RATE => p.initial_yaw_rate,
+            vr::INTERNAL_STEP_SIZE => p.internal_step_size,
+            vr::EFFECTIVE_NOMOTO_GAIN => c.nomoto_gain,
+            vr::EFFECTIVE_NOMOTO_TIME_CONSTANT => c.nomoto_time_constant,
+            vr::DRAFT => c.draft,
+            vr::SHIP_SPEED => c.ship_speed,
+            vr::WAVE_PEAK_FREQUENCY => c.waves.peak_frequency,
+            vr::WAVE_GAIN => c.waves.gain,
+            _ => return None,
+        })
+    }
+
+    fn get_integer(&self, value_reference: u32) -> Option<i32> {
+        match value_reference {
+            vr::WAVE_SEED => Some(self.parameters().wave_seed),
+            vr::LOADING_CONDITION => Some(self.parameters().loading_condition),
+            _ => None,
+        }
+    }
+
+    fn set_real(&mut self, value_reference: u32, value: f64) -> Result<(), String> {
+        if value_reference == vr::RUDDER_COMMAND {
+            must_be_finite(value)?;
+            self.set_rudder_command(value);
+            return Ok(());
+        }
+        let mut p = self.parameters().clone();
+        let (field, rule): (&mut f64, Rule) = match value_reference {
+            vr::NOMOTO_GAIN => (&mut p.nomoto_gain, must_be_positive),
+            vr::NOMOTO_TIME_CONSTANT => (&mut p.nomoto_time_constant, must_be_positive),
+            vr::STEERING_TIME_CONSTANT => (&mut p.steering_time_constant, must_be_positive),
+            vr::RUDDER_LIMIT => (&mut p.rudder_limit, must_be_positive),
+            vr::RUDDER_RATE_LIMIT => (&mut p.rudder_rate_limit, must_be_positive),
+            vr::SIGNIFICANT_WAVE_HEIGHT => (&mut p.significant_wave_height, must_be_non_negative),
+            vr::WAVE_DAMPING => (&mut p.wave_damping, must_be_positive),
+            vr::WAVE_HEADING_GAIN => (&mut p.wave_heading_gain, must_be_finite),
+            vr::WAVE_YAW_GAIN => (&mut p.wave_yaw_gain, must_be_finite),
+            vr::INITIAL_HEADING => (&mut p.initial_heading, must_be_finite),
+            vr::INITIAL_YAW_RATE => (&mut p.initial_yaw_rate, must_be_finite),
+            vr::INTERNAL_STEP_SIZE => (&mut p.internal_step_size, must_be_positive),
+            other => return Err(not_settable(other, self.get_real(other).is_some())),
+        };
+        rule(value)?;
+        *field = value;
+        self.set_parameters(p)
+    }
+
+    fn set_integer(&mut self, value_reference: u32, value: i32) -> Result<(), String> {
+        let mut p: ShipParameters = self.parameters().clone();
+        match value_reference {
+            vr::WAVE_SEED => p.wave_seed = value,
+            vr::LOADING_CONDITION => {
+                check_loading_condition(value)?;
+                p.loading_condition = value;
+            }
+            other => return Err(not_settable(other, false)),
+        }
+        self.set_parameters(p)
+    }
+
+    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        Ship::initialize(self, start_time)
+    }
+
+    /// `time` is not used: the ship keeps its own clock in whole noise cells (see
+    /// ship.rs), which is what makes trajectories independent of the step size.
+    fn step(&mut self, _time: f64, step_size: f64) -> Result<(), String> {
+        self.advance(step_size)
+    }
+}
+
+fn not_settable(value_reference: u32, known: bool) -> String {
+    if known {
+        "is an output or calculated parameter and cannot be set".into()
+    } else {
+        format!("unknown value reference {value_reference}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2_description::{BaseType, Causality, StartValue};
+
+    fn description() -> fmi2_description::ModelDescription {
+        fmi2_description::parse(<Ship as Model>::MODEL_DESCRIPTION).unwrap()
+    }
+
+    #[test]
+    fn every_variable_of_the_description_answers() {
+        let ship = <Ship as Model>::new();
+        for v in &description().variables {
+            let answered = match v.access_type() {
+                BaseType::Real => ship.get_real(v.value_reference).is_some(),
+                BaseType::Integer => ship.get_integer(v.value_reference).is_some(),
+                other => panic!("{}: unexpected type {other:?}", v.name),
+            };
+            assert!(
+                answered,
+                "{} (vr {}) has no value",
+                v.name, v.value_reference
+            );
+        }
+        assert_eq!(ship.get_real(999), None);
+        assert_eq!(ship.get_integer(999), None);
+        assert_eq!(ship.get_integer(vr::WAVE_DAMPING), None);
+    }
+
+    /// `Ship::new()` must already hold the XML start values (the defaults of the
+    /// non-FMI API), and applying them through the setters, as the layer does, must
+    /// succeed and change nothing.
+    #[test]
+    fn defaults_are_the_start_values_of_the_description() {
+        let fresh = <Ship as Model>::new();
+        let mut applied = fresh.clone();
+        for v in &description().variables {
+            match &v.start {
+                Some(StartValue::Real(start)) => {
+                    assert_eq!(
+                        fresh.get_real(v.value_reference),
+                        Some(*start),
+                        "{}",
+                        v.name
+                    );
+                    applied.set_real(v.value_reference, *start).unwrap();
+                }
+                Some(StartValue::Integer(start)) => {
+                    assert_eq!(
+                        fresh.get_integer(v.value_reference),
+                        Some(*start),
+                        "{}",
+                        v.name
+                    );
+                    applied.set_integer(v.value_reference, *start).unwrap();
+                }
+                Some(other) => panic!("{}: unexpected start {other:?}", v.name),
+                None => {}
+            }
+        }
+        assert_eq!(applied, fresh);
+    }
+
+    #[test]
+    fn broken_rules_are_rejected_and_change_nothing() {
+        let mut ship = <Ship as Model>::new();
+        let before = ship.clone();
+        for reference in [
+            vr::NOMOTO_GAIN,
+            vr::NOMOTO_TIME_CONSTANT,
+            vr::STEERING_TIME_CONSTANT,
+            vr::RUDDER_LIMIT,
+            vr::RUDDER_RATE_LIMIT,
+            vr::WAVE_DAMPING,
+            vr::INTERNAL_STEP_SIZE,
+        ] {
+            assert_eq!(
+                ship.set_real(reference, 0.0),
+                Err("must be > 0".to_string())
+            );
+        }
+        assert_eq!(
+            ship.set_real(vr::SIGNIFICANT_WAVE_HEIGHT, -1.0),
+            Err("must be >= 0".to_string())
+        );
+        assert!(ship.set_integer(vr::LOADING_CONDITION, 10).is_err());
+        assert!(ship.set_integer(vr::LOADING_CONDITION, -1).is_err());
+        assert!(ship.set_real(vr::HEADING, 1.0).is_err());
+        assert!(ship.set_real(vr::WAVE_GAIN, 1.0).is_err());
+        assert!(ship.set_real(999, 1.0).is_err());
+        assert!(ship.set_integer(vr::RUDDER_COMMAND + 100, 1).is_err());
+        assert_eq!(ship, before);
+        ship.set_real(vr::SIGNIFICANT_WAVE_HEIGHT, 0.0).unwrap();
+    }
+
+    #[test]
+    fn calculated_parameters_follow_the_parameters() {
+        let mut ship = <Ship as Model>::new();
+        ship.set_real(vr::SIGNIFICANT_WAVE_HEIGHT, 7.0).unwrap();
+        let wp = ship.get_real(vr::WAVE_PEAK_FREQUENCY).unwrap();
+        assert!((wp - 0.475).abs() < 0.0005);
+        assert!((ship.get_real(vr::WAVE_GAIN).unwrap() - 0.742).abs() < 0.0005);
+        ship.set_integer(vr::LOADING_CONDITION, 0).unwrap();
+        ship.set_real(vr::NOMOTO_GAIN, 0.2).unwrap();
+        Model::initialize(&mut ship, 0.0).unwrap();
+        assert_eq!(ship.get_real(vr::EFFECTIVE_NOMOTO_GAIN), Some(0.2));
+        assert_eq!(ship.get_real(vr::DRAFT), Some(0.0));
+    }
+
+    #[test]
+    fn parameters_are_fixed_after_initialization_but_the_input_is_not() {
+        let mut ship = <Ship as Model>::new();
+        Model::initialize(&mut ship, 0.0).unwrap();
+        assert!(ship.set_real(vr::NOMOTO_GAIN, 0.1).is_err());
+        assert!(ship.set_integer(vr::WAVE_SEED, 5).is_err());
+        ship.set_real(vr::RUDDER_COMMAND, 0.1).unwrap();
+        assert_eq!(ship.get_real(vr::RUDDER_COMMAND), Some(0.1));
+        Model::step(&mut ship, 0.0, 0.1).unwrap();
+        assert!(ship.get_real(vr::RUDDER_ANGLE).unwrap() > 0.0);
+    }
+
+    /// Every settable variable of the description is one the ship accepts, and only
+    /// parameters and inputs are.
+    #[test]
+    fn settable_variables_are_the_parameters_and_inputs() {
+        for v in &description().variables {
+            let mut ship = <Ship as Model>::new();
+            let settable = matches!(v.causality, Causality::Parameter | Causality::Input);
+            let result = match v.access_type() {
+                BaseType::Real => {
+                    let value = ship.get_real(v.value_reference).unwrap();
+                    ship.set_real(v.value_reference, value)
+                }
+                _ => {
+                    let value = ship.get_integer(v.value_reference).unwrap();
+                    ship.set_integer(v.value_reference, value)
+                }
+            };
+            assert_eq!(result.is_ok(), settable, "{}: {result:?}", v.name);
+        }
+    }
+}

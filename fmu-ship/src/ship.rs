@@ -1,0 +1,291 @@
+//! The ship: Nomoto model (eqs. 1-3) behind a steering machine (eqs. 4-5), disturbed
+//! by a Pierson-Moskowitz sea through the linear wave model (eqs. 6-11).
+//!
+//! # How the waves reach the ship
+//!
+//! The wave model's output y_w (eq. 10) is in the units of the spectrum (wave
+//! elevation, m), and the paper never says how it enters the yaw. The ship makes both
+//! readings explicit, each with its own gain:
+//!
+//! * `waveYawGain` [1/(m s^2)]: y_w as the yaw-acceleration disturbance w(t) of eq. 3,
+//!   w = waveYawGain * y_w, which moves the low-frequency ship;
+//! * `waveHeadingGain` [rad/m]: y_w as first-order wave-frequency heading added to the
+//!   measured heading (Fossen's convention), heading = psi_LF + waveHeadingGain * y_w.
+//!
+//! Defaults: `waveHeadingGain` = 0.0164 rad/m gives about 1 deg standard deviation of
+//! wave heading at Hs = 7 m (see [`DEFAULT_WAVE_HEADING_GAIN`]); `waveYawGain` =
+//! 0.0003 1/(m s^2) gives about 0.5 deg of low-frequency heading wander for the
+//! full-load ship with the rudder amidships at Hs = 7 m (see [`DEFAULT_WAVE_YAW_GAIN`]).
+//!
+//! # Time, integration and noise
+//!
+//! The ship integrates with classic RK4 on a fixed internal grid of cells
+//! [k dt, (k+1) dt), dt = `internalStepSize`. The white noise n is unit-intensity and
+//! piecewise constant on that grid: cell k holds one sample N(0, 1/dt), so the wave
+//! strength does not depend on dt. [`Ship::advance`] accepts any step: it integrates
+//! segment by segment, never across a cell boundary, and draws a new sample only when
+//! it enters a new cell. The same seed therefore gives the bit-identical trajectory for
+//! every communication step that is a multiple of dt, and a consistent one otherwise.
+//! The ship counts cells (an integer) and the time spent in the current cell; it never
+//! accumulates floating-point time.
+//!
+//! [`DEFAULT_WAVE_HEADING_GAIN`]: crate::parameters::DEFAULT_WAVE_HEADING_GAIN
+//! [`DEFAULT_WAVE_YAW_GAIN`]: crate::parameters::DEFAULT_WAVE_YAW_GAIN
+
+use crate::dynamics::ShipState;
+use crate::noise::{seed_from_integer, NormalGenerator};
+use crate::parameters::{self, CalculatedParameters, ShipParameters};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
+
+/// A step that ends within this fraction of dt before a cell boundary ends on it
+/// (h = 0.1 with dt = 0.01 is ten full cells, whatever the rounding of 0.1).
+const BOUNDARY_SNAP: f64 = 1e-9;
+
+/// `angle` wrapped to [0, 2 pi), like a gyrocompass.
+pub fn wrap_to_two_pi(angle: f64) -> f64 {
+    let wrapped = angle.rem_euclid(TAU);
+    // rem_euclid of a tiny negative angle rounds up to exactly 2 pi.
+    if wrapped >= TAU {
+        0.0
+    } else {
+        wrapped
+    }
+}
+
+#[cfg(test)]
+mod tests;
+
+/// The ship model. Construct with [`Ship::new`] (XML defaults) or
+/// [`Ship::with_parameters`], then [`Ship::initialize`], then alternate
+/// [`Ship::set_rudder_command`] and [`Ship::advance`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Ship {
+    parameters: ShipParameters,
+    calculated: CalculatedParameters,
+    /// delta_r, the input [rad]; held over each step.
+    rudder_command: f64,
+    state: ShipState,
+    noise: NormalGenerator,
+    /// n for the current cell, N(0, 1/dt).
+    noise_sample: f64,
+    /// Index k of the current noise cell [k dt, (k+1) dt).
+    cell_index: u64,
+    /// Time already integrated inside the current cell, in [0, dt).
+    cell_elapsed: f64,
+    start_time: f64,
+    initialized: bool,
+}
+
+impl Default for Ship {
+    fn default() -> Self {
+        Self::with_parameters(ShipParameters::default()).expect("the defaults obey the rules")
+    }
+}
+
+impl Ship {
+    /// A ship with the start values of NomotoShip.xml, not yet initialized.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// A ship with these parameters, not yet initialized. Err names the broken rule.
+    pub fn with_parameters(parameters: ShipParameters) -> Result<Self, String> {
+        parameters.check()?;
+        let calculated = CalculatedParameters::of(&parameters);
+        let mut ship = Self {
+            parameters,
+            calculated,
+            rudder_command: 0.0,
+            state: ShipState::default(),
+            noise: NormalGenerator::new(0),
+            noise_sample: 0.0,
+            cell_index: 0,
+            cell_elapsed: 0.0,
+            start_time: 0.0,
+            initialized: false,
+        };
+        ship.reset_state();
+        Ok(ship)
+    }
+
+    pub fn parameters(&self) -> &ShipParameters {
+        &self.parameters
+    }
+
+    /// The calculated parameters, always those of the current parameters.
+    pub fn calculated(&self) -> &CalculatedParameters {
+        &self.calculated
+    }
+
+    /// Replaces the parameters (all are `fixed`: only before [`Ship::initialize`]).
+    /// Recomputes the calculated parameters and restarts the state from the new
+    /// initial values, so outputs read before initialization are consistent.
+    pub fn set_parameters(&mut self, parameters: ShipParameters) -> Result<(), String> {
+        if self.initialized {
+            return Err("is a fixed parameter: it can only be set before initialization".into());
+        }
+        parameters.check()?;
+        self.parameters = parameters;
+        self.calculated = CalculatedParameters::of(&self.parameters);
+        self.reset_state();
+        Ok(())
+    }
+
+    /// Checks the rules that involve several parameters and starts the states at
+    /// `start_time`: psi_LF = initialHeading, r_LF = initialYawRate, rudder at 0
+    /// (amidships), wave states at 0 (calm at the start; the sea builds up within a few
+    /// wave periods, 1/(lambda wp) ~ 8 s at Hs = 7 m), noise seeded from waveSeed.
+    /// May be called again to restart.
+    pub fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        self.parameters.check()?;
+        self.calculated = CalculatedParameters::of(&self.parameters);
+        parameters::check_step_size(&self.parameters, &self.calculated)?;
+        self.reset_state();
+        self.start_time = start_time;
+        self.initialized = true;
+        Ok(())
+    }
+
+    fn reset_state(&mut self) {
+        self.state = ShipState {
+            low_frequency_heading: self.parameters.initial_heading,
+            low_frequency_yaw_rate: self.parameters.initial_yaw_rate,
+            ..ShipState::default()
+        };
+        self.noise = NormalGenerator::new(seed_from_integer(self.parameters.wave_seed));
+        self.cell_index = 0;
+        self.cell_elapsed = 0.0;
+        self.noise_sample = self.draw_noise_sample();
+    }
+
+    fn draw_noise_sample(&mut self) -> f64 {
+        self.noise.next_standard_normal() / self.parameters.internal_step_size.sqrt()
+    }
+
+    pub fn is_initialized(&self) -> bool {
+        self.initialized
+    }
+
+    /// Sets the commanded rudder angle delta_r [rad] (any time; the steering machine
+    /// limits it to +-rudderLimit).
+    pub fn set_rudder_command(&mut self, rudder_command: f64) {
+        self.rudder_command = rudder_command;
+    }
+
+    pub fn rudder_command(&self) -> f64 {
+        self.rudder_command
+    }
+
+    /// Advances the ship by `step_size` > 0 (any value) with the rudder command held.
+    pub fn advance(&mut self, step_size: f64) -> Result<(), String> {
+        if !self.initialized {
+            return Err("the ship must be initialized before it is stepped".into());
+        }
+        if !(step_size > 0.0 && step_size.is_finite()) {
+            return Err(format!("step size must be finite and > 0, not {step_size}"));
+        }
+        let dt = self.parameters.internal_step_size;
+        let snap = BOUNDARY_SNAP * dt;
+        let dynamics = parameters::dynamics(&self.parameters, &self.calculated);
+        let mut remaining = step_size;
+        loop {
+            let to_boundary = dt - self.cell_elapsed;
+            if remaining >= to_boundary - snap {
+                // To the end of the cell, then into the next one with a new sample.
+                self.state = dynamics.runge_kutta_step(
+                    &self.state,
+                    self.rudder_command,
+                    self.noise_sample,
+                    to_boundary,
+                );
+                self.cell_index += 1;
+                self.cell_elapsed = 0.0;
+                self.noise_sample = self.draw_noise_sample();
+                remaining -= to_boundary;
+                if remaining <= snap {
+                    break; // what is left is the rounding of a step that ends here
+                }
+            } else {
+                self.state = dynamics.runge_kutta_step(
+                    &self.state,
+                    self.rudder_command,
+                    self.noise_sample,
+                    remaining,
+                );
+                self.cell_elapsed += remaining;
+                break;
+            }
+        }
+        if self.state.is_finite() {
+            Ok(())
+        } else {
+            Err(format!(
+                "the state is no longer finite at t = {} s",
+                self.time()
+            ))
+        }
+    }
+
+    /// The simulated time, start time + cells * dt + time in the current cell.
+    pub fn time(&self) -> f64 {
+        self.start_time
+            + self.cell_index as f64 * self.parameters.internal_step_size
+            + self.cell_elapsed
+    }
+
+    pub fn state(&self) -> &ShipState {
+        &self.state
+    }
+
+    /// `waveElevationResponse` y_w = x_w2 [m] (eq. 10).
+    pub fn wave_elevation_response(&self) -> f64 {
+        self.state.wave_elevation_response
+    }
+
+    /// `waveHeading` = waveHeadingGain * y_w [rad], not wrapped (it is small).
+    pub fn wave_heading(&self) -> f64 {
+        self.parameters.wave_heading_gain * self.state.wave_elevation_response
+    }
+
+    /// `waveYawAcceleration` w(t) = waveYawGain * y_w [rad/s^2] (eq. 3).
+    pub fn wave_yaw_acceleration(&self) -> f64 {
+        self.parameters.wave_yaw_gain * self.state.wave_elevation_response
+    }
+
+    /// `lowFrequencyHeading` psi_LF wrapped to [0, 2 pi).
+    pub fn low_frequency_heading(&self) -> f64 {
+        wrap_to_two_pi(self.state.low_frequency_heading)
+    }
+
+    /// `lowFrequencyYawRate` r_LF [rad/s].
+    pub fn low_frequency_yaw_rate(&self) -> f64 {
+        self.state.low_frequency_yaw_rate
+    }
+
+    /// `heading` = psi_LF + waveHeading, wrapped to [0, 2 pi).
+    pub fn heading(&self) -> f64 {
+        wrap_to_two_pi(self.state.low_frequency_heading + self.wave_heading())
+    }
+
+    /// `yawRate` = r_LF + waveHeadingGain * (-wp^2 x_w1 - 2 lambda wp x_w2).
+    ///
+    /// The exact derivative of the wave heading waveHeadingGain * x_w2 is
+    /// waveHeadingGain * x_w2', and x_w2' (eq. 10) contains the term Kw n: the white
+    /// noise itself, of variance 1/dt per cell, which would make the output a
+    /// step-size-dependent random spike train instead of a rate. The rate output is the
+    /// derivative without that feedthrough term, i.e. the drift of eq. 10 (what a rate
+    /// gyro, which cannot see an infinitely fast component, would measure).
+    pub fn yaw_rate(&self) -> f64 {
+        let (_, wave_drift) = self.calculated.waves.drift(
+            self.state.wave_elevation_integral,
+            self.state.wave_elevation_response,
+        );
+        self.state.low_frequency_yaw_rate + self.parameters.wave_heading_gain * wave_drift
+    }
+
+    /// `rudderAngle` delta [rad].
+    pub fn rudder_angle(&self) -> f64 {
+        self.state.rudder_angle
+    }
+}
