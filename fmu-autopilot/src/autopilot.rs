@@ -1,0 +1,213 @@
+//! The sampled-data autopilot: parameters, inputs, held outputs and the sample clock.
+//!
+//! Samples fall at t_k = startTime + k samplePeriod (k = 0, 1, ...; an integer counter,
+//! so no time drift accumulates). `step(time, h)` executes every sample not yet taken
+//! with t_k < time + h (less 1e-9 samplePeriod, so a communication point that drifted
+//! to just below k samplePeriod does not take sample k early): with h = samplePeriod that
+//! is exactly one sample, at the start of the step, with the inputs as set. Outputs are
+//! held between samples. Trajectories are therefore the same for any communication
+//! step sizes that see the same inputs at the sample instants.
+//!
+//! `initialize` takes no sample: it computes the outputs the first sample would give
+//! with the inputs and parameters as they are then (a preview), and the first sample
+//! proper is taken by the first `step`, with the inputs as set at that time.
+//!
+//! Parameters may change at any time (in FMI only the tunable ones after
+//! initialization); a change takes effect at the next sample, bumplessly (see
+//! `controller`). The sample period is fixed once initialized.
+
+use serde::{Deserialize, Serialize};
+
+use crate::controller::{sample, ControllerState, Design};
+use crate::parameters::Parameters;
+use crate::signals::{Inputs, Outputs};
+
+/// The LADRC heading autopilot of Li, Cao, Li 2018 as a sampled-data controller.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Autopilot {
+    parameters: Parameters,
+    /// The inputs, read at each sample; set them freely between steps.
+    pub inputs: Inputs,
+    outputs: Outputs,
+    run: Option<Run>,
+}
+
+/// The sample clock and controller state, from `initialize` on.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Run {
+    start_time: f64,
+    /// The sample period the clock was started with (fixed).
+    sample_period: f64,
+    /// Index k of the next sample to take.
+    next_sample: u64,
+    /// The design of the last sample taken (or of the preview, before the first).
+    design: Design,
+    /// None until the first sample.
+    state: Option<ControllerState>,
+}
+
+impl Default for Autopilot {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Autopilot {
+    /// An autopilot with the default parameters (`Parameters::default()`), inputs 0.
+    pub fn new() -> Self {
+        Self {
+            parameters: Parameters::default(),
+            inputs: Inputs::default(),
+            outputs: Outputs::default(),
+            run: None,
+        }
+    }
+
+    /// An autopilot with `parameters`, or the first rule they break.
+    pub fn with_parameters(parameters: Parameters) -> Result<Self, String> {
+        let mut autopilot = Self::new();
+        autopilot.set_parameters(parameters)?;
+        Ok(autopilot)
+    }
+
+    pub fn parameters(&self) -> &Parameters {
+        &self.parameters
+    }
+
+    /// Replaces all parameters; they take effect at the next sample. `Err` (and nothing
+    /// changed) if one breaks its rule, or if the sample period changes after
+    /// `initialize`.
+    pub fn set_parameters(&mut self, parameters: Parameters) -> Result<(), String> {
+        parameters.validate()?;
+        if self.run.is_some() && parameters.sample_period != self.parameters.sample_period {
+            return Err("samplePeriod: is fixed after initialization".into());
+        }
+        self.parameters = parameters;
+        Ok(())
+    }
+
+    /// For the FMI mapping: the export layer has already checked the variable's
+    /// variability, range and rule.
+    pub(crate) fn parameters_mut(&mut self) -> &mut Parameters {
+        &mut self.parameters
+    }
+
+    /// The outputs of the last sample (of the preview after `initialize`; all zero
+    /// and false before).
+    pub fn outputs(&self) -> &Outputs {
+        &self.outputs
+    }
+
+    pub fn is_initialized(&self) -> bool {
+        self.run.is_some()
+    }
+
+    /// How many samples have been taken.
+    pub fn samples_taken(&self) -> u64 {
+        self.run.as_ref().map_or(0, |run| run.next_sample)
+    }
+
+    /// The time of the next sample (None before `initialize`).
+    pub fn next_sample_time(&self) -> Option<f64> {
+        self.run
+            .as_ref()
+            .map(|run| self.sample_time(run, run.next_sample))
+    }
+
+    /// Starts the sample clock at `start_time` and computes the outputs the first
+    /// sample would give now. Resets the controller state if called again.
+    pub fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        self.parameters.validate()?;
+        if !start_time.is_finite() {
+            return Err(format!("start time must be finite, got {start_time}"));
+        }
+        self.check_inputs()?;
+        let design = Design::new(&self.parameters);
+        let (_, preview) = sample(&design, None, None, &self.inputs, 0);
+        if !preview.all_finite() {
+            return Err("the initial outputs are not finite".into());
+        }
+        self.outputs = preview;
+        self.run = Some(Run {
+            start_time,
+            sample_period: self.parameters.sample_period,
+            next_sample: 0,
+            design,
+            state: None,
+        });
+        Ok(())
+    }
+
+    /// Takes every sample due in [time, time + step_size) (see the module comment).
+    pub fn step(&mut self, time: f64, step_size: f64) -> Result<(), String> {
+        if !(time.is_finite() && step_size.is_finite() && step_size >= 0.0) {
+            return Err(format!("invalid step from {time} by {step_size}"));
+        }
+        let Some(run) = self.run.as_ref() else {
+            return Err("step before initialize".into());
+        };
+        let end = time + step_size - 1e-9 * run.sample_period;
+        let mut next = run.next_sample;
+        while self.sample_time(run, next) < end {
+            next += 1;
+        }
+        let due = next - run.next_sample;
+        if due > 0 {
+            self.check_inputs()?;
+        }
+        for _ in 0..due {
+            self.take_sample()?;
+        }
+        Ok(())
+    }
+
+    /// The controller state left by the last sample (for tests of the crate).
+    #[cfg(test)]
+    pub(crate) fn controller_state(&self) -> Option<&ControllerState> {
+        self.run.as_ref().and_then(|run| run.state.as_ref())
+    }
+
+    fn sample_time(&self, run: &Run, k: u64) -> f64 {
+        run.start_time + k as f64 * run.sample_period
+    }
+
+    fn check_inputs(&self) -> Result<(), String> {
+        let i = &self.inputs;
+        if [i.heading_setpoint, i.heading, i.rudder_angle]
+            .iter()
+            .all(|x| x.is_finite())
+        {
+            Ok(())
+        } else {
+            Err(format!("inputs must be finite, got {i:?}"))
+        }
+    }
+
+    fn take_sample(&mut self) -> Result<(), String> {
+        let run = self.run.as_mut().expect("initialized");
+        if self.parameters.sample_period != run.sample_period {
+            return Err("samplePeriod changed after initialization".into());
+        }
+        let previous_design = (run.design.parameters != self.parameters).then(|| {
+            let new = Design::new(&self.parameters);
+            std::mem::replace(&mut run.design, new)
+        });
+        let (state, outputs) = sample(
+            &run.design,
+            previous_design.as_ref(),
+            run.state.as_ref(),
+            &self.inputs,
+            run.next_sample,
+        );
+        if !outputs.all_finite() {
+            return Err(format!(
+                "sample {}: the outputs are not finite",
+                run.next_sample
+            ));
+        }
+        run.state = Some(state);
+        run.next_sample += 1;
+        self.outputs = outputs;
+        Ok(())
+    }
+}

@@ -1,0 +1,43 @@
+//! LadrcAutopilot: the sampled-data LADRC heading autopilot of Li, Cao, Li 2018
+//! ("Active disturbance rejection control design and parameters configuration for ship
+//! steering with wave disturbance", Control Theory & Applications 35(11)), as an FMI 2.0
+//! Co-Simulation FMU and as a plain Rust library (`Autopilot`).
+//!
+//! Per sample: extended state observer (eqs. 14-15, exact ZOH current-estimator form),
+//! setpoint reference model (eq. 45), bandwidth-parameterized PD law (eq. 16), rudder
+//! limit with indication, rudder servo law (eqs. 30-33), off-heading alarm. Headings may
+//! wrap; positive rudder turns to increasing heading.
+
+mod interface {
+    include!(concat!(env!("OUT_DIR"), "/interface.rs"));
+}
+pub use interface::vr;
+pub use interface::{GUID, MODEL_IDENTIFIER};
+
+pub mod alarm;
+pub mod angles;
+pub mod autopilot;
+pub mod control_law;
+mod controller;
+mod fmi;
+pub mod observer;
+pub mod parameters;
+pub mod reference;
+pub mod signals;
+pub mod zoh;
+
+#[cfg(test)]
+mod bumpless_tests;
+#[cfg(test)]
+mod closed_loop_tests;
+#[cfg(test)]
+mod sampling_tests;
+#[cfg(test)]
+mod test_ship;
+
+pub use autopilot::Autopilot;
+pub use parameters::Parameters;
+pub use signals::{Inputs, Outputs};
+
+// The FMI 2.0 Co-Simulation C API of LadrcAutopilot.
+fmi2_export::export_fmi2!(crate::Autopilot);

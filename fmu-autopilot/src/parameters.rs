@@ -1,0 +1,172 @@
+//! The autopilot's parameters, their defaults (the paper's section 6.3 set) and the
+//! rules their values must keep.
+
+use serde::{Deserialize, Serialize};
+
+/// All parameters, in SI units (angles in rad). The defaults equal the start values of
+/// `model-descriptions/LadrcAutopilot.xml` (a unit test keeps them in step).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Parameters {
+    /// wo, observer bandwidth [rad/s] (eq. 15)
+    pub observer_bandwidth: f64,
+    /// wc, control bandwidth [rad/s] (eq. 16)
+    pub control_bandwidth: f64,
+    /// b0, control gain estimate [1/s^2] (eq. 13)
+    pub control_gain: f64,
+    /// k1, servo-law rudder rate [rad/s] (eq. 32)
+    pub servo_rate_limit: f64,
+    /// k2, servo-law slope [1/rad] (eq. 32)
+    pub servo_gain: f64,
+    /// T_E, steering machine time constant assumed by the servo law [s] (eq. 31)
+    pub steering_time_constant: f64,
+    /// xi, reference model damping (eq. 45)
+    pub reference_damping: f64,
+    /// wn, reference model natural frequency [rad/s] (eq. 45)
+    pub reference_natural_frequency: f64,
+    /// Limit of the rudder demand [rad]
+    pub rudder_limit: f64,
+    /// Controller sample period [s]; fixed once initialized
+    pub sample_period: f64,
+    /// Off-heading alarm limit [rad]
+    pub off_heading_limit: f64,
+    /// Off-heading alarm delay [s]
+    pub off_heading_delay: f64,
+}
+
+impl Default for Parameters {
+    /// The parameter set of the paper's simulation (section 6.3), a 35 deg rudder limit,
+    /// a 0.1 s sample period and a 10 deg / 20 s off-heading alarm.
+    fn default() -> Self {
+        Self {
+            observer_bandwidth: 0.3,
+            control_bandwidth: 0.04,
+            control_gain: 0.00065,
+            servo_rate_limit: 0.05,
+            servo_gain: 20.0,
+            steering_time_constant: 2.5,
+            reference_damping: 1.0,
+            reference_natural_frequency: 0.03,
+            rudder_limit: 35.0_f64.to_radians(),
+            sample_period: 0.1,
+            off_heading_limit: 10.0_f64.to_radians(),
+            off_heading_delay: 20.0,
+        }
+    }
+}
+
+/// What a parameter's value must satisfy (besides being finite).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Rule {
+    Positive,
+    NonNegative,
+}
+
+impl Rule {
+    /// `Err` with the rule's text when `value` breaks it.
+    pub fn check(self, value: f64) -> Result<(), String> {
+        let ok = match self {
+            Rule::Positive => value > 0.0,
+            Rule::NonNegative => value >= 0.0,
+        };
+        if ok && value.is_finite() {
+            Ok(())
+        } else {
+            Err(match self {
+                Rule::Positive => format!("must be > 0 and finite, got {value}"),
+                Rule::NonNegative => format!("must be >= 0 and finite, got {value}"),
+            })
+        }
+    }
+}
+
+impl Parameters {
+    /// Every parameter as (model-description name, value, rule).
+    pub fn table(&self) -> [(&'static str, f64, Rule); 12] {
+        use Rule::*;
+        [
+            ("observerBandwidth", self.observer_bandwidth, Positive),
+            ("controlBandwidth", self.control_bandwidth, Positive),
+            // b0 > 0: a positive rudder turns to increasing heading (Nomoto K > 0).
+            ("controlGain", self.control_gain, Positive),
+            ("servoRateLimit", self.servo_rate_limit, Positive),
+            ("servoGain", self.servo_gain, Positive),
+            (
+                "steeringTimeConstant",
+                self.steering_time_constant,
+                Positive,
+            ),
+            ("referenceDamping", self.reference_damping, Positive),
+            (
+                "referenceNaturalFrequency",
+                self.reference_natural_frequency,
+                Positive,
+            ),
+            ("rudderLimit", self.rudder_limit, Positive),
+            ("samplePeriod", self.sample_period, Positive),
+            ("offHeadingLimit", self.off_heading_limit, Positive),
+            ("offHeadingDelay", self.off_heading_delay, NonNegative),
+        ]
+    }
+
+    /// `Err("<name>: <rule>")` for the first parameter that breaks its rule.
+    pub fn validate(&self) -> Result<(), String> {
+        for (name, value, rule) in self.table() {
+            rule.check(value).map_err(|e| format!("{name}: {e}"))?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        Parameters::default().validate().unwrap();
+    }
+
+    #[test]
+    fn every_rule_is_enforced() {
+        type Breaks = fn(&mut Parameters);
+        let breaking: [(&str, Breaks, &str); 13] = [
+            ("observerBandwidth", |p| p.observer_bandwidth = 0.0, "> 0"),
+            ("controlBandwidth", |p| p.control_bandwidth = -0.04, "> 0"),
+            ("controlGain", |p| p.control_gain = 0.0, "> 0"),
+            ("controlGain", |p| p.control_gain = -0.00065, "> 0"),
+            ("servoRateLimit", |p| p.servo_rate_limit = 0.0, "> 0"),
+            ("servoGain", |p| p.servo_gain = 0.0, "> 0"),
+            (
+                "steeringTimeConstant",
+                |p| p.steering_time_constant = 0.0,
+                "> 0",
+            ),
+            ("referenceDamping", |p| p.reference_damping = 0.0, "> 0"),
+            (
+                "referenceNaturalFrequency",
+                |p| p.reference_natural_frequency = 0.0,
+                "> 0",
+            ),
+            ("rudderLimit", |p| p.rudder_limit = 0.0, "> 0"),
+            ("samplePeriod", |p| p.sample_period = 0.0, "> 0"),
+            ("offHeadingLimit", |p| p.off_heading_limit = 0.0, "> 0"),
+            ("offHeadingDelay", |p| p.off_heading_delay = -1.0, ">= 0"),
+        ];
+        for (name, breaks, rule) in breaking {
+            let mut p = Parameters::default();
+            breaks(&mut p);
+            let error = p.validate().unwrap_err();
+            assert!(
+                error.starts_with(&format!("{name}: ")) && error.contains(rule),
+                "{error}"
+            );
+        }
+        let mut p = Parameters {
+            off_heading_delay: 0.0,
+            ..Parameters::default()
+        };
+        p.validate().unwrap();
+        p.observer_bandwidth = f64::NAN;
+        assert!(p.validate().is_err());
+    }
+}

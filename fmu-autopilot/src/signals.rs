@@ -1,0 +1,57 @@
+//! The autopilot's inputs and outputs, in SI units (angles in rad).
+
+use serde::{Deserialize, Serialize};
+
+/// What the autopilot reads at each sample.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Inputs {
+    /// Wanted heading phi_r, any range; a change is reached the short way round.
+    pub heading_setpoint: f64,
+    /// Measured heading, any range (e.g. a gyrocompass in [0, 2 pi)).
+    pub heading: f64,
+    /// Measured actual rudder angle delta (positive turns to increasing heading).
+    pub rudder_angle: f64,
+}
+
+/// What the autopilot computes at each sample; held until the next sample.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Outputs {
+    /// delta_r, command to the steering machine (servo law, eqs. 30-33)
+    pub rudder_command: f64,
+    /// delta_d, rudder demand of eq. 16 limited to +-rudderLimit
+    pub rudder_demand: f64,
+    /// phi_d wrapped to [0, 2 pi)
+    pub heading_reference: f64,
+    /// phi_d'
+    pub heading_reference_rate: f64,
+    /// z1 wrapped to [0, 2 pi)
+    pub estimated_heading: f64,
+    /// z2
+    pub estimated_yaw_rate: f64,
+    /// z3, the total disturbance estimate [rad/s^2]
+    pub estimated_disturbance: f64,
+    /// Smallest signed angle heading - headingSetpoint
+    pub heading_error: f64,
+    /// The rudder demand is clipped at the rudder limit
+    pub rudder_limit_reached: bool,
+    /// Off-heading alarm
+    pub off_heading_alarm: bool,
+}
+
+impl Outputs {
+    /// Whether every Real output is finite.
+    pub fn all_finite(&self) -> bool {
+        [
+            self.rudder_command,
+            self.rudder_demand,
+            self.heading_reference,
+            self.heading_reference_rate,
+            self.estimated_heading,
+            self.estimated_yaw_rate,
+            self.estimated_disturbance,
+            self.heading_error,
+        ]
+        .iter()
+        .all(|x| x.is_finite())
+    }
+}

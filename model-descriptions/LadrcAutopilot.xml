@@ -1,0 +1,187 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- LadrcAutopilot: the interface of the autopilot FMU. This file is the one source of
+     truth: the FMU's build script derives value references from it, the export layer
+     reads the variable table and start values from it, and build-fmu fills in the three
+     @...@ placeholders when it packages the FMU. Keep min/max on the variables (not on
+     types): the export layer enforces them. -->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="LadrcAutopilot"
+  guid="@GUID@"
+  description="Sampled-data linear active disturbance rejection heading autopilot: extended state observer, bandwidth-parameterized PD law, rudder servo law and setpoint reference model (Li, Cao, Li 2018, eqs. 14-16, 30-33, 45), with heading wrap-around, rudder-limit indication and off-heading alarm"
+  version="0.1.0"
+  generationTool="@GENERATION_TOOL@"
+  generationDateAndTime="@GENERATION_DATE@"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+
+  <CoSimulation
+    modelIdentifier="LadrcAutopilot"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+
+  <UnitDefinitions>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/><DisplayUnit name="deg/s2" factor="57.29577951308232"/></Unit>
+    <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
+    <Unit name="1/rad"><BaseUnit rad="-1"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+  </UnitDefinitions>
+
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal, with the reason"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard, with the reason"/>
+    <Category name="logCalls" description="Every FMI function call (debug)"/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0" stopTime="600" stepSize="0.1"/>
+
+  <!-- Value references: Reals 0-2 inputs, 3-10 outputs, 11-22 parameters; Booleans 0-1
+       outputs (a separate namespace). The Real outputs are discrete: in Co-Simulation
+       that is the standard's convention for a sampled-data system whose values change
+       only at its sample instants, and they are held in between. -->
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="headingSetpoint" valueReference="0" causality="input" variability="continuous" description="Wanted heading phi_r, any range (e.g. [0, 2 pi)); a new value is reached the short way round">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="heading" valueReference="1" causality="input" variability="continuous" description="Measured heading (gyrocompass), any range; the observer unwraps it">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="rudderAngle" valueReference="2" causality="input" variability="continuous" description="Measured actual rudder angle delta; fed to the observer, so saturation and rate limits of the steering gear need no anti-windup">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="rudderCommand" valueReference="3" causality="output" variability="discrete" initial="calculated" description="Command delta_r to the steering machine, servo law eqs. 30-33; positive turns to increasing heading. May lead the rudder limit by up to steeringTimeConstant*servoRateLimit">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="rudderDemand" valueReference="4" causality="output" variability="discrete" initial="calculated" description="Rudder demand delta_d of the LADRC law (eq. 16), limited to +-rudderLimit">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="headingReference" valueReference="5" causality="output" variability="discrete" initial="calculated" description="Shaped desired heading phi_d of the reference model (eq. 45), wrapped to [0, 2 pi)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="headingReferenceRate" valueReference="6" causality="output" variability="discrete" initial="calculated" description="Rate phi_d' of the shaped desired heading">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="estimatedHeading" valueReference="7" causality="output" variability="discrete" initial="calculated" description="Observer state z1 (eqs. 14-15), wrapped to [0, 2 pi)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="estimatedYawRate" valueReference="8" causality="output" variability="discrete" initial="calculated" description="Observer state z2, estimated yaw rate">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="estimatedDisturbance" valueReference="9" causality="output" variability="discrete" initial="calculated" description="Observer state z3, estimated total disturbance f of eq. 13 (includes (b - b0) delta)">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="headingError" valueReference="10" causality="output" variability="discrete" initial="calculated" description="Smallest signed angle heading - headingSetpoint, in [-pi, pi)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="rudderLimitReached" valueReference="0" causality="output" variability="discrete" initial="calculated" description="True while the rudder demand is clipped at +-rudderLimit (IMO A.342(IX) indication)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="offHeadingAlarm" valueReference="1" causality="output" variability="discrete" initial="calculated" description="True when |heading - headingReference| (smallest angle) has exceeded offHeadingLimit for longer than offHeadingDelay">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="observerBandwidth" valueReference="11" causality="parameter" variability="tunable" description="Observer bandwidth wo; l1 = 3 wo, l2 = 3 wo^2, l3 = wo^3 (eq. 15; must be > 0)">
+      <Real unit="rad/s" start="0.3" min="0" max="100"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="controlBandwidth" valueReference="12" causality="parameter" variability="tunable" description="Control bandwidth wc; kp = wc^2, kd = 2 wc (eq. 16; must be > 0; bound by eq. 29)">
+      <Real unit="rad/s" start="0.04" min="0" max="10"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="controlGain" valueReference="13" causality="parameter" variability="tunable" description="Control gain estimate b0, about K/T of the ship, in rad/s2 of yaw acceleration per rad of rudder (eq. 13; must be > 0)">
+      <Real unit="1/s2" start="0.00065" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="servoRateLimit" valueReference="14" causality="parameter" variability="tunable" description="Servo law k1: the largest rudder rate the autopilot asks for (eq. 32; must be > 0)">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.05" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="servoGain" valueReference="15" causality="parameter" variability="tunable" description="Servo law k2, slope of tanh (eq. 32, about 1/k1; must be > 0)">
+      <Real unit="1/rad" start="20" min="0" max="10000"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="steeringTimeConstant" valueReference="16" causality="parameter" variability="tunable" description="Time constant T_E of the steering machine as the autopilot assumes it (eqs. 5, 31; must be > 0)">
+      <Real unit="s" start="2.5" min="0" max="100"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="referenceDamping" valueReference="17" causality="parameter" variability="tunable" description="Relative damping xi of the setpoint reference model (eq. 45; must be > 0)">
+      <Real start="1" min="0" max="10"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="referenceNaturalFrequency" valueReference="18" causality="parameter" variability="tunable" description="Natural frequency wn of the setpoint reference model (eq. 45; must be > 0)">
+      <Real unit="rad/s" start="0.03" min="0" max="10"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="rudderLimit" valueReference="19" causality="parameter" variability="tunable" description="Limit of the rudder demand, delta_0 of eq. 29 (must be > 0)">
+      <Real unit="rad" displayUnit="deg" start="0.6108652381980153" min="0" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="samplePeriod" valueReference="20" causality="parameter" variability="fixed" description="Sample period of the discrete controller; samples at startTime + k samplePeriod, outputs held between samples (must be > 0)">
+      <Real unit="s" start="0.1" min="0.001" max="60"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="offHeadingLimit" valueReference="21" causality="parameter" variability="tunable" description="Off-heading alarm limit on |heading - headingReference| (must be > 0)">
+      <Real unit="rad" displayUnit="deg" start="0.17453292519943295" min="0" max="3.141592653589793"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="offHeadingDelay" valueReference="22" causality="parameter" variability="tunable" description="Time the heading must stay beyond offHeadingLimit before the alarm (must be >= 0)">
+      <Real unit="s" start="20" min="0" max="3600"/>
+    </ScalarVariable>
+  </ModelVariables>
+
+  <!-- Outputs are computed only at the controller's sample instants, inside fmi2DoStep,
+       and held between samples: setting an input without a doStep never changes an
+       output. So no output depends directly on an input (dependencies=""), which is
+       what the standard asks for Co-Simulation. The initial values (InitialUnknowns) are
+       computed in fmi2ExitInitializationMode from all inputs and parameters, as the
+       first sample would compute them. -->
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
