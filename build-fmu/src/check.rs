@@ -26,14 +26,8 @@ unsafe extern "C" fn record(
 }
 
 fn callbacks(logged: &Logged) -> fmi2CallbackFunctions {
-    type Plain = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
-    // SAFETY: the FMUs of this workspace call the logger with exactly these five
-    // arguments (no variadic ones), which a non-variadic C callee receives alike.
-    let logger = unsafe {
-        std::mem::transmute::<Plain, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(record)
-    };
     fmi2CallbackFunctions {
-        logger: Some(logger),
+        logger: fmi2_export::host::logger_callback(record),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,

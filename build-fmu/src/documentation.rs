@@ -1,41 +1,10 @@
 //! `documentation/index.html`: every variable with its causality, variability, unit,
 //! start value and description.
 
-use fmi2_description::{BaseType, Causality, ModelDescription, StartValue, Variability};
+use fmi2_description::{ModelDescription, StartValue};
 
 fn escape(text: &str) -> String {
     text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
-}
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn type_name(t: BaseType) -> &'static str {
-    match t {
-        BaseType::Real => "Real",
-        BaseType::Integer => "Integer",
-        BaseType::Enumeration => "Enumeration",
-        BaseType::Boolean => "Boolean",
-        BaseType::String => "String",
-    }
 }
 
 fn start(value: &Option<StartValue>) -> String {
@@ -73,9 +42,9 @@ pub fn index_html(description: &ModelDescription) -> String {
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             escape(&v.name),
             v.value_reference,
-            type_name(v.base_type),
-            causality(v.causality),
-            variability(v.variability),
+            v.base_type.name(),
+            v.causality.name(),
+            v.variability.name(),
             escape(&unit),
             escape(&start(&v.start)),
             escape(&bounds),

@@ -2,12 +2,17 @@
 //! shared library, packages `target/fmu/<modelIdentifier>.fmu` (model description with
 //! GUID, tool and date filled in, binary under the FMI platform folder, HTML
 //! documentation), then loads the binary from the archive and runs it once; any
-//! failure exits non-zero with a message that says what went wrong.
+//! failure exits non-zero with a message that says what went wrong. Then it writes
+//! the system files of the paper's closed loop beside them: `HeadingControl.ssp`
+//! (SSP 1.0) and the OSP folder `HeadingControl/` (see `ssp` and `osp`).
 
 mod check;
 mod compile;
 mod documentation;
+mod osp;
 mod package;
+mod ssp;
+mod system;
 mod timestamp;
 
 use std::path::{Path, PathBuf};
@@ -38,6 +43,34 @@ fn run() -> Result<(), String> {
         check::check_fmu(&fmu_path, &xml, model_identifier)?;
         println!("build-fmu: {} ok", fmu_path.display());
     }
+    write_system_files(&out_dir)
+}
+
+/// The packaged model description of `target/fmu/<identifier>.fmu`.
+fn packaged_description(out_dir: &Path, identifier: &str) -> Result<fmi2_description::ModelDescription, String> {
+    use std::io::Read;
+    let path = out_dir.join(format!("{identifier}.fmu"));
+    let file = std::fs::File::open(&path).map_err(|e| format!("cannot open {}: {e}", path.display()))?;
+    let mut archive = zip::ZipArchive::new(file).map_err(|e| format!("{} is not a zip archive: {e}", path.display()))?;
+    let mut xml = String::new();
+    archive
+        .by_name("modelDescription.xml")
+        .map_err(|e| format!("{} has no modelDescription.xml: {e}", path.display()))?
+        .read_to_string(&mut xml)
+        .map_err(|e| format!("cannot read the model description of {}: {e}", path.display()))?;
+    fmi2_description::parse(&xml).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// `HeadingControl.ssp` and the OSP folder, from the FMUs as packaged in `out_dir`.
+fn write_system_files(out_dir: &Path) -> Result<(), String> {
+    let descriptions = system::COMPONENTS
+        .iter()
+        .map(|(_, identifier)| packaged_description(out_dir, identifier))
+        .collect::<Result<Vec<_>, _>>()?;
+    let system = system::System::new(&descriptions.iter().collect::<Vec<_>>())?;
+    let tool = format!("build-fmu {} (Rust)", env!("CARGO_PKG_VERSION"));
+    println!("build-fmu: {} ok", ssp::write_ssp(out_dir, &system, &tool)?.display());
+    println!("build-fmu: {} ok", osp::write_osp(out_dir, &system)?.display());
     Ok(())
 }
 

@@ -83,6 +83,55 @@ pub struct Variable {
     pub display_unit: Option<String>,
 }
 
+impl BaseType {
+    /// The element name of the model description.
+    pub fn name(self) -> &'static str {
+        match self {
+            BaseType::Real => "Real",
+            BaseType::Integer => "Integer",
+            BaseType::Enumeration => "Enumeration",
+            BaseType::Boolean => "Boolean",
+            BaseType::String => "String",
+        }
+    }
+
+    /// The type in the names of the FMI functions that reach it (`fmi2GetInteger`
+    /// for an Enumeration).
+    pub fn access_name(self) -> &'static str {
+        match self {
+            BaseType::Enumeration => "Integer",
+            other => other.name(),
+        }
+    }
+}
+
+impl Causality {
+    /// The attribute value of the model description.
+    pub fn name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        }
+    }
+}
+
+impl Variability {
+    /// The attribute value of the model description.
+    pub fn name(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
 impl Variable {
     /// The type family of the FMI get/set functions that reach this variable.
     pub fn access_type(&self) -> BaseType {

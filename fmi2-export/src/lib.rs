@@ -10,6 +10,7 @@
 pub mod abi;
 mod export;
 pub mod ffi;
+pub mod host;
 pub mod instance;
 pub mod logger;
 pub mod machine;

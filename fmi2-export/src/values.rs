@@ -25,21 +25,12 @@ impl Value {
     }
 }
 
-fn type_name(t: BaseType) -> &'static str {
-    match t {
-        BaseType::Real => "Real",
-        BaseType::Integer | BaseType::Enumeration => "Integer",
-        BaseType::Boolean => "Boolean",
-        BaseType::String => "String",
-    }
-}
-
 /// The variable behind `vr` for a get or set of type `access`.
 pub(crate) fn lookup(description: &ModelDescription, vr: u32, access: BaseType) -> CallResult<&Variable> {
     description.variable(vr, access).ok_or_else(|| {
         CallError::Refused(format!(
             "value reference {vr} is not a {} variable of {}",
-            type_name(access),
+            access.access_name(),
             description.model_identifier
         ))
     })
@@ -68,21 +59,11 @@ fn settable(variable: &Variable, state: State) -> Result<(), String> {
             } else {
                 Err(format!(
                     "is a {} {kind}: it can only be set before fmi2ExitInitializationMode",
-                    variability_name(variable.variability)
+                    variable.variability.name()
                 ))
             }
         }
         other => Err(format!("cannot be set in the {} state", other.name())),
-    }
-}
-
-fn variability_name(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
     }
 }
 

@@ -141,14 +141,8 @@ unsafe extern "C" fn record(
 }
 
 pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
-    type Plain = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
-    // SAFETY: the layer calls the logger with exactly these five arguments and no
-    // variadic ones; on the C ABIs FMI targets a non-variadic callee receives them alike.
-    let logger = unsafe {
-        std::mem::transmute::<Plain, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(record)
-    };
     fmi2CallbackFunctions {
-        logger: Some(logger),
+        logger: fmi2_export::host::logger_callback(record),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
