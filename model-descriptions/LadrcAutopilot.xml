@@ -33,6 +33,7 @@
     <Unit name="rad/s"><BaseUnit s="-1" rad="1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
     <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/><DisplayUnit name="deg/s2" factor="57.29577951308232"/></Unit>
     <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
     <Unit name="1/rad"><BaseUnit rad="-1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
@@ -45,8 +46,12 @@
 
   <DefaultExperiment startTime="0" stopTime="600" stepSize="0.1"/>
 
-  <!-- Value references: Reals 0-2 inputs, 3-10 outputs, 11-22 parameters; Booleans 0-1
-       outputs (a separate namespace). The Real outputs are discrete: in Co-Simulation
+  <!-- Value references: Reals 0-2 inputs, 3-10 outputs, 11-31 parameters, 32-45
+       calculated parameters; Booleans 0-1 outputs, 2 parameter, 3-4 calculated
+       parameters; Integer 0 parameter (each type is a separate namespace).
+       The calculated parameters are worked out in fmi2ExitInitializationMode (and
+       previewed in initialization mode) from the parameters then, and stay fixed: the
+       section 4 analysis is of the gains in use at initialization. The Real outputs are discrete: in Co-Simulation
        that is the standard's convention for a sampled-data system whose values change
        only at its sample instants, and they are held in between. -->
   <ModelVariables>
@@ -135,7 +140,7 @@
       <Real unit="rad/s" start="0.03" min="0" max="10"/>
     </ScalarVariable>
     <!-- 22 -->
-    <ScalarVariable name="rudderLimit" valueReference="19" causality="parameter" variability="tunable" description="Limit of the rudder demand, delta_0 of eq. 29 (must be > 0)">
+    <ScalarVariable name="rudderLimit" valueReference="19" causality="parameter" variability="tunable" description="Limit of the rudder demand (must be > 0; with autoTune, at least turnRudderLimit)">
       <Real unit="rad" displayUnit="deg" start="0.6108652381980153" min="0" max="1.5707963267948966"/>
     </ScalarVariable>
     <!-- 23 -->
@@ -150,6 +155,114 @@
     <ScalarVariable name="offHeadingDelay" valueReference="22" causality="parameter" variability="tunable" description="Time the heading must stay beyond offHeadingLimit before the alarm (must be >= 0)">
       <Real unit="s" start="20" min="0" max="3600"/>
     </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="rudderDirection" valueReference="0" causality="parameter" variability="fixed" description="+1: positive rudder turns the hull to increasing heading (Nomoto K > 0); -1: to decreasing heading (K &lt; 0). Multiplies the measured rudder fed to the observer and the demand and command, so b0 stays > 0 (must be +1 or -1)">
+      <Integer start="1" min="-1" max="1"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="autoTune" valueReference="2" causality="parameter" variability="fixed" description="Set observerBandwidth, controlBandwidth, controlGain, servoRateLimit and servoGain at initialization by the rules of section 5 from the nominal ship and the tuning parameters (see tuned*); fmi2Error at fmi2ExitInitializationMode, with the constraint that failed, if no gains meet them">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="shipGain" valueReference="23" causality="parameter" variability="fixed" description="Nomoto gain K of the nominal ship the autopilot is tuned and analysed for, in the hull's sign convention (must be != 0)">
+      <Real unit="1/s" start="0.0702" min="-10" max="10"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="shipTimeConstant" valueReference="24" causality="parameter" variability="fixed" description="Nomoto time constant T of the nominal ship (must be > 0)">
+      <Real unit="s" start="141.6738" min="0" max="100000"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="convergenceTime" valueReference="25" causality="parameter" variability="fixed" description="autoTune: wanted time to 98 % of a turn, 4 T1 = 8/wc (section 3.2; must be > 0)">
+      <Real unit="s" start="200" min="0" max="100000"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="wantedRudderRate" valueReference="26" causality="parameter" variability="fixed" description="autoTune: largest rudder rate wanted, k1 (section 5 rule 1; k2 = 1/k1; must be > 0)">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.05235987755982989" min="0" max="1"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="turnRudderLimit" valueReference="27" causality="parameter" variability="fixed" description="Largest rudder angle wanted in a turn, delta_0 of eq. 29 (must be > 0)">
+      <Real unit="rad" displayUnit="deg" start="0.3490658503988659" min="0" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="designHeadingChange" valueReference="28" causality="parameter" variability="fixed" description="Heading change |phi_d - phi_0| of eq. 29; up to 5 deg counts as 0.09 rad (must be >= 0)">
+      <Real unit="rad" displayUnit="deg" start="1" min="0" max="3.141592653589793"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="waveBandEdge" valueReference="29" causality="parameter" variability="fixed" description="autoTune: the closed-loop -3 dB bandwidth must stay below this (section 4.1: 0.33 rad/s for Hs up to 7 m; must be > 0)">
+      <Real unit="rad/s" start="0.33" min="0" max="100"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="minimumGainMargin" valueReference="30" causality="parameter" variability="fixed" description="autoTune: smallest accepted gain margin, both ways (gainMargin at least this, lowerGainMargin at most its inverse)">
+      <Real start="2" min="1" max="1000"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="minimumPhaseMargin" valueReference="31" causality="parameter" variability="fixed" description="autoTune: smallest accepted phase margin">
+      <Real unit="rad" displayUnit="deg" start="0.4363323129985824" min="0" max="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="closedLoopBandwidth" valueReference="32" causality="calculatedParameter" variability="fixed" initial="calculated" description="Highest frequency where |L/(1+L)| of eq. 38 is -3 dB (L = C Gp of eq. 44, corrected eq. 40, nominal ship)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="gainMargin" valueReference="33" causality="calculatedParameter" variability="fixed" initial="calculated" description="Upper gain margin: factor by which the loop gain may grow before instability (0 when gainMarginExists is false)">
+      <Real/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="phaseCrossoverFrequency" valueReference="34" causality="calculatedParameter" variability="fixed" initial="calculated" description="Frequency of gainMargin, where L is real negative (0 when gainMarginExists is false)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="gainMarginExists" valueReference="3" causality="calculatedParameter" variability="fixed" initial="calculated" description="False when the closed loop is unstable, or when no phase crossover limits the gain (infinite gain margin; closedLoopStable tells which)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="lowerGainMargin" valueReference="35" causality="calculatedParameter" variability="fixed" initial="calculated" description="Lower gain margin (&lt; 1): factor to which the loop gain may fall before instability (the loop has a double integrator: conditionally stable); 0 when the gain may fall to zero or the closed loop is unstable">
+      <Real/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="lowerPhaseCrossoverFrequency" valueReference="36" causality="calculatedParameter" variability="fixed" initial="calculated" description="Frequency of lowerGainMargin (0 when it is 0)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="phaseMargin" valueReference="37" causality="calculatedParameter" variability="fixed" initial="calculated" description="Smallest phase margin 180 deg + arg L over the gain crossovers (always exists; negative or meaningless when closedLoopStable is false)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="gainCrossoverFrequency" valueReference="38" causality="calculatedParameter" variability="fixed" initial="calculated" description="Frequency of phaseMargin, where |L| = 1">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="closedLoopStable" valueReference="4" causality="calculatedParameter" variability="fixed" initial="calculated" description="All poles of the linear closed loop of section 4 (eq. 43) lie in the open left half plane">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="largestClosedLoopPoleRealPart" valueReference="39" causality="calculatedParameter" variability="fixed" initial="calculated" description="Largest real part of the closed-loop poles (&lt; 0 when stable; minus the slowest decay rate)">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="maxControlBandwidth" valueReference="40" causality="calculatedParameter" variability="fixed" initial="calculated" description="(wc)max = |2 K delta_0 / (phi_d - phi_0)| of eq. 29 for turnRudderLimit and designHeadingChange">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="tunedObserverBandwidth" valueReference="41" causality="calculatedParameter" variability="fixed" initial="calculated" description="Observer bandwidth wo in use: autoTune's choice, else observerBandwidth at initialization">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="tunedControlBandwidth" valueReference="42" causality="calculatedParameter" variability="fixed" initial="calculated" description="Control bandwidth wc in use: autoTune's min(8/convergenceTime, maxControlBandwidth), else controlBandwidth at initialization">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="tunedControlGain" valueReference="43" causality="calculatedParameter" variability="fixed" initial="calculated" description="Control gain b0 in use: autoTune's rudderDirection K/T, else controlGain at initialization">
+      <Real unit="1/s2"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="tunedServoRateLimit" valueReference="44" causality="calculatedParameter" variability="fixed" initial="calculated" description="Servo law k1 in use: autoTune's wantedRudderRate, else servoRateLimit at initialization">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="tunedServoGain" valueReference="45" causality="calculatedParameter" variability="fixed" initial="calculated" description="Servo law k2 in use: autoTune's 1/k1, else servoGain at initialization">
+      <Real unit="1/rad"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <!-- Outputs are computed only at the controller's sample instants, inside fmi2DoStep,
@@ -157,7 +270,7 @@
        output. So no output depends directly on an input (dependencies=""), which is
        what the standard asks for Co-Simulation. The initial values (InitialUnknowns) are
        computed in fmi2ExitInitializationMode from all inputs and parameters, as the
-       first sample would compute them. -->
+       first sample would compute them; so are the calculated parameters. -->
   <ModelStructure>
     <Outputs>
       <Unknown index="4" dependencies=""/>
@@ -182,6 +295,22 @@
       <Unknown index="11"/>
       <Unknown index="12"/>
       <Unknown index="13"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

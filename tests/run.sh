@@ -5,6 +5,26 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 cargo run --release -p build-fmu
+
+# importer-check (a test-only crate) builds the Rust `fmi` crate, whose fmi-sys build
+# runs bindgen and needs libclang. The build above does not; install it only here, and
+# only when missing.
+have_libclang() {
+    [ -n "${LIBCLANG_PATH:-}" ] && return 0
+    if command -v dpkg >/dev/null; then
+        # The library alone is not enough: bindgen also needs clang's own headers.
+        dpkg -s libclang-dev >/dev/null 2>&1
+    else
+        # (no grep -q: with pipefail, ldconfig's SIGPIPE would count as not found)
+        ldconfig -p 2>/dev/null | grep -E 'libclang(\.so|-[0-9][0-9.]*\.so)' >/dev/null
+    fi
+}
+if ! have_libclang; then
+    echo "tests/run.sh: installing libclang-dev (needed by the Rust fmi crate's bindgen)"
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev
+fi
+# Also writes target/importer-check/rust-fmi-*.csv, read by tests/test_importers.py.
 cargo test --workspace --release
 
 if [ ! -x .venv/bin/python ]; then

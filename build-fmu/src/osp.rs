@@ -154,7 +154,7 @@ mod tests {
         let system = System::new(&d.iter().collect::<Vec<_>>()).unwrap();
         let xml = system_structure(&system).unwrap();
         assert_eq!(xml.matches("<VariableGroupConnection>").count(), 3);
-        assert!(xml.contains(r#"<InitialValue variable="loadingCondition"><Integer value="9"/></InitialValue>"#));
+        assert!(xml.contains(r#"<InitialValue variable="controlGain"><Real value="0.00065"/></InitialValue>"#));
         for description in &d {
             let md = model_description(description).unwrap();
             assert!(md.contains(r#"<AngularDisplacement name="heading">"#), "{md}");

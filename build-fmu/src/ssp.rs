@@ -195,10 +195,10 @@ mod tests {
         let system = System::new(&d.iter().collect::<Vec<_>>()).unwrap();
         let ssd = system_structure(&system, "test");
         assert!(ssd.contains(r#"<ssd:Connection startElement="autopilot" startConnector="rudderCommand" endElement="ship" endConnector="rudderCommand"/>"#));
-        assert!(ssd.contains(r#"<ssv:Parameter name="loadingCondition"><ssv:Integer value="9"/></ssv:Parameter>"#));
+        assert!(ssd.contains(r#"<ssv:Parameter name="significantWaveHeight"><ssv:Real value="0.0" unit="m"/></ssv:Parameter>"#));
         assert!(ssd.contains(r#"<ssv:Parameter name="headingSetpoint"><ssv:Real value="1.0" unit="rad"/></ssv:Parameter>"#));
         assert!(ssd.contains(r#"<ssd:Connector name="heading" kind="output"><ssc:Real unit="rad"/></ssd:Connector>"#));
-        assert!(ssd.contains(r#"<osp:FixedStepAlgorithm baseStepSize="0.1"/>"#));
+        assert!(ssd.contains(r#"<osp:FixedStepAlgorithm baseStepSize="0.01"/>"#));
         assert!(ssd.contains(r#"<ssc:Unit name="rad"><ssc:BaseUnit rad="1"/></ssc:Unit>"#));
         assert!(!ssd.contains(r#"<ssd:Connector name="headingSetpoint""#));
         assert_eq!(ssd.matches("<ssd:Connection ").count(), 3);

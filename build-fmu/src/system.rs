@@ -5,10 +5,14 @@
 
 use fmi2_description::{BaseType, Causality, ModelDescription};
 
-/// Start time, stop time and the fixed communication step of the scenario [s].
+/// Start time, stop time and the fixed communication step of the scenario [s]. The
+/// step is a tenth of the autopilot's 0.1 s sample period and the ship's internal
+/// step: libcosim and fmpy.ssp are Jacobi masters, which hand the ship the command of
+/// the previous step; at 0.01 s that moves the heading by at most 0.014 deg against a
+/// Gauss-Seidel master (the FMPy loop), at 0.1 s by 0.14 deg.
 pub const START_TIME: f64 = 0.0;
 pub const STOP_TIME: f64 = 600.0;
-pub const STEP_SIZE: f64 = 0.1;
+pub const STEP_SIZE: f64 = 0.01;
 
 /// The system's name, also the `.ssp` file stem and the OSP folder's name.
 pub const SYSTEM_NAME: &str = "HeadingControl";
@@ -27,13 +31,20 @@ pub const CONNECTIONS: [(&str, &str, &str, &str); 3] = [
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Value {
     Real(f64),
+    /// For Integer (and Enumeration) variables; the scenario sets none at present.
+    #[allow(dead_code)]
     Integer(i32),
 }
 
 /// (instance, variable, value): the paper's scenario. The autopilot values are its
 /// defaults too; they are written out so that the system file says what it runs.
-pub const PARAMETERS: [(&str, &str, Value); 8] = [
-    ("ship", "loadingCondition", Value::Integer(9)),
+///
+/// The ship's `loadingCondition` is left at its default, 9 = full load 12.8 m, the
+/// scenario's: it is an FMI 2.0 Enumeration, and libcosim ignores Enumeration
+/// variables altogether ("FMI 2.0 Enumeration variable type not supported"), so an
+/// initial value for it makes libcosim refuse an OSP configuration ("No such variable")
+/// and warn on an SSP.
+pub const PARAMETERS: [(&str, &str, Value); 7] = [
     ("ship", "significantWaveHeight", Value::Real(0.0)),
     ("autopilot", "headingSetpoint", Value::Real(1.0)),
     ("autopilot", "observerBandwidth", Value::Real(0.3)),

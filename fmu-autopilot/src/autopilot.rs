@@ -8,24 +8,31 @@
 //! held between samples. Trajectories are therefore the same for any communication
 //! step sizes that see the same inputs at the sample instants.
 //!
-//! `initialize` takes no sample: it computes the outputs the first sample would give
-//! with the inputs and parameters as they are then (a preview), and the first sample
+//! `initialize` takes no sample: it works out the `Configuration` (autoTune's gains,
+//! the loop analysis of section 4) and computes the outputs the first sample would
+//! give with the inputs and parameters as they are then (a preview); the first sample
 //! proper is taken by the first `step`, with the inputs as set at that time.
 //!
 //! Parameters may change at any time (in FMI only the tunable ones after
 //! initialization); a change takes effect at the next sample, bumplessly (see
-//! `controller`). The sample period is fixed once initialized.
+//! `controller`). The sample period, rudderDirection and the tuning parameters are
+//! fixed once initialized; with autoTune on, so are the gains it chose.
 
 use serde::{Deserialize, Serialize};
 
+use crate::configuration::{Configuration, TUNED_PARAMETERS};
 use crate::controller::{sample, ControllerState, Design};
 use crate::parameters::Parameters;
 use crate::signals::{Inputs, Outputs};
+use crate::tuning_parameters::TuningParameters;
 
 /// The LADRC heading autopilot of Li, Cao, Li 2018 as a sampled-data controller.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Autopilot {
     parameters: Parameters,
+    tuning: TuningParameters,
+    /// From `initialize` on.
+    configuration: Option<Configuration>,
     /// The inputs, read at each sample; set them freely between steps.
     pub inputs: Inputs,
     outputs: Outputs,
@@ -57,6 +64,8 @@ impl Autopilot {
     pub fn new() -> Self {
         Self {
             parameters: Parameters::default(),
+            tuning: TuningParameters::default(),
+            configuration: None,
             inputs: Inputs::default(),
             outputs: Outputs::default(),
             run: None,
@@ -82,8 +91,61 @@ impl Autopilot {
         if self.run.is_some() && parameters.sample_period != self.parameters.sample_period {
             return Err("samplePeriod: is fixed after initialization".into());
         }
+        if self.run.is_some() && parameters.rudder_direction != self.parameters.rudder_direction {
+            return Err("rudderDirection: is fixed after initialization".into());
+        }
+        let (old, new) = (self.parameters.table(), parameters.table());
+        for ((name, before, _), (_, after, _)) in old.iter().zip(new.iter()) {
+            if before != after {
+                self.check_tunable(name)?;
+            }
+        }
         self.parameters = parameters;
         Ok(())
+    }
+
+    /// `Err` if the parameter `name` is one that autoTune chose and holds.
+    pub(crate) fn check_tunable(&self, name: &str) -> Result<(), String> {
+        let held = self.configuration.as_ref().is_some_and(|c| c.auto_tuned);
+        if held && TUNED_PARAMETERS.contains(&name) {
+            Err(format!(
+                "{name}: is chosen by autoTune and held after initialization (its value in use: the tuned* calculated parameters)"
+            ))
+        } else {
+            Ok(())
+        }
+    }
+
+    pub fn tuning_parameters(&self) -> &TuningParameters {
+        &self.tuning
+    }
+
+    /// Replaces the tuning parameters (before `initialize` only).
+    pub fn set_tuning_parameters(&mut self, tuning: TuningParameters) -> Result<(), String> {
+        if self.run.is_some() {
+            return Err("the tuning parameters are fixed after initialization".into());
+        }
+        tuning.validate()?;
+        self.tuning = tuning;
+        Ok(())
+    }
+
+    /// For the FMI mapping (the layer keeps fixed parameters fixed).
+    pub(crate) fn tuning_parameters_mut(&mut self) -> &mut TuningParameters {
+        &mut self.tuning
+    }
+
+    /// The gains in use and the loop analysis, from `initialize` on.
+    pub fn configuration(&self) -> Option<&Configuration> {
+        self.configuration.as_ref()
+    }
+
+    /// The parameters the controller uses: with autoTune's gains when it is on.
+    pub fn parameters_in_use(&self) -> Parameters {
+        match &self.configuration {
+            Some(c) => c.apply(&self.parameters),
+            None => self.parameters.clone(),
+        }
     }
 
     /// For the FMI mapping: the export layer has already checked the variable's
@@ -122,12 +184,14 @@ impl Autopilot {
             return Err(format!("start time must be finite, got {start_time}"));
         }
         self.check_inputs()?;
-        let design = Design::new(&self.parameters);
+        let configuration = Configuration::new(&self.parameters, &self.tuning)?;
+        let design = Design::new(&configuration.apply(&self.parameters));
         let (_, preview) = sample(&design, None, None, &self.inputs, 0);
         if !preview.all_finite() {
             return Err("the initial outputs are not finite".into());
         }
         self.outputs = preview;
+        self.configuration = Some(configuration);
         self.run = Some(Run {
             start_time,
             sample_period: self.parameters.sample_period,
@@ -184,12 +248,13 @@ impl Autopilot {
     }
 
     fn take_sample(&mut self) -> Result<(), String> {
+        let in_use = self.parameters_in_use();
         let run = self.run.as_mut().expect("initialized");
-        if self.parameters.sample_period != run.sample_period {
+        if in_use.sample_period != run.sample_period {
             return Err("samplePeriod changed after initialization".into());
         }
-        let previous_design = (run.design.parameters != self.parameters).then(|| {
-            let new = Design::new(&self.parameters);
+        let previous_design = (run.design.parameters != in_use).then(|| {
+            let new = Design::new(&in_use);
             std::mem::replace(&mut run.design, new)
         });
         let (state, outputs) = sample(

@@ -20,6 +20,8 @@
 //!   monotonically, on the time scale of the control loop itself, without disturbing
 //!   the estimates (a faster or slower observer then settles at its own new lag,
 //!   smoothly, at the new observer bandwidth).
+//! - rudderDirection is fixed once initialized, so the turning rudder the states hold
+//!   keeps its meaning.
 //! - the servo-law parameters (k1, k2, T_E), the rudder limit and the alarm parameters
 //!   act at once. The servo law is memoryless: its command moves by the change of
 //!   T_E k1 tanh(k2 (delta - delta_d)), which is nil once the rudder has reached the
@@ -81,7 +83,8 @@ pub struct ControllerState {
     pub setpoint: f64,
     /// The setpoint input as last seen, to detect a change.
     pub setpoint_input: f64,
-    /// The measured rudder angle, held over the next sample period by the observer.
+    /// The measured rudder angle as turning rudder (times rudderDirection), held over
+    /// the next sample period by the observer.
     pub rudder: f64,
     /// Bumpless transfer offset of the rudder demand after a parameter change [rad].
     pub demand_offset: f64,
@@ -166,8 +169,12 @@ pub fn sample(
             (estimate(design, previous, inputs), offset)
         }
     };
+    // The law and the observer work in turning rudder u = rudderDirection delta; the
+    // limit is symmetric, and the servo law is odd in (delta - delta_d), so it acts on
+    // the hull's own rudder angle with the demand turned back into it.
     let unlimited_demand = now.demand + demand_offset;
-    let (demand, limit_reached) = limit_rudder(unlimited_demand, p.rudder_limit);
+    let (turning_demand, limit_reached) = limit_rudder(unlimited_demand, p.rudder_limit);
+    let demand = p.direction() * turning_demand;
     let command = design.servo.command(inputs.rudder_angle, demand);
 
     let mut alarm = previous.map(|s| s.alarm.clone()).unwrap_or_default();
@@ -197,7 +204,7 @@ pub fn sample(
         reference: design.reference.advance(&now.reference, now.setpoint),
         setpoint: now.setpoint,
         setpoint_input: inputs.heading_setpoint,
-        rudder: inputs.rudder_angle,
+        rudder: p.direction() * inputs.rudder_angle,
         demand_offset,
         alarm,
     };

@@ -5,7 +5,9 @@
 use fmi2_export::model::Model;
 
 use crate::autopilot::Autopilot;
-use crate::parameters::{Parameters, Rule};
+use crate::configuration::Configuration;
+use crate::parameters::{check_rudder_direction, Parameters, Rule};
+use crate::tuning_parameters::TuningParameters;
 use crate::vr;
 
 /// The parameter field behind a value reference, and its rule.
@@ -24,6 +26,65 @@ fn parameter_field(p: &mut Parameters, value_reference: u32) -> Option<(&mut f64
         vr::SAMPLE_PERIOD => (&mut p.sample_period, Positive),
         vr::OFF_HEADING_LIMIT => (&mut p.off_heading_limit, Positive),
         vr::OFF_HEADING_DELAY => (&mut p.off_heading_delay, NonNegative),
+        _ => return None,
+    })
+}
+
+/// The tuning parameter field behind a value reference, and its rule.
+fn tuning_field(t: &mut TuningParameters, value_reference: u32) -> Option<(&mut f64, Rule)> {
+    use Rule::*;
+    Some(match value_reference {
+        vr::SHIP_GAIN => (&mut t.ship_gain, NonZero),
+        vr::SHIP_TIME_CONSTANT => (&mut t.ship_time_constant, Positive),
+        vr::CONVERGENCE_TIME => (&mut t.convergence_time, Positive),
+        vr::WANTED_RUDDER_RATE => (&mut t.wanted_rudder_rate, Positive),
+        vr::TURN_RUDDER_LIMIT => (&mut t.turn_rudder_limit, Positive),
+        vr::DESIGN_HEADING_CHANGE => (&mut t.design_heading_change, NonNegative),
+        vr::WAVE_BAND_EDGE => (&mut t.wave_band_edge, Positive),
+        vr::MINIMUM_GAIN_MARGIN => (&mut t.minimum_gain_margin, AtLeastOne),
+        vr::MINIMUM_PHASE_MARGIN => (&mut t.minimum_phase_margin, NonNegative),
+        _ => return None,
+    })
+}
+
+/// The model-description name of a gain that autoTune sets.
+fn tuned_name(value_reference: u32) -> Option<&'static str> {
+    Some(match value_reference {
+        vr::OBSERVER_BANDWIDTH => "observerBandwidth",
+        vr::CONTROL_BANDWIDTH => "controlBandwidth",
+        vr::CONTROL_GAIN => "controlGain",
+        vr::SERVO_RATE_LIMIT => "servoRateLimit",
+        vr::SERVO_GAIN => "servoGain",
+        _ => return None,
+    })
+}
+
+/// A calculated Real parameter (all 0 before initialization; a margin that does not
+/// exist is 0, see the model description).
+fn calculated_real(c: Option<&Configuration>, value_reference: u32) -> Option<f64> {
+    let Some(c) = c else {
+        return (vr::CLOSED_LOOP_BANDWIDTH..=vr::TUNED_SERVO_GAIN)
+            .contains(&value_reference)
+            .then_some(0.0);
+    };
+    let a = &c.analysis;
+    let value = |m: Option<crate::loop_analysis::Margin>| m.map_or(0.0, |m| m.value);
+    let frequency = |m: Option<crate::loop_analysis::Margin>| m.map_or(0.0, |m| m.frequency);
+    Some(match value_reference {
+        vr::CLOSED_LOOP_BANDWIDTH => a.bandwidth,
+        vr::GAIN_MARGIN => value(a.gain_margin),
+        vr::PHASE_CROSSOVER_FREQUENCY => frequency(a.gain_margin),
+        vr::LOWER_GAIN_MARGIN => value(a.lower_gain_margin),
+        vr::LOWER_PHASE_CROSSOVER_FREQUENCY => frequency(a.lower_gain_margin),
+        vr::PHASE_MARGIN => a.phase_margin.value,
+        vr::GAIN_CROSSOVER_FREQUENCY => a.phase_margin.frequency,
+        vr::LARGEST_CLOSED_LOOP_POLE_REAL_PART => a.largest_pole_real_part,
+        vr::MAX_CONTROL_BANDWIDTH => c.max_control_bandwidth,
+        vr::TUNED_OBSERVER_BANDWIDTH => c.gains.observer_bandwidth,
+        vr::TUNED_CONTROL_BANDWIDTH => c.gains.control_bandwidth,
+        vr::TUNED_CONTROL_GAIN => c.gains.control_gain,
+        vr::TUNED_SERVO_RATE_LIMIT => c.gains.servo_rate_limit,
+        vr::TUNED_SERVO_GAIN => c.gains.servo_gain,
         _ => return None,
     })
 }
@@ -53,9 +114,28 @@ impl Model for Autopilot {
             vr::HEADING_ERROR => o.heading_error,
             other => {
                 let mut parameters = self.parameters().clone();
-                return parameter_field(&mut parameters, other).map(|(value, _)| *value);
+                let mut tuning = self.tuning_parameters().clone();
+                return parameter_field(&mut parameters, other)
+                    .or_else(|| tuning_field(&mut tuning, other))
+                    .map(|(value, _)| *value)
+                    .or_else(|| calculated_real(self.configuration(), other));
             }
         })
+    }
+
+    fn get_integer(&self, value_reference: u32) -> Option<i32> {
+        (value_reference == vr::RUDDER_DIRECTION).then_some(self.parameters().rudder_direction)
+    }
+
+    fn set_integer(&mut self, value_reference: u32, value: i32) -> Result<(), String> {
+        if value_reference != vr::RUDDER_DIRECTION {
+            return Err(format!(
+                "value reference {value_reference} is not a settable Integer"
+            ));
+        }
+        check_rudder_direction(value)?;
+        self.parameters_mut().rudder_direction = value;
+        Ok(())
     }
 
     fn get_boolean(&self, value_reference: u32) -> Option<bool> {
@@ -63,8 +143,24 @@ impl Model for Autopilot {
         match value_reference {
             vr::RUDDER_LIMIT_REACHED => Some(o.rudder_limit_reached),
             vr::OFF_HEADING_ALARM => Some(o.off_heading_alarm),
+            vr::AUTO_TUNE => Some(self.tuning_parameters().auto_tune),
+            vr::CLOSED_LOOP_STABLE => Some(self.configuration().is_some_and(|c| c.analysis.stable)),
+            vr::GAIN_MARGIN_EXISTS => Some(
+                self.configuration()
+                    .is_some_and(|c| c.analysis.gain_margin.is_some()),
+            ),
             _ => None,
         }
+    }
+
+    fn set_boolean(&mut self, value_reference: u32, value: bool) -> Result<(), String> {
+        if value_reference != vr::AUTO_TUNE {
+            return Err(format!(
+                "value reference {value_reference} is not a settable Boolean"
+            ));
+        }
+        self.tuning_parameters_mut().auto_tune = value;
+        Ok(())
     }
 
     fn set_real(&mut self, value_reference: u32, value: f64) -> Result<(), String> {
@@ -73,8 +169,14 @@ impl Model for Autopilot {
             vr::HEADING => self.inputs.heading = value,
             vr::RUDDER_ANGLE => self.inputs.rudder_angle = value,
             other => {
-                let (field, rule) = parameter_field(self.parameters_mut(), other)
-                    .ok_or_else(|| format!("value reference {other} is not a settable Real"))?;
+                if let Some(name) = tuned_name(other) {
+                    self.check_tunable(name)?;
+                }
+                let (field, rule) = match parameter_field(self.parameters_mut(), other) {
+                    Some(found) => found,
+                    None => tuning_field(self.tuning_parameters_mut(), other)
+                        .ok_or_else(|| format!("value reference {other} is not a settable Real"))?,
+                };
                 rule.check(value)?;
                 *field = value;
             }
@@ -92,153 +194,5 @@ impl Model for Autopilot {
 }
 
 #[cfg(test)]
-mod tests {
-    use fmi2_description::{BaseType, Causality, StartValue, Variability};
-    use fmi2_export::model::Model;
-
-    use crate::{vr, Autopilot, Parameters};
-
-    fn description() -> fmi2_description::ModelDescription {
-        fmi2_description::parse(<Autopilot as Model>::MODEL_DESCRIPTION).unwrap()
-    }
-
-    /// A model as the export layer prepares it: new, then every start value applied.
-    fn with_start_values() -> Autopilot {
-        let mut model = <Autopilot as Model>::new();
-        for v in &description().variables {
-            if let Some(StartValue::Real(start)) = v.start {
-                model
-                    .set_real(v.value_reference, start)
-                    .unwrap_or_else(|e| panic!("{}: {e}", v.name));
-            }
-        }
-        model
-    }
-
-    #[test]
-    fn every_variable_of_the_model_description_is_answered() {
-        let d = description();
-        assert_eq!(d.model_identifier, crate::MODEL_IDENTIFIER);
-        let model = with_start_values();
-        for v in &d.variables {
-            match v.base_type {
-                BaseType::Real => {
-                    assert!(model.get_real(v.value_reference).is_some(), "{}", v.name)
-                }
-                BaseType::Boolean => {
-                    assert!(model.get_boolean(v.value_reference).is_some(), "{}", v.name)
-                }
-                other => panic!("{}: unexpected type {other:?}", v.name),
-            }
-        }
-        let reals = d
-            .variables
-            .iter()
-            .filter(|v| v.base_type == BaseType::Real)
-            .count() as u32;
-        assert_eq!(reals, 23);
-        assert!(model.get_real(reals).is_none() && model.get_boolean(2).is_none());
-        // Value references 0.. without gaps in each namespace.
-        for base in [BaseType::Real, BaseType::Boolean] {
-            let mut refs: Vec<u32> = d
-                .variables
-                .iter()
-                .filter(|v| v.base_type == base)
-                .map(|v| v.value_reference)
-                .collect();
-            refs.sort();
-            assert!(
-                refs.iter().enumerate().all(|(i, r)| *r == i as u32),
-                "{base:?}: {refs:?}"
-            );
-        }
-    }
-
-    #[test]
-    fn start_values_are_the_rust_defaults_and_obey_the_rules() {
-        assert_eq!(with_start_values().parameters(), &Parameters::default());
-        for v in description()
-            .variables
-            .iter()
-            .filter(|v| v.causality == Causality::Parameter)
-        {
-            let Some(StartValue::Real(start)) = v.start else {
-                panic!("{} has no Real start", v.name)
-            };
-            assert!(
-                v.min.is_some_and(|min| min <= start) && v.max.is_some_and(|max| start <= max),
-                "{}",
-                v.name
-            );
-            let expected = if v.name == "samplePeriod" {
-                Variability::Fixed
-            } else {
-                Variability::Tunable
-            };
-            assert_eq!(v.variability, expected, "{}", v.name);
-        }
-    }
-
-    #[test]
-    fn invalid_parameter_values_are_rejected_and_change_nothing() {
-        let d = description();
-        for v in d
-            .variables
-            .iter()
-            .filter(|v| v.causality == Causality::Parameter)
-        {
-            let mut model = with_start_values();
-            let before = model.get_real(v.value_reference).unwrap();
-            // The variable's own min is inclusive; the rules forbid 0 for all but the delay.
-            let bad = if v.name == "offHeadingDelay" {
-                -1.0
-            } else {
-                0.0
-            };
-            let error = model.set_real(v.value_reference, bad).unwrap_err();
-            assert!(error.contains("must be"), "{}: {error}", v.name);
-            assert_eq!(
-                model.get_real(v.value_reference),
-                Some(before),
-                "{}",
-                v.name
-            );
-            assert!(
-                model.set_real(v.value_reference, f64::INFINITY).is_err(),
-                "{}",
-                v.name
-            );
-        }
-        let mut model = with_start_values();
-        assert!(
-            model.set_real(vr::RUDDER_COMMAND, 0.1).is_err(),
-            "outputs are not settable"
-        );
-        assert!(model.set_real(vr::OFF_HEADING_DELAY, 0.0).is_ok());
-    }
-
-    #[test]
-    fn runs_through_the_model_trait() {
-        let mut model = with_start_values();
-        model.set_real(vr::HEADING_SETPOINT, 0.5).unwrap();
-        model.set_real(vr::HEADING, 6.2).unwrap();
-        Model::initialize(&mut model, 0.0).unwrap();
-        let first = model.get_real(vr::RUDDER_DEMAND).unwrap();
-        assert!(
-            first > 0.0,
-            "6.2 rad -> 0.5 rad is a turn to starboard across north"
-        );
-        assert_eq!(
-            model.get_real(vr::HEADING_ERROR),
-            Some(crate::angles::smallest_signed_angle(6.2 - 0.5))
-        );
-        Model::step(&mut model, 0.0, 0.1).unwrap();
-        assert_eq!(model.get_real(vr::RUDDER_DEMAND), Some(first));
-        // wn^2 0.58 rad / b0 = 0.81 rad: the 35 deg limit is reached.
-        assert_eq!(model.get_boolean(vr::RUDDER_LIMIT_REACHED), Some(true));
-        assert_eq!(model.get_real(vr::RUDDER_LIMIT), Some(first));
-        model.set_real(vr::CONTROL_BANDWIDTH, 0.06).unwrap();
-        Model::step(&mut model, 0.1, 0.1).unwrap();
-        assert_eq!(model.get_real(vr::CONTROL_BANDWIDTH), Some(0.06));
-    }
-}
+#[path = "fmi_tests.rs"]
+mod tests;

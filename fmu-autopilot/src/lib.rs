@@ -6,7 +6,12 @@
 //! Per sample: extended state observer (eqs. 14-15, exact ZOH current-estimator form),
 //! setpoint reference model (eq. 45), bandwidth-parameterized PD law (eq. 16), rudder
 //! limit with indication, rudder servo law (eqs. 30-33), off-heading alarm. Headings may
-//! wrap; positive rudder turns to increasing heading.
+//! wrap; positive rudder turns to increasing heading (rudderDirection -1 for hulls the
+//! other way round).
+//!
+//! At initialization: the frequency analysis of section 4 (`loop_analysis`: bandwidth,
+//! margins, poles of the linear loop around the nominal ship) and, when asked for,
+//! the parameter configuration rules of section 5 (`auto_tune`).
 
 mod interface {
     include!(concat!(env!("OUT_DIR"), "/interface.rs"));
@@ -16,16 +21,25 @@ pub use interface::{GUID, MODEL_IDENTIFIER};
 
 pub mod alarm;
 pub mod angles;
+pub mod auto_tune;
 pub mod autopilot;
+pub mod configuration;
 pub mod control_law;
 mod controller;
 mod fmi;
+pub mod loop_analysis;
 pub mod observer;
 pub mod parameters;
+pub mod polynomial;
 pub mod reference;
 pub mod signals;
+pub mod tuning_parameters;
 pub mod zoh;
 
+#[cfg(test)]
+mod analysis_tests;
+#[cfg(test)]
+mod auto_tune_tests;
 #[cfg(test)]
 mod bumpless_tests;
 #[cfg(test)]
@@ -38,6 +52,7 @@ mod test_ship;
 pub use autopilot::Autopilot;
 pub use parameters::Parameters;
 pub use signals::{Inputs, Outputs};
+pub use tuning_parameters::TuningParameters;
 
 // The FMI 2.0 Co-Simulation C API of LadrcAutopilot.
 fmi2_export::export_fmi2!(crate::Autopilot);

@@ -31,6 +31,12 @@ pub struct Parameters {
     pub off_heading_limit: f64,
     /// Off-heading alarm delay [s]
     pub off_heading_delay: f64,
+    /// +1: positive rudder turns the hull to increasing heading (Nomoto K > 0); -1: to
+    /// decreasing heading. The controller works in "turning rudder" u = rudderDirection
+    /// delta: the measured rudder fed to the observer is multiplied by it, and so are
+    /// the demand and the command it gives, so b0 > 0 for either hull. Fixed once
+    /// initialized.
+    pub rudder_direction: i32,
 }
 
 impl Default for Parameters {
@@ -50,6 +56,7 @@ impl Default for Parameters {
             sample_period: 0.1,
             off_heading_limit: 10.0_f64.to_radians(),
             off_heading_delay: 20.0,
+            rudder_direction: 1,
         }
     }
 }
@@ -59,6 +66,8 @@ impl Default for Parameters {
 pub enum Rule {
     Positive,
     NonNegative,
+    NonZero,
+    AtLeastOne,
 }
 
 impl Rule {
@@ -67,6 +76,8 @@ impl Rule {
         let ok = match self {
             Rule::Positive => value > 0.0,
             Rule::NonNegative => value >= 0.0,
+            Rule::NonZero => value != 0.0,
+            Rule::AtLeastOne => value >= 1.0,
         };
         if ok && value.is_finite() {
             Ok(())
@@ -74,6 +85,8 @@ impl Rule {
             Err(match self {
                 Rule::Positive => format!("must be > 0 and finite, got {value}"),
                 Rule::NonNegative => format!("must be >= 0 and finite, got {value}"),
+                Rule::NonZero => format!("must be != 0 and finite, got {value}"),
+                Rule::AtLeastOne => format!("must be >= 1 and finite, got {value}"),
             })
         }
     }
@@ -113,7 +126,23 @@ impl Parameters {
         for (name, value, rule) in self.table() {
             rule.check(value).map_err(|e| format!("{name}: {e}"))?;
         }
+        check_rudder_direction(self.rudder_direction)
+    }
+
+    /// rudderDirection as a factor.
+    pub fn direction(&self) -> f64 {
+        f64::from(self.rudder_direction)
+    }
+}
+
+/// rudderDirection must be +1 or -1.
+pub fn check_rudder_direction(direction: i32) -> Result<(), String> {
+    if direction == 1 || direction == -1 {
         Ok(())
+    } else {
+        Err(format!(
+            "rudderDirection: must be +1 or -1, got {direction}"
+        ))
     }
 }
 
@@ -168,5 +197,12 @@ mod tests {
         p.validate().unwrap();
         p.observer_bandwidth = f64::NAN;
         assert!(p.validate().is_err());
+        let mut p = Parameters {
+            rudder_direction: -1,
+            ..Parameters::default()
+        };
+        p.validate().unwrap();
+        p.rudder_direction = 0;
+        assert!(p.validate().unwrap_err().starts_with("rudderDirection: "));
     }
 }

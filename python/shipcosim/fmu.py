@@ -3,9 +3,10 @@ variable names, with every line the FMU logs collected in ``log``."""
 
 from __future__ import annotations
 
+import itertools
 import shutil
 import tempfile
-from ctypes import byref
+from ctypes import byref, c_void_p
 from dataclasses import dataclass, field
 
 from fmpy import extract, read_model_description
@@ -23,6 +24,28 @@ except ImportError:  # older FMPy: messages arrive unformatted, which is fine fo
     addLoggerProxy = None
 
 STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
+
+
+# FMPy's native logger proxy (which does the printf formatting) keeps ONE Python logger
+# for the whole process: the last one registered. So every Fmu registers the same
+# module-level logger, which lives as long as the process, and tells the instances
+# apart by their componentEnvironment. A logger per instance would leave the proxy
+# pointing at a freed callback once that instance is gone.
+_LOGS = {}
+_ENVIRONMENTS = itertools.count(1)
+
+
+def _dispatch(environment, instance, status, category, message):
+    text = lambda b: b.decode("utf-8", "replace") if b else ""
+    line = LogLine(text(instance), STATUS.get(status, str(status)), text(category), text(message))
+    log = _LOGS.get(environment or 0)
+    if log is not None:
+        log.append(line)
+    else:  # an FMU that some other code loaded with this proxy in place
+        print(f"[{line.status}] {line.instance}: {line.message}")
+
+
+_LOGGER = fmi2CallbackLoggerTYPE(_dispatch)
 
 
 class FmuError(RuntimeError):
@@ -60,15 +83,13 @@ class Fmu:
         self.slave.instantiate(callbacks=self._callbacks, loggingOn=self.logging_on)
 
     def _make_callbacks(self):
-        def logger(_env, instance, status, category, message):
-            text = lambda b: b.decode("utf-8", "replace") if b else ""
-            self.log.append(LogLine(text(instance), STATUS.get(status, str(status)), text(category), text(message)))
-
+        self._environment = next(_ENVIRONMENTS)
+        _LOGS[self._environment] = self.log
         callbacks = fmi2CallbackFunctions()
-        callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+        callbacks.logger = _LOGGER
         callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(0)
         callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(0)
-        self._logger_ref = logger
+        callbacks.componentEnvironment = c_void_p(self._environment)
         if addLoggerProxy is not None:
             addLoggerProxy(byref(callbacks))
         return callbacks
@@ -136,6 +157,7 @@ class Fmu:
         except Exception:
             pass
         self.slave.freeInstance()
+        _LOGS.pop(self._environment, None)
         shutil.rmtree(self._unzipped, ignore_errors=True)
 
     def __enter__(self):

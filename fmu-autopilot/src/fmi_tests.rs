@@ -1,0 +1,277 @@
+//! The FMI mapping against the model description: every variable answered, start
+//! values equal to the Rust defaults, rules enforced, calculated parameters filled in
+//! by initialization, autoTune's gains held.
+
+use fmi2_description::{BaseType, Causality, StartValue, Variability};
+use fmi2_export::model::Model;
+
+use crate::{vr, Autopilot, Parameters, TuningParameters};
+
+fn description() -> fmi2_description::ModelDescription {
+    fmi2_description::parse(<Autopilot as Model>::MODEL_DESCRIPTION).unwrap()
+}
+
+/// A model as the export layer prepares it: new, then every start value applied.
+fn with_start_values() -> Autopilot {
+    let mut model = <Autopilot as Model>::new();
+    for v in &description().variables {
+        let r = v.value_reference;
+        let set = match v.start {
+            Some(StartValue::Real(start)) => model.set_real(r, start),
+            Some(StartValue::Integer(start)) => model.set_integer(r, start),
+            Some(StartValue::Boolean(start)) => model.set_boolean(r, start),
+            _ => Ok(()),
+        };
+        set.unwrap_or_else(|e| panic!("{}: {e}", v.name));
+    }
+    model
+}
+
+const FIXED: [&str; 12] = [
+    "samplePeriod",
+    "rudderDirection",
+    "autoTune",
+    "shipGain",
+    "shipTimeConstant",
+    "convergenceTime",
+    "wantedRudderRate",
+    "turnRudderLimit",
+    "designHeadingChange",
+    "waveBandEdge",
+    "minimumGainMargin",
+    "minimumPhaseMargin",
+];
+
+#[test]
+fn every_variable_of_the_model_description_is_answered() {
+    let d = description();
+    assert_eq!(d.model_identifier, crate::MODEL_IDENTIFIER);
+    let model = with_start_values();
+    for v in &d.variables {
+        let r = v.value_reference;
+        let answered = match v.base_type {
+            BaseType::Real => model.get_real(r).is_some(),
+            BaseType::Boolean => model.get_boolean(r).is_some(),
+            BaseType::Integer => model.get_integer(r).is_some(),
+            other => panic!("{}: unexpected type {other:?}", v.name),
+        };
+        assert!(answered, "{}", v.name);
+    }
+    let count = |base| d.variables.iter().filter(|v| v.base_type == base).count() as u32;
+    let (reals, booleans, integers) = (
+        count(BaseType::Real),
+        count(BaseType::Boolean),
+        count(BaseType::Integer),
+    );
+    assert_eq!((reals, booleans, integers), (46, 5, 1));
+    assert!(model.get_real(reals).is_none() && model.get_boolean(booleans).is_none());
+    assert!(model.get_integer(integers).is_none());
+    // Value references 0.. without gaps in each namespace.
+    for base in [BaseType::Real, BaseType::Boolean, BaseType::Integer] {
+        let mut refs: Vec<u32> = d
+            .variables
+            .iter()
+            .filter(|v| v.base_type == base)
+            .map(|v| v.value_reference)
+            .collect();
+        refs.sort();
+        assert!(
+            refs.iter().enumerate().all(|(i, r)| *r == i as u32),
+            "{base:?}: {refs:?}"
+        );
+    }
+}
+
+#[test]
+fn start_values_are_the_rust_defaults_and_obey_the_rules() {
+    let model = with_start_values();
+    assert_eq!(model.parameters(), &Parameters::default());
+    assert_eq!(model.tuning_parameters(), &TuningParameters::default());
+    for v in description()
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter)
+    {
+        let start = match v.start {
+            Some(StartValue::Real(x)) => x,
+            Some(StartValue::Integer(i)) => f64::from(i),
+            Some(StartValue::Boolean(_)) => continue,
+            _ => panic!("{} has no start", v.name),
+        };
+        assert!(
+            v.min.is_some_and(|min| min <= start) && v.max.is_some_and(|max| start <= max),
+            "{}",
+            v.name
+        );
+        let expected = if FIXED.contains(&v.name.as_str()) {
+            Variability::Fixed
+        } else {
+            Variability::Tunable
+        };
+        assert_eq!(v.variability, expected, "{}", v.name);
+    }
+    for v in description()
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::CalculatedParameter)
+    {
+        assert_eq!(v.variability, Variability::Fixed, "{}", v.name);
+        assert!(v.start.is_none(), "{}", v.name);
+    }
+}
+
+#[test]
+fn invalid_parameter_values_are_rejected_and_change_nothing() {
+    let d = description();
+    for v in d
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter && v.base_type == BaseType::Real)
+    {
+        let mut model = with_start_values();
+        let before = model.get_real(v.value_reference).unwrap();
+        // Within the variable's own min and max, but against its rule.
+        let bad = match v.name.as_str() {
+            "offHeadingDelay" | "designHeadingChange" | "minimumPhaseMargin" => -1.0,
+            "minimumGainMargin" => 0.5,
+            _ => 0.0,
+        };
+        let error = model.set_real(v.value_reference, bad).unwrap_err();
+        assert!(error.contains("must be"), "{}: {error}", v.name);
+        assert_eq!(
+            model.get_real(v.value_reference),
+            Some(before),
+            "{}",
+            v.name
+        );
+        assert!(
+            model.set_real(v.value_reference, f64::INFINITY).is_err(),
+            "{}",
+            v.name
+        );
+    }
+    let mut model = with_start_values();
+    assert!(
+        model.set_real(vr::RUDDER_COMMAND, 0.1).is_err(),
+        "outputs are not settable"
+    );
+    assert!(
+        model.set_real(vr::GAIN_MARGIN, 3.0).is_err(),
+        "calculated parameters are not settable"
+    );
+    assert!(model.set_real(vr::OFF_HEADING_DELAY, 0.0).is_ok());
+    assert!(model
+        .set_integer(vr::RUDDER_DIRECTION, 0)
+        .unwrap_err()
+        .contains("+1 or -1"));
+    model.set_integer(vr::RUDDER_DIRECTION, -1).unwrap();
+    assert_eq!(model.get_integer(vr::RUDDER_DIRECTION), Some(-1));
+    assert!(model.set_boolean(vr::CLOSED_LOOP_STABLE, true).is_err());
+    assert!(
+        model.set_real(vr::SHIP_GAIN, -0.07).is_ok(),
+        "a hull with K < 0"
+    );
+}
+
+#[test]
+fn runs_through_the_model_trait() {
+    let mut model = with_start_values();
+    model.set_real(vr::HEADING_SETPOINT, 0.5).unwrap();
+    model.set_real(vr::HEADING, 6.2).unwrap();
+    assert_eq!(
+        model.get_real(vr::CLOSED_LOOP_BANDWIDTH),
+        Some(0.0),
+        "0 before initialization"
+    );
+    Model::initialize(&mut model, 0.0).unwrap();
+    let first = model.get_real(vr::RUDDER_DEMAND).unwrap();
+    assert!(
+        first > 0.0,
+        "6.2 rad -> 0.5 rad is a turn to starboard across north"
+    );
+    assert_eq!(
+        model.get_real(vr::HEADING_ERROR),
+        Some(crate::angles::smallest_signed_angle(6.2 - 0.5))
+    );
+    Model::step(&mut model, 0.0, 0.1).unwrap();
+    assert_eq!(model.get_real(vr::RUDDER_DEMAND), Some(first));
+    // wn^2 0.58 rad / b0 = 0.81 rad: the 35 deg limit is reached.
+    assert_eq!(model.get_boolean(vr::RUDDER_LIMIT_REACHED), Some(true));
+    assert_eq!(model.get_real(vr::RUDDER_LIMIT), Some(first));
+    model.set_real(vr::CONTROL_BANDWIDTH, 0.06).unwrap();
+    Model::step(&mut model, 0.1, 0.1).unwrap();
+    assert_eq!(model.get_real(vr::CONTROL_BANDWIDTH), Some(0.06));
+}
+
+#[test]
+fn calculated_parameters_come_from_initialization() {
+    let mut model = with_start_values();
+    Model::initialize(&mut model, 0.0).unwrap();
+    let a = model.configuration().unwrap().analysis.clone();
+    let get = |r| model.get_real(r).unwrap();
+    assert_eq!(get(vr::CLOSED_LOOP_BANDWIDTH), a.bandwidth);
+    assert_eq!(get(vr::GAIN_MARGIN), a.gain_margin.unwrap().value);
+    assert_eq!(
+        get(vr::PHASE_CROSSOVER_FREQUENCY),
+        a.gain_margin.unwrap().frequency
+    );
+    assert_eq!(
+        get(vr::LOWER_GAIN_MARGIN),
+        a.lower_gain_margin.unwrap().value
+    );
+    assert_eq!(get(vr::PHASE_MARGIN), a.phase_margin.value);
+    assert_eq!(get(vr::GAIN_CROSSOVER_FREQUENCY), a.phase_margin.frequency);
+    assert_eq!(get(vr::TUNED_OBSERVER_BANDWIDTH), 0.3);
+    assert_eq!(get(vr::TUNED_CONTROL_GAIN), 0.00065);
+    assert_eq!(model.get_boolean(vr::CLOSED_LOOP_STABLE), Some(true));
+    assert_eq!(model.get_boolean(vr::GAIN_MARGIN_EXISTS), Some(true));
+    // eq. 29: 2 K 20 deg / 1 rad.
+    assert!((get(vr::MAX_CONTROL_BANDWIDTH) - 2.0 * 0.0702 * 20f64.to_radians()).abs() < 1e-15);
+
+    // An unstable loop (the nominal ship 4x the gain the controller expects): no
+    // gain margins, 0 by convention.
+    let mut unstable = with_start_values();
+    unstable.set_real(vr::SHIP_GAIN, 4.0 * 0.0702).unwrap();
+    unstable
+        .set_real(vr::CONTROL_GAIN, 0.0702 / 141.6738)
+        .unwrap();
+    Model::initialize(&mut unstable, 0.0).unwrap();
+    assert_eq!(unstable.get_boolean(vr::CLOSED_LOOP_STABLE), Some(false));
+    assert_eq!(unstable.get_boolean(vr::GAIN_MARGIN_EXISTS), Some(false));
+    assert_eq!(unstable.get_real(vr::GAIN_MARGIN), Some(0.0));
+    assert_eq!(unstable.get_real(vr::LOWER_GAIN_MARGIN), Some(0.0));
+    assert!(
+        unstable
+            .get_real(vr::LARGEST_CLOSED_LOOP_POLE_REAL_PART)
+            .unwrap()
+            > 0.0
+    );
+}
+
+#[test]
+fn auto_tune_gains_are_in_use_and_held() {
+    let mut model = with_start_values();
+    model.set_boolean(vr::AUTO_TUNE, true).unwrap();
+    model.set_real(vr::OBSERVER_BANDWIDTH, 1.0).unwrap();
+    Model::initialize(&mut model, 0.0).unwrap();
+    let tuned = model.get_real(vr::TUNED_OBSERVER_BANDWIDTH).unwrap();
+    assert!(tuned != 1.0 && model.parameters_in_use().observer_bandwidth == tuned);
+    assert_eq!(
+        model.get_real(vr::OBSERVER_BANDWIDTH),
+        Some(1.0),
+        "the parameter stays as set"
+    );
+    assert_eq!(
+        model.get_real(vr::TUNED_CONTROL_GAIN),
+        Some(0.0702 / 141.6738)
+    );
+    let error = model.set_real(vr::OBSERVER_BANDWIDTH, 0.5).unwrap_err();
+    assert!(error.contains("autoTune"), "{error}");
+    model.set_real(vr::RUDDER_LIMIT, 0.5).unwrap();
+    // And an impossible request fails initialization with the constraint.
+    let mut impossible = with_start_values();
+    impossible.set_boolean(vr::AUTO_TUNE, true).unwrap();
+    impossible.set_real(vr::MINIMUM_PHASE_MARGIN, 1.2).unwrap();
+    let error = Model::initialize(&mut impossible, 0.0).unwrap_err();
+    assert!(error.contains("minimumPhaseMargin"), "{error}");
+}

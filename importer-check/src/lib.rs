@@ -1,0 +1,1 @@
+//! Nothing here: the importer check is the integration test in `tests/`.
