@@ -38,9 +38,27 @@ use crate::parameters::{self, CalculatedParameters, ShipParameters};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
+/// The most internal steps one call of [`Ship::advance`] takes (116 days at 0.01 s).
+pub const MAX_INTERNAL_STEPS_PER_CALL: f64 = 1e9;
+
 /// A step that ends within this fraction of dt before a cell boundary ends on it
 /// (h = 0.1 with dt = 0.01 is ten full cells, whatever the rounding of 0.1).
 const BOUNDARY_SNAP: f64 = 1e-9;
+
+/// The calculated parameters, refused when a sea too small for f64 (0 < Hs < ~1e-154 m)
+/// would make the wave peak frequency infinite and the wave gain NaN.
+fn finite_calculated(parameters: &ShipParameters) -> Result<CalculatedParameters, String> {
+    let calculated = CalculatedParameters::of(parameters);
+    let waves = calculated.waves;
+    if waves.peak_frequency.is_finite() && waves.gain.is_finite() {
+        Ok(calculated)
+    } else {
+        Err(format!(
+            "significantWaveHeight {} m gives no finite wave model (wavePeakFrequency {}, waveGain {}): use 0 for calm water",
+            parameters.significant_wave_height, waves.peak_frequency, waves.gain
+        ))
+    }
+}
 
 /// `angle` wrapped to [0, 2 pi), like a gyrocompass.
 pub fn wrap_to_two_pi(angle: f64) -> f64 {
@@ -92,7 +110,7 @@ impl Ship {
     /// A ship with these parameters, not yet initialized. Err names the broken rule.
     pub fn with_parameters(parameters: ShipParameters) -> Result<Self, String> {
         parameters.check()?;
-        let calculated = CalculatedParameters::of(&parameters);
+        let calculated = finite_calculated(&parameters)?;
         let mut ship = Self {
             parameters,
             calculated,
@@ -126,8 +144,8 @@ impl Ship {
             return Err("is a fixed parameter: it can only be set before initialization".into());
         }
         parameters.check()?;
+        self.calculated = finite_calculated(&parameters)?;
         self.parameters = parameters;
-        self.calculated = CalculatedParameters::of(&self.parameters);
         self.reset_state();
         Ok(())
     }
@@ -186,6 +204,13 @@ impl Ship {
             return Err(format!("step size must be finite and > 0, not {step_size}"));
         }
         let dt = self.parameters.internal_step_size;
+        // Bounded work per call: past 2^53 internal steps `remaining -= to_boundary`
+        // no longer decreases and the loop below would never end.
+        if step_size / dt > MAX_INTERNAL_STEPS_PER_CALL {
+            return Err(format!(
+                "step size {step_size:e} s is more than {MAX_INTERNAL_STEPS_PER_CALL:e} internal steps of {dt} s"
+            ));
+        }
         let snap = BOUNDARY_SNAP * dt;
         let dynamics = parameters::dynamics(&self.parameters, &self.calculated);
         let mut remaining = step_size;

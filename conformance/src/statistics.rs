@@ -1,0 +1,91 @@
+//! Statistics of a stationary signal over a window, with standard errors from the
+//! scatter of equal sub-blocks (batch means), so two windows can be compared within
+//! their own sampling uncertainty instead of a hand-picked tolerance.
+
+#[derive(Debug, Clone, Copy)]
+pub struct Estimate {
+    pub value: f64,
+    /// Standard error from the scatter of the blocks.
+    pub error: f64,
+}
+
+impl Estimate {
+    /// Whether two estimates agree within `sigmas` combined standard errors.
+    pub fn agrees_with(&self, other: &Estimate, sigmas: f64) -> bool {
+        (self.value - other.value).abs() <= sigmas * self.error.hypot(other.error)
+    }
+
+    /// The difference in combined standard errors.
+    pub fn z_score(&self, other: &Estimate) -> f64 {
+        (self.value - other.value) / self.error.hypot(other.error)
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct WindowStatistics {
+    pub mean: Estimate,
+    pub standard_deviation: Estimate,
+    /// Mean time between up-crossings of the window mean [s].
+    pub up_crossing_period: Estimate,
+    pub minimum: f64,
+    pub maximum: f64,
+}
+
+fn mean(values: &[f64]) -> f64 {
+    values.iter().sum::<f64>() / values.len() as f64
+}
+
+/// Mean and standard error of block values.
+fn batch(values: &[f64]) -> Estimate {
+    let m = mean(values);
+    let n = values.len() as f64;
+    let var = values.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (n - 1.0);
+    Estimate { value: m, error: (var / n).sqrt() }
+}
+
+fn up_crossings(samples: &[f64], level: f64) -> usize {
+    samples.windows(2).filter(|w| w[0] < level && w[1] >= level).count()
+}
+
+/// Statistics of `samples` taken every `dt` seconds, errors from `blocks` blocks.
+pub fn window(samples: &[f64], dt: f64, blocks: usize) -> WindowStatistics {
+    assert!(blocks >= 2 && samples.len() >= 2 * blocks);
+    let size = samples.len() / blocks;
+    let overall = mean(samples);
+    let mut means = Vec::new();
+    let mut deviations = Vec::new();
+    let mut periods = Vec::new();
+    for block in samples.chunks_exact(size) {
+        let m = mean(block);
+        means.push(m);
+        deviations.push((block.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (block.len() - 1) as f64).sqrt());
+        let crossings = up_crossings(block, overall).max(1);
+        periods.push(block.len() as f64 * dt / crossings as f64);
+    }
+    WindowStatistics {
+        mean: batch(&means),
+        standard_deviation: batch(&deviations),
+        up_crossing_period: batch(&periods),
+        minimum: samples.iter().copied().fold(f64::INFINITY, f64::min),
+        maximum: samples.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::Rng;
+
+    #[test]
+    fn windows_of_one_white_noise_agree_and_of_two_levels_do_not() {
+        let mut rng = Rng::new(3);
+        let noise: Vec<f64> = (0..20_000).map(|_| rng.uniform(-1.0, 1.0)).collect();
+        let a = window(&noise[..10_000], 1.0, 10);
+        let b = window(&noise[10_000..], 1.0, 10);
+        assert!(a.standard_deviation.agrees_with(&b.standard_deviation, 4.0), "{a:?} {b:?}");
+        assert!((a.standard_deviation.value - (1.0f64 / 3.0).sqrt()).abs() < 0.02);
+        let louder: Vec<f64> = noise[10_000..].iter().map(|x| 1.2 * x).collect();
+        let c = window(&louder, 1.0, 10);
+        assert!(!a.standard_deviation.agrees_with(&c.standard_deviation, 4.0), "{a:?} {c:?}");
+    }
+}

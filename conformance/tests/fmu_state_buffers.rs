@@ -1,0 +1,197 @@
+//! Serialized FMU states that must be refused by NomotoShip with fmi2Error and one log
+//! line, leaving the instance as it was: every truncation, every single-bit corruption,
+//! an older format version, the same model from another build (other GUID), a state of
+//! another FMU (a second test model of this file, and LadrcAutopilot once it is built),
+//! and FMU-state pointers of another FMU. (Restoring in another process is in
+//! tests/test_ship_fmu.py.)
+
+use fmi2_export::ffi::*;
+use fmi2_export::{abi, Model};
+use fmu_conformance::fmu_file::{linked_ship, LoadedFmu};
+use fmu_conformance::host::callbacks;
+use fmu_conformance::{Log, Slave};
+use serde::{Deserialize, Serialize};
+use std::ffi::CString;
+
+const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Tank" guid="@GUID@">
+  <CoSimulation modelIdentifier="Tank"/>
+  <LogCategories>
+    <Category name="logStatusError"/><Category name="logStatusWarning"/><Category name="logCalls"/>
+  </LogCategories>
+  <ModelVariables>
+    <ScalarVariable name="level" valueReference="0" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="1"/></Outputs></ModelStructure>
+</fmiModelDescription>"#;
+
+/// A second FMU of the same layer, never exported: its states must not fit the ship.
+#[derive(Clone, Serialize, Deserialize)]
+struct Tank {
+    level: f64,
+}
+
+impl Model for Tank {
+    const MODEL_DESCRIPTION: &'static str = XML;
+    fn new() -> Self {
+        Tank { level: 1.0 }
+    }
+    fn get_real(&self, vr: u32) -> Option<f64> {
+        (vr == 0).then_some(self.level)
+    }
+    fn set_real(&mut self, _vr: u32, _value: f64) -> Result<(), String> {
+        Err("nothing to set".into())
+    }
+    fn initialize(&mut self, _start_time: f64) -> Result<(), String> {
+        Ok(())
+    }
+    fn step(&mut self, _time: f64, step_size: f64) -> Result<(), String> {
+        self.level *= 1.0 - 0.01 * step_size;
+        Ok(())
+    }
+}
+
+fn fnv1a64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ u64::from(*b)).wrapping_mul(0x0000_0100_0000_01b3))
+}
+
+/// Re-seals a modified buffer with a valid checksum, so only the intended defect remains.
+fn reseal(mut bytes: Vec<u8>) -> Vec<u8> {
+    let n = bytes.len() - 8;
+    let sum = fnv1a64(&bytes[..n]);
+    bytes[n..].copy_from_slice(&sum.to_le_bytes());
+    bytes
+}
+
+fn stepped_ship() -> Slave {
+    let (api, description) = linked_ship();
+    let mut s = Slave::new(&api, &description, "ship");
+    s.initialize(None, &[("significantWaveHeight", 7.0)]);
+    for _ in 0..20 {
+        assert_eq!(s.step(0.5), fmi2Status::fmi2OK);
+    }
+    s
+}
+
+/// `bytes` must be refused by fmi2DeSerializeFMUstate with one line containing `why`.
+fn refused(s: &mut Slave, bytes: &[u8], why: &str) {
+    let before = s.serialize().unwrap();
+    s.log.take();
+    let mut state: fmi2FMUstate = std::ptr::null_mut();
+    let status = unsafe { (s.api.fmi2DeSerializeFMUstate)(s.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut state) };
+    let lines = s.log.take();
+    assert_eq!(status, fmi2Status::fmi2Error, "{why}: accepted");
+    assert!(state.is_null(), "{why}: a state was handed out");
+    assert_eq!(lines.len(), 1, "{why}: {lines:?}");
+    assert!(lines[0].message.contains(why), "expected '{why}' in {}", lines[0].message);
+    assert_eq!(s.serialize().unwrap(), before);
+}
+
+#[test]
+fn every_truncation_and_every_single_bit_corruption_is_refused() {
+    let mut s = stepped_ship();
+    let good = s.serialize().unwrap();
+    for length in 0..good.len() {
+        // Either too short for a field, or the payload length no longer fits.
+        refused(&mut s, &good[..length], "serialized FMU state refused");
+    }
+    for position in 0..good.len() {
+        let mut bad = good.clone();
+        bad[position] ^= 1 << (position % 8);
+        refused(&mut s, &bad, "serialized FMU state refused");
+    }
+    let mut longer = good.clone();
+    longer.push(0);
+    refused(&mut s, &longer, "trailing bytes");
+    // And the good one still restores, bit for bit.
+    let heading = s.get("heading");
+    assert_eq!(s.step(0.5), fmi2Status::fmi2OK);
+    s.restore(&good).unwrap();
+    assert_eq!(s.get("heading"), heading);
+    assert_eq!(s.serialize().unwrap(), good);
+}
+
+#[test]
+fn an_older_format_version_and_another_build_are_refused_even_when_sealed() {
+    let mut s = stepped_ship();
+    let good = s.serialize().unwrap();
+    let mut older = good.clone();
+    older[8..12].copy_from_slice(&0u32.to_le_bytes());
+    refused(&mut s, &reseal(older), "format version 0");
+    let mut newer = good.clone();
+    newer[8..12].copy_from_slice(&2u32.to_le_bytes());
+    refused(&mut s, &reseal(newer), "format version 2");
+    // The GUID starts after magic, version and its length: change one hex digit.
+    let mut other_build = good.clone();
+    other_build[17] = if other_build[17] == b'0' { b'1' } else { b'0' };
+    refused(&mut s, &reseal(other_build), "it belongs to the FMU with GUID");
+    // A state name the format does not know, same length, sealed.
+    let needle = b"\"StepComplete\"";
+    let at = good.windows(needle.len()).position(|w| w == needle).expect("the state is recorded by name");
+    let mut bogus_state = good.clone();
+    bogus_state[at..at + needle.len()].copy_from_slice(b"\"StepComplote\"");
+    refused(&mut s, &reseal(bogus_state), "unreadable content");
+    refused(&mut s, b"RSFMI2ST", "truncated");
+    refused(&mut s, &[0u8; 64], "not an FMU state of this exporter");
+}
+
+#[test]
+fn states_of_another_fmu_are_refused_as_bytes_and_as_pointers() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let name = CString::new("tank").unwrap();
+    let guid = CString::new(fmi2_description::guid_of_template(XML)).unwrap();
+    let tank = unsafe { abi::instantiate::<Tank>(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &f, 0, 0) };
+    assert!(!tank.is_null(), "{:?}", log.lines());
+    let mut s = stepped_ship();
+    unsafe {
+        let mut tank_state: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(abi::get_fmu_state::<Tank>(tank, &mut tank_state), fmi2Status::fmi2OK);
+        let mut size = 0;
+        assert_eq!(abi::serialized_fmu_state_size::<Tank>(tank, tank_state, &mut size), fmi2Status::fmi2OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(abi::serialize_fmu_state::<Tank>(tank, tank_state, bytes.as_mut_ptr() as *mut fmi2Byte, size), fmi2Status::fmi2OK);
+        refused(&mut s, &bytes, "it belongs to the FMU with GUID");
+
+        // A Tank FMUstate pointer handed to the ship, and a ship state to the Tank.
+        let before = s.serialize().unwrap();
+        s.log.take();
+        assert_eq!((s.api.fmi2SetFMUstate)(s.c, tank_state), fmi2Status::fmi2Error);
+        let mut size = 0;
+        assert_eq!((s.api.fmi2SerializedFMUstateSize)(s.c, tank_state, &mut size), fmi2Status::fmi2Error);
+        let mut pointer = tank_state;
+        assert_eq!((s.api.fmi2FreeFMUstate)(s.c, &mut pointer), fmi2Status::fmi2Error);
+        assert_eq!(pointer, tank_state, "not freed by the wrong FMU");
+        let lines = s.log.take();
+        assert_eq!(lines.len(), 3, "{lines:?}");
+        assert!(lines.iter().all(|l| l.message.contains("belongs to another FMU")), "{lines:?}");
+        assert_eq!(s.serialize().unwrap(), before);
+
+        let ship_bytes = s.serialize().unwrap();
+        let mut into_tank: fmi2FMUstate = std::ptr::null_mut();
+        let status = abi::de_serialize_fmu_state::<Tank>(tank, ship_bytes.as_ptr() as *const fmi2Byte, ship_bytes.len(), &mut into_tank);
+        assert_eq!(status, fmi2Status::fmi2Error);
+        assert!(into_tank.is_null());
+        // A ship component handed to the Tank's functions.
+        assert_eq!(abi::do_step::<Tank>(s.c, 10.0, 0.1, 1), fmi2Status::fmi2Error);
+        assert_eq!(s.step(0.5), fmi2Status::fmi2OK, "the ship is untouched");
+
+        assert_eq!(abi::free_fmu_state::<Tank>(tank, &mut tank_state), fmi2Status::fmi2OK);
+        abi::free_instance::<Tank>(tank);
+    }
+}
+
+#[test]
+fn states_of_the_autopilot_fmu_are_refused_by_the_ship_and_the_other_way() {
+    let Some(loaded) = LoadedFmu::packaged("LadrcAutopilot") else {
+        eprintln!("SKIPPED: target/fmu/LadrcAutopilot.fmu is not built yet");
+        return;
+    };
+    let fmu = loaded.expect("load LadrcAutopilot.fmu");
+    let mut autopilot = Slave::new(&fmu.api, &fmu.description, "autopilot");
+    autopilot.initialize(None, &[]);
+    assert_eq!(autopilot.step(0.1), fmi2Status::fmi2OK);
+    let mut ship = stepped_ship();
+    refused(&mut ship, &autopilot.serialize().unwrap(), "it belongs to the FMU with GUID");
+    refused(&mut autopilot, &ship.serialize().unwrap(), "it belongs to the FMU with GUID");
+}
