@@ -6,7 +6,7 @@ use crate::logger::Logger;
 use crate::machine::{allowed, Call, State};
 use crate::model::Model;
 use crate::values::apply_start_values;
-use fmi2_description::ModelDescription;
+use fmi2_description::{BaseType, Causality, ModelDescription};
 use std::sync::Arc;
 
 /// The outcome of a call that can fail: the message is logged by the caller.
@@ -45,6 +45,8 @@ pub struct Instance<M: Model> {
     /// In initialization mode: the model as exit would make it, so that outputs and
     /// calculated parameters read before exit are computed from the current knowns.
     pub(crate) initialized_view: Option<M>,
+    /// Value references of the Real outputs, checked for finiteness after every step.
+    real_outputs: Arc<[u32]>,
     pub logger: Logger,
 }
 
@@ -52,7 +54,14 @@ impl<M: Model> Instance<M> {
     /// A fresh instance: the model with every start value of the model description.
     pub fn new(description: Arc<ModelDescription>, logger: Logger) -> Result<Self, String> {
         let model = fresh_model::<M>(&description)?;
+        let real_outputs = description
+            .variables
+            .iter()
+            .filter(|v| v.access_type() == BaseType::Real && v.causality == Causality::Output)
+            .map(|v| v.value_reference)
+            .collect();
         Ok(Instance {
+            real_outputs,
             description,
             model,
             state: State::Instantiated,
@@ -128,6 +137,11 @@ impl<M: Model> Instance<M> {
         model
             .initialize(self.experiment.start_time)
             .map_err(|rule| CallError::Refused(format!("cannot initialize: {rule}")))?;
+        if let Some(v) = self.description.variables.iter().find(|v| {
+            v.access_type() == BaseType::Real && model.get_real(v.value_reference).is_some_and(|x| !x.is_finite())
+        }) {
+            return Err(CallError::Refused(format!("cannot initialize: '{}' would not be finite", v.name)));
+        }
         self.model = model;
         self.initialized_view = None;
         self.time = self.experiment.start_time;
@@ -192,13 +206,15 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// The first Real output that is not finite (parameters and calculated parameters
+    /// cannot change in a step; they were checked when set or initialized).
     fn first_non_finite_real(&self) -> Option<&str> {
-        self.description
-            .variables
+        let vr = self
+            .real_outputs
             .iter()
-            .filter(|v| v.access_type() == fmi2_description::BaseType::Real)
-            .find(|v| self.model.get_real(v.value_reference).is_some_and(|x| !x.is_finite()))
-            .map(|v| v.name.as_str())
+            .copied()
+            .find(|&vr| self.model.get_real(vr).is_some_and(|x| !x.is_finite()))?;
+        self.description.variable(vr, BaseType::Real).map(|v| v.name.as_str())
     }
 
     /// Puts the instance into the error state after an internal failure (a panic).

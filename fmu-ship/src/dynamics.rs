@@ -75,6 +75,7 @@ pub struct ShipDynamics {
 impl ShipDynamics {
     /// The time derivative of the state, with the rudder command delta_r and the
     /// white-noise sample n held.
+    #[inline(always)]
     pub fn derivative(&self, state: &ShipState, rudder_command: f64, noise: f64) -> ShipState {
         let wave_yaw_acceleration = self.wave_yaw_gain * state.wave_elevation_response;
         let yaw_acceleration = (self.nomoto_gain * state.rudder_angle

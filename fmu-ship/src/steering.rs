@@ -18,6 +18,7 @@ impl SteeringMachine {
     /// (eq. 5): the command is first limited to the angle limit (the rudder cannot be
     /// asked beyond its stops), then the rate to the rate limit. The limited command is
     /// a fixed point, so an exact solution never leaves [-rudderLimit, rudderLimit].
+    #[inline]
     pub fn rudder_rate(&self, rudder_command: f64, rudder_angle: f64) -> f64 {
         let limit = self.rudder_limit;
         let target = rudder_command.clamp(-limit, limit);

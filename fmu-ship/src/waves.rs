@@ -61,12 +61,14 @@ impl LinearWaveModel {
     }
 
     /// d/dt (x_w1, x_w2) without the white-noise term Kw n (eq. 10).
+    #[inline]
     pub fn drift(&self, x_w1: f64, x_w2: f64) -> (f64, f64) {
         let wp = self.peak_frequency;
         (x_w2, -wp * wp * x_w1 - 2.0 * self.damping * wp * x_w2)
     }
 
     /// d/dt (x_w1, x_w2) with the white-noise sample n (eq. 10).
+    #[inline]
     pub fn derivative(&self, x_w1: f64, x_w2: f64, noise: f64) -> (f64, f64) {
         let (d1, d2) = self.drift(x_w1, x_w2);
         (d1, d2 + self.gain * noise)

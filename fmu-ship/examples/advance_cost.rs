@@ -1,0 +1,29 @@
+//! Prints the cost of `Ship::advance(0.1)` (ten internal steps at the default 0.01 s)
+//! in calm water and at Hs = 7 m: `cargo run --release -p fmu-ship --example advance_cost`.
+
+use fmu_ship::{Ship, ShipParameters};
+use std::time::Instant;
+
+fn cost(significant_wave_height: f64) -> f64 {
+    let mut ship = Ship::with_parameters(ShipParameters { significant_wave_height, ..Default::default() })
+        .expect("valid parameters");
+    ship.initialize(0.0).expect("initialize");
+    let steps: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(500_000);
+    let mut best = f64::INFINITY;
+    let repeats = if steps < 100_000 { 1 } else { 5 };
+    for _ in 0..repeats {
+        let start = Instant::now();
+        for k in 0..steps {
+            ship.set_rudder_command(if (k / 3000) % 2 == 0 { 0.1 } else { -0.1 });
+            ship.advance(0.1).expect("step");
+        }
+        best = best.min(start.elapsed().as_secs_f64() / steps as f64);
+    }
+    std::hint::black_box(ship.heading());
+    best * 1e9
+}
+
+fn main() {
+    println!("Ship::advance(0.1), calm water: {:.0} ns", cost(0.0));
+    println!("Ship::advance(0.1), Hs = 7 m:   {:.0} ns", cost(7.0));
+}
