@@ -40,7 +40,7 @@ def table(model):
             kind,
             unit + (f" ({display})" if display else ""),
             _start(typed.get("start"), unit, display),
-            variable.get("description", "").replace("|", "/"),
+            variable.get("description", "").replace("|", "\\|"),
         ]))
     rows.sort(key=lambda r: (r[0],))
     lines = ["| name | causality | type | unit (display) | start | description |", "|---|---|---|---|---|---|"]

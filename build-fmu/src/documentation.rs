@@ -17,7 +17,9 @@ fn start(value: &Option<StartValue>) -> String {
     }
 }
 
-pub fn index_html(description: &ModelDescription) -> String {
+/// `notes` is an HTML fragment from `docs/fmu/<modelIdentifier>.html`: what the model
+/// computes and how to connect it.
+pub fn index_html(description: &ModelDescription, notes: &str) -> String {
     let mut rows = String::new();
     for v in &description.variables {
         let bounds = match (v.min, v.max) {
@@ -60,7 +62,9 @@ pub fn index_html(description: &ModelDescription) -> String {
 <body>
 <h1>{name}</h1>
 <p>{description}</p>
-<p>FMI 2.0 Co-Simulation, model identifier <code>{id}</code>, GUID <code>{guid}</code>. All values in SI units.</p>
+<p>FMI 2.0 Co-Simulation, model identifier <code>{id}</code>, GUID <code>{guid}</code>, version {version}. All values in SI units. License: MIT.</p>
+{notes}
+<h2>Variables</h2>
 <table>
 <tr><th>name</th><th>value reference</th><th>type</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>
 {rows}</table>
@@ -71,5 +75,6 @@ pub fn index_html(description: &ModelDescription) -> String {
         description = escape(&description.description),
         id = escape(&description.model_identifier),
         guid = escape(&description.guid),
+        version = env!("CARGO_PKG_VERSION"),
     )
 }

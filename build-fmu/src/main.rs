@@ -39,7 +39,10 @@ fn run() -> Result<(), String> {
         let template = std::fs::read_to_string(&template_path)
             .map_err(|e| format!("cannot read {}: {e}", template_path.display()))?;
         let fmu_path = out_dir.join(format!("{model_identifier}.fmu"));
-        let xml = package::write_fmu(&template, model_identifier, &library, &fmu_path)?;
+        let notes_path = root.join("docs").join("fmu").join(format!("{model_identifier}.html"));
+        let notes = std::fs::read_to_string(&notes_path)
+            .map_err(|e| format!("cannot read {}: {e}", notes_path.display()))?;
+        let xml = package::write_fmu(&template, &notes, model_identifier, &library, &fmu_path)?;
         check::check_fmu(&fmu_path, &xml, model_identifier)?;
         println!("build-fmu: {} ok", fmu_path.display());
     }

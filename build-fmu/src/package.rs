@@ -43,7 +43,13 @@ pub fn fill_template(template: &str) -> Result<String, String> {
 }
 
 /// Writes the archive; returns the packaged model description.
-pub fn write_fmu(template: &str, model_identifier: &str, library: &Path, fmu_path: &Path) -> Result<String, String> {
+pub fn write_fmu(
+    template: &str,
+    notes: &str,
+    model_identifier: &str,
+    library: &Path,
+    fmu_path: &Path,
+) -> Result<String, String> {
     let xml = fill_template(template)?;
     let description = fmi2_description::parse(&xml).map_err(|e| e.to_string())?;
     if description.model_identifier != model_identifier {
@@ -53,7 +59,7 @@ pub fn write_fmu(template: &str, model_identifier: &str, library: &Path, fmu_pat
         ));
     }
     let binary = std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
-    let html = documentation::index_html(&description);
+    let html = documentation::index_html(&description, notes);
     let binary_entry = format!("binaries/{}/{model_identifier}.{}", platform_folder()?, library_extension());
 
     let file = std::fs::File::create(fmu_path).map_err(|e| format!("cannot create {}: {e}", fmu_path.display()))?;
