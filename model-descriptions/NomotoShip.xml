@@ -40,7 +40,7 @@
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="rad/m"><BaseUnit rad="1" m="-1"/></Unit>
-    <Unit name="1/(m.s2)"><BaseUnit m="-1" s="-2"/></Unit>
+    <Unit name="rad/(m.s2)"><BaseUnit rad="1" m="-1" s="-2"/></Unit>
   </UnitDefinitions>
 
   <TypeDefinitions>
@@ -147,7 +147,7 @@
     </ScalarVariable>
     <!-- 20 -->
     <ScalarVariable name="waveYawGain" valueReference="28" causality="parameter" variability="fixed" description="Gain from y_w to the yaw-acceleration disturbance w(t) of eq. 3 (default: about 0.5 deg standard deviation of low-frequency heading at Hs = 7 m, full load, rudder amidships)">
-      <Real unit="1/(m.s2)" start="0.0003" min="-1" max="1"/>
+      <Real unit="rad/(m.s2)" start="0.0003" min="-1" max="1"/>
     </ScalarVariable>
     <!-- 21 -->
     <ScalarVariable name="initialHeading" valueReference="29" causality="parameter" variability="fixed" description="Low-frequency heading at the start time">

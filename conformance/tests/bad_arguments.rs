@@ -249,7 +249,7 @@ fn impossible_autopilot_parameters_are_refused() {
 /// the step stopped decreasing below 2^53 internal steps). Now the ship gives up with
 /// fmi2Error (the error state) at once, and the instance can be reset.
 #[test]
-fn an_absurdly_long_step_fails_at_once_instead_of_hanging() {
+fn an_absurdly_long_step_is_refused_at_once_instead_of_hanging() {
     let mut s = ship();
     s.initialize(None, &[]);
     let started = std::time::Instant::now();
@@ -258,8 +258,6 @@ fn an_absurdly_long_step_fails_at_once_instead_of_hanging() {
     let lines = s.log.take();
     assert_eq!(lines.len(), 1);
     assert!(lines[0].message.contains("internal steps"), "{lines:?}");
-    assert_eq!(s.step(0.1), ERROR, "the error state");
-    unsafe { assert_eq!((s.api.fmi2Reset)(s.c), fmi2Status::fmi2OK) };
-    s.initialize(None, &[]);
+    // A refused argument: the instance is as it was and keeps working.
     assert_eq!(s.step(0.1), fmi2Status::fmi2OK);
 }

@@ -113,10 +113,8 @@ unsafe fn random_call(rng: &mut Rng, s: &mut Slave, o: &mut Oracle, pool: &mut P
                 o.time = t + h;
             }
             let too_long = in_step && h / s.get("internalStepSize") > fmu_ship::ship::MAX_INTERNAL_STEPS_PER_CALL;
-            let expect = if !in_step || !valid {
+            let expect = if !in_step || !valid || too_long {
                 Expect::Error
-            } else if too_long {
-                Expect::Failure
             } else if o.tainted {
                 Expect::Any
             } else {

@@ -191,6 +191,9 @@ impl<M: Model> Instance<M> {
                 )));
             }
         }
+        self.model
+            .check_step(self.time, step_size)
+            .map_err(|rule| CallError::Refused(format!("communicationStepSize {step_size}: {rule}")))?;
         if let Err(reason) = self.model.step(self.time, step_size) {
             self.state = State::Error;
             return Err(CallError::Failed(format!("step from t = {} failed: {reason}", self.time)));

@@ -49,6 +49,14 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// parameters, compute calculated parameters and initial outputs, start the states.
     fn initialize(&mut self, start_time: f64) -> Result<(), String>;
 
+    /// Whether the model takes a step of `step_size` from `time` at all, asked before
+    /// [`Model::step`]. An `Err` refuses the call as a bad argument (fmi2Error, the
+    /// instance keeps its state and stays usable), e.g. a step that would take
+    /// unbounded work. The default takes every step.
+    fn check_step(&self, _time: f64, _step_size: f64) -> Result<(), String> {
+        Ok(())
+    }
+
     /// Advance the model from `time` by `step_size` (> 0) with the inputs as set.
     /// An `Err` is a failure of the computation, not of the caller: the instance goes
     /// to the FMI error state.

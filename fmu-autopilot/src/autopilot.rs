@@ -27,6 +27,10 @@ use crate::signals::{Inputs, Outputs};
 use crate::tuning_parameters::TuningParameters;
 
 /// The LADRC heading autopilot of Li, Cao, Li 2018 as a sampled-data controller.
+/// The most samples one doStep takes: 1e8 samples of 0.1 s are 116 days, about
+/// fifteen seconds of work. A longer step is refused as a bad argument.
+pub const MAX_SAMPLES_PER_STEP: u64 = 100_000_000;
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Autopilot {
     parameters: Parameters,
@@ -210,12 +214,7 @@ impl Autopilot {
         let Some(run) = self.run.as_ref() else {
             return Err("step before initialize".into());
         };
-        let end = time + step_size - 1e-9 * run.sample_period;
-        let mut next = run.next_sample;
-        while self.sample_time(run, next) < end {
-            next += 1;
-        }
-        let due = next - run.next_sample;
+        let due = self.samples_due(run, time, step_size)?;
         if due > 0 {
             self.check_inputs()?;
         }
@@ -223,6 +222,37 @@ impl Autopilot {
             self.take_sample()?;
         }
         Ok(())
+    }
+
+    /// How many samples fall in [time, time + step_size): counted in closed form (and
+    /// corrected for rounding), refused beyond [`MAX_SAMPLES_PER_STEP`] so one call
+    /// never takes unbounded work.
+    fn samples_due(&self, run: &Run, time: f64, step_size: f64) -> Result<u64, String> {
+        let end = time + step_size - 1e-9 * run.sample_period;
+        let first = run.next_sample;
+        let estimate = ((end - run.start_time) / run.sample_period).ceil();
+        if !estimate.is_finite() || estimate - first as f64 > MAX_SAMPLES_PER_STEP as f64 {
+            return Err(format!(
+                "more than {MAX_SAMPLES_PER_STEP} samples of {} s in one call: use shorter communication steps",
+                run.sample_period
+            ));
+        }
+        let mut next = (estimate.max(0.0) as u64).max(first);
+        while next > first && self.sample_time(run, next - 1) >= end {
+            next -= 1;
+        }
+        while self.sample_time(run, next) < end {
+            next += 1;
+        }
+        Ok(next - first)
+    }
+
+    /// Whether [`Autopilot::step`] takes this step (bounded work per call).
+    pub fn check_step(&self, time: f64, step_size: f64) -> Result<(), String> {
+        match self.run.as_ref() {
+            Some(run) if time.is_finite() && step_size.is_finite() => self.samples_due(run, time, step_size).map(|_| ()),
+            _ => Ok(()),
+        }
     }
 
     /// The controller state left by the last sample (for tests of the crate).

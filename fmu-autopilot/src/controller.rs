@@ -29,6 +29,7 @@
 //!   follows at no more than k1.
 
 use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
 
 use crate::alarm::OffHeadingAlarm;
 use crate::angles::{smallest_signed_angle, unwrap_towards, wrap_to_two_pi};
@@ -103,8 +104,9 @@ struct Estimate {
 fn estimate(design: &Design, previous: Option<&ControllerState>, inputs: &Inputs) -> Estimate {
     let (z, reference, setpoint) = match previous {
         None => {
-            // Bumpless start at the measured heading.
-            let heading = inputs.heading;
+            // Bumpless start at the measured heading (taken in [0, 2 pi): an input of
+            // any range, however large, starts the continuous heading near zero).
+            let heading = wrap_to_two_pi(inputs.heading);
             let setpoint = unwrap_towards(heading, inputs.heading_setpoint);
             (
                 [heading, 0.0, 0.0],
@@ -208,5 +210,23 @@ pub fn sample(
         demand_offset,
         alarm,
     };
-    (state, outputs)
+    (rebased_near_zero(state), outputs)
+}
+
+/// Turns past which the continuous headings are moved back by whole turns.
+const REBASE_TURNS: f64 = 4.0;
+
+/// The continuous headings (z1, phi_d, the unwrapped setpoint) moved together by whole
+/// turns once the ship has turned round more than [`REBASE_TURNS`] times, so that a
+/// ship circling for days keeps full precision. Everything the controller computes
+/// depends only on their differences and on angles modulo 2 pi.
+fn rebased_near_zero(mut state: ControllerState) -> ControllerState {
+    let turns = (state.z[0] / TAU).round();
+    if turns.abs() >= REBASE_TURNS {
+        let shift = turns * TAU;
+        state.z[0] -= shift;
+        state.reference.heading -= shift;
+        state.setpoint -= shift;
+    }
+    state
 }

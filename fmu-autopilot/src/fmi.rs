@@ -60,14 +60,17 @@ fn tuned_name(value_reference: u32) -> Option<&'static str> {
 }
 
 /// A calculated Real parameter (all 0 before initialization; a margin that does not
-/// exist is 0, see the model description).
+/// exist is 0, see the model description). closedLoopBandwidth..largestClosedLoopPoleRealPart
+/// are the paper's eq. 44 loop (`Configuration::analysis`), implemented* the loop as
+/// implemented (`Configuration::implemented`).
 fn calculated_real(c: Option<&Configuration>, value_reference: u32) -> Option<f64> {
     let Some(c) = c else {
-        return (vr::CLOSED_LOOP_BANDWIDTH..=vr::TUNED_SERVO_GAIN)
+        return (vr::CLOSED_LOOP_BANDWIDTH..=vr::IMPLEMENTED_LARGEST_CLOSED_LOOP_POLE_REAL_PART)
             .contains(&value_reference)
             .then_some(0.0);
     };
     let a = &c.analysis;
+    let (iu, iy) = (&c.implemented.at_rudder_demand, &c.implemented.at_heading);
     let value = |m: Option<crate::loop_analysis::Margin>| m.map_or(0.0, |m| m.value);
     let frequency = |m: Option<crate::loop_analysis::Margin>| m.map_or(0.0, |m| m.frequency);
     Some(match value_reference {
@@ -85,6 +88,13 @@ fn calculated_real(c: Option<&Configuration>, value_reference: u32) -> Option<f6
         vr::TUNED_CONTROL_GAIN => c.gains.control_gain,
         vr::TUNED_SERVO_RATE_LIMIT => c.gains.servo_rate_limit,
         vr::TUNED_SERVO_GAIN => c.gains.servo_gain,
+        vr::IMPLEMENTED_PHASE_MARGIN => iu.phase_margin.value,
+        vr::IMPLEMENTED_GAIN_CROSSOVER_FREQUENCY => iu.phase_margin.frequency,
+        vr::IMPLEMENTED_GAIN_MARGIN => value(iu.gain_margin),
+        vr::IMPLEMENTED_LOWER_GAIN_MARGIN => value(iu.lower_gain_margin),
+        vr::IMPLEMENTED_SHIP_GAIN_MARGIN => value(iy.gain_margin),
+        vr::IMPLEMENTED_LOWER_SHIP_GAIN_MARGIN => value(iy.lower_gain_margin),
+        vr::IMPLEMENTED_LARGEST_CLOSED_LOOP_POLE_REAL_PART => iu.largest_pole_real_part,
         _ => return None,
     })
 }
@@ -149,6 +159,14 @@ impl Model for Autopilot {
                 self.configuration()
                     .is_some_and(|c| c.analysis.gain_margin.is_some()),
             ),
+            vr::IMPLEMENTED_CLOSED_LOOP_STABLE => Some(
+                self.configuration()
+                    .is_some_and(|c| c.implemented.at_rudder_demand.stable),
+            ),
+            vr::IMPLEMENTED_GAIN_MARGIN_EXISTS => Some(
+                self.configuration()
+                    .is_some_and(|c| c.implemented.at_rudder_demand.gain_margin.is_some()),
+            ),
             _ => None,
         }
     }
@@ -186,6 +204,10 @@ impl Model for Autopilot {
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         Autopilot::initialize(self, start_time)
+    }
+
+    fn check_step(&self, time: f64, step_size: f64) -> Result<(), String> {
+        Autopilot::check_step(self, time, step_size)
     }
 
     fn step(&mut self, time: f64, step_size: f64) -> Result<(), String> {

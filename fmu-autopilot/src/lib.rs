@@ -10,8 +10,10 @@
 //! other way round).
 //!
 //! At initialization: the frequency analysis of section 4 (`loop_analysis`: bandwidth,
-//! margins, poles of the linear loop around the nominal ship) and, when asked for,
-//! the parameter configuration rules of section 5 (`auto_tune`).
+//! margins, poles of the paper's linear loop around the nominal ship), the same for the
+//! loop as implemented (`implemented_loop`: observer fed with the measured rudder,
+//! servo-law actuator) and, when asked for, the parameter configuration rules of
+//! section 5 (`auto_tune`, on the paper's loop).
 
 mod interface {
     include!(concat!(env!("OUT_DIR"), "/interface.rs"));
@@ -27,6 +29,7 @@ pub mod configuration;
 pub mod control_law;
 mod controller;
 mod fmi;
+pub mod implemented_loop;
 pub mod loop_analysis;
 pub mod observer;
 pub mod parameters;
@@ -44,6 +47,8 @@ mod auto_tune_tests;
 mod bumpless_tests;
 #[cfg(test)]
 mod closed_loop_tests;
+#[cfg(test)]
+mod robustness_tests;
 #[cfg(test)]
 mod sampling_tests;
 #[cfg(test)]

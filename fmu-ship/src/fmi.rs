@@ -108,6 +108,10 @@ impl Model for Ship {
 
     /// `time` is not used: the ship keeps its own clock in whole noise cells (see
     /// ship.rs), which is what makes trajectories independent of the step size.
+    fn check_step(&self, _time: f64, step_size: f64) -> Result<(), String> {
+        Ship::check_step(self, step_size)
+    }
+
     fn step(&mut self, _time: f64, step_size: f64) -> Result<(), String> {
         self.advance(step_size)
     }

@@ -38,8 +38,9 @@ use crate::parameters::{self, CalculatedParameters, ShipParameters};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
-/// The most internal steps one call of [`Ship::advance`] takes (116 days at 0.01 s).
-pub const MAX_INTERNAL_STEPS_PER_CALL: f64 = 1e9;
+/// The most internal steps one call of [`Ship::advance`] takes: 1e8 is 11.6 days at
+/// 0.01 s, about ten seconds of work. A longer step is refused (see [`Ship::check_step`]).
+pub const MAX_INTERNAL_STEPS_PER_CALL: f64 = 1e8;
 
 /// A step that ends within this fraction of dt before a cell boundary ends on it
 /// (h = 0.1 with dt = 0.01 is ten full cells, whatever the rounding of 0.1).
@@ -195,6 +196,18 @@ impl Ship {
         self.rudder_command
     }
 
+    /// Whether a step of `step_size` is one the ship takes: bounded work per call (and
+    /// past 2^53 internal steps the loop of [`Ship::advance`] would never end).
+    pub fn check_step(&self, step_size: f64) -> Result<(), String> {
+        let dt = self.parameters.internal_step_size;
+        if step_size / dt > MAX_INTERNAL_STEPS_PER_CALL {
+            return Err(format!(
+                "more than {MAX_INTERNAL_STEPS_PER_CALL:e} internal steps of {dt} s in one call: use shorter communication steps"
+            ));
+        }
+        Ok(())
+    }
+
     /// Advances the ship by `step_size` > 0 (any value) with the rudder command held.
     pub fn advance(&mut self, step_size: f64) -> Result<(), String> {
         if !self.initialized {
@@ -203,14 +216,8 @@ impl Ship {
         if !(step_size > 0.0 && step_size.is_finite()) {
             return Err(format!("step size must be finite and > 0, not {step_size}"));
         }
+        self.check_step(step_size)?;
         let dt = self.parameters.internal_step_size;
-        // Bounded work per call: past 2^53 internal steps `remaining -= to_boundary`
-        // no longer decreases and the loop below would never end.
-        if step_size / dt > MAX_INTERNAL_STEPS_PER_CALL {
-            return Err(format!(
-                "step size {step_size:e} s is more than {MAX_INTERNAL_STEPS_PER_CALL:e} internal steps of {dt} s"
-            ));
-        }
         let snap = BOUNDARY_SNAP * dt;
         let dynamics = parameters::dynamics(&self.parameters, &self.calculated);
         let mut remaining = step_size;

@@ -1,0 +1,73 @@
+//! Inputs and steps a host may send that the paper never thinks of: a huge step, an
+//! absurd heading, a ship circling for days.
+
+use crate::autopilot::{Autopilot, MAX_SAMPLES_PER_STEP};
+use crate::test_ship::{closed_loop, started_autopilot, TestShip};
+use std::f64::consts::TAU;
+
+#[test]
+fn a_step_with_too_many_samples_is_refused_at_once_and_changes_nothing() {
+    let ship = TestShip::full_load(0.0);
+    let mut autopilot = started_autopilot(&ship, 1.0);
+    let before = autopilot.clone();
+    let started = std::time::Instant::now();
+    for step in [1e300, f64::MAX, 0.1 * (MAX_SAMPLES_PER_STEP as f64 + 10.0)] {
+        let refused = autopilot.check_step(0.0, step).unwrap_err();
+        assert!(refused.contains("samples"), "{refused}");
+        assert!(autopilot.step(0.0, step).is_err());
+    }
+    assert!(started.elapsed().as_secs() < 2, "refused without working through the samples");
+    assert_eq!(autopilot, before);
+    assert!(autopilot.check_step(0.0, 1000.0).is_ok());
+}
+
+#[test]
+fn the_closed_form_sample_count_matches_counting_one_by_one() {
+    for (start, h) in [(0.0, 0.1), (0.0, 0.05), (0.3, 0.7), (1e5, 0.03), (0.0, 123.456)] {
+        let mut one_step = Autopilot::new();
+        one_step.initialize(start).unwrap();
+        let mut many = one_step.clone();
+        one_step.step(start, h * 10.0).unwrap();
+        let mut t = start;
+        for _ in 0..10 {
+            many.step(t, h).unwrap();
+            t += h;
+        }
+        assert_eq!(one_step.samples_taken(), many.samples_taken(), "start {start}, h {h}");
+        let expected = ((h * 10.0 - 1e-9 * 0.1) / 0.1).ceil() as u64;
+        assert_eq!(one_step.samples_taken(), expected, "start {start}, h {h}");
+    }
+}
+
+#[test]
+fn an_absurd_heading_does_not_freeze_the_controller() {
+    let mut ship = TestShip::full_load(0.0);
+    let mut autopilot = started_autopilot(&ship, 0.5);
+    autopilot.inputs.heading = 1e300;
+    autopilot.step(0.0, 0.1).unwrap();
+    let records = closed_loop(&mut autopilot, &mut ship, 0.5, 0.1, 600.0, 0.1);
+    let last = records.last().unwrap();
+    assert!(last.outputs.rudder_command.is_finite());
+    assert!((ship.heading - 0.5).abs() < 1f64.to_radians(), "turned to 0.5 rad: {}", ship.heading);
+}
+
+#[test]
+fn a_ship_circling_for_many_turns_keeps_steering_precisely() {
+    // The setpoint moves on by a quarter turn every 100 s, so the ship circles; after
+    // 40 turns the continuous headings have been re-based and it still holds course.
+    let mut ship = TestShip::full_load(0.0);
+    let mut autopilot = started_autopilot(&ship, 0.0);
+    let mut setpoint = 0.0;
+    let mut time = 0.0;
+    for _ in 0..160 {
+        setpoint = (setpoint + TAU / 4.0) % TAU;
+        closed_loop(&mut autopilot, &mut ship, setpoint, time, 100.0, 1.0);
+        time += 100.0;
+    }
+    assert!(ship.heading > 30.0 * TAU, "circled: {} turns", ship.heading / TAU);
+    closed_loop(&mut autopilot, &mut ship, setpoint, time, 600.0, 1.0);
+    let error = crate::angles::smallest_signed_angle(ship.heading - setpoint);
+    assert!(error.abs() < 0.5f64.to_radians(), "holds the last setpoint: {error}");
+    let z1 = autopilot.controller_state().unwrap().z[0];
+    assert!(z1.abs() < 5.0 * TAU, "the observer heading was re-based: {z1}");
+}
