@@ -47,6 +47,8 @@ pub struct Instance<M: Model> {
     pub(crate) initialized_view: Option<M>,
     /// Value references of the Real outputs, checked for finiteness after every step.
     real_outputs: Arc<[u32]>,
+    /// The FMU states handed out (freed with the instance at the latest).
+    pub(crate) snapshots: crate::snapshot::Registry<M>,
     pub logger: Logger,
 }
 
@@ -62,6 +64,7 @@ impl<M: Model> Instance<M> {
             .collect();
         Ok(Instance {
             real_outputs,
+            snapshots: Default::default(),
             description,
             model,
             state: State::Instantiated,
@@ -86,6 +89,11 @@ impl<M: Model> Instance<M> {
 
     pub fn description(&self) -> &ModelDescription {
         &self.description
+    }
+
+    /// How many FMU states this instance has handed out and not yet had freed.
+    pub fn outstanding_fmu_states(&self) -> usize {
+        self.snapshots.len()
     }
 
     pub(crate) fn require(&self, call: Call) -> CallResult {

@@ -6,25 +6,15 @@ use crate::instance::{CallError, CallResult, Experiment, Instance};
 use crate::machine::{Call, State};
 use crate::model::Model;
 use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+use std::ffi::c_void;
 
 /// First bytes of every serialized state of this layer.
 const MAGIC: &[u8; 8] = b"RSFMI2ST";
 /// Bump when the layout of `Snapshot` or of any model's serialized fields changes.
 pub const FORMAT_VERSION: u32 = 1;
-/// Marks a live snapshot allocated by this layer.
-const SNAPSHOT_TAG: u64 = 0x5348_4950_5354_4154;
-
-/// The common first fields of every snapshot, whatever the model, so a pointer can be
-/// checked before it is read as the snapshot of a particular model.
-#[repr(C)]
-pub struct SnapshotHeader {
-    tag: u64,
-    guid_hash: u64,
-}
-
-#[repr(C)]
+/// One FMU state: a copy of everything the instance is.
 pub struct Snapshot<M: Model> {
-    header: SnapshotHeader,
     body: SnapshotBody<M>,
 }
 
@@ -37,6 +27,49 @@ struct SnapshotBody<M: Model> {
     time: f64,
 }
 
+/// The FMU states an instance has handed out, by address. An `fmi2FMUstate` is valid
+/// exactly when it is a key here, so a pointer from another instance or FMU, or one
+/// already freed, is recognised without reading it; fmi2FreeInstance frees what the
+/// importer did not.
+pub struct Registry<M: Model> {
+    live: HashMap<usize, Box<Snapshot<M>>>,
+}
+
+impl<M: Model> Default for Registry<M> {
+    fn default() -> Self {
+        Registry { live: HashMap::new() }
+    }
+}
+
+impl<M: Model> Registry<M> {
+    fn insert(&mut self, snapshot: Box<Snapshot<M>>) -> *mut c_void {
+        let address = &*snapshot as *const Snapshot<M> as *mut c_void;
+        self.live.insert(address as usize, snapshot);
+        address
+    }
+
+    fn get(&mut self, pointer: *mut c_void) -> CallResult<&mut Snapshot<M>> {
+        if pointer.is_null() {
+            return Err(CallError::Refused("FMUstate is NULL".into()));
+        }
+        self.live.get_mut(&(pointer as usize)).map(|b| &mut **b).ok_or_else(|| {
+            CallError::Refused(
+                "FMUstate is not a live FMU state of this instance (it belongs to another FMU or instance, or was freed)"
+                    .into(),
+            )
+        })
+    }
+
+    /// How many FMU states are outstanding.
+    pub fn len(&self) -> usize {
+        self.live.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.live.is_empty()
+    }
+}
+
 fn fnv1a64(bytes: &[u8]) -> u64 {
     let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
     for b in bytes {
@@ -47,10 +80,6 @@ fn fnv1a64(bytes: &[u8]) -> u64 {
 }
 
 impl<M: Model> Instance<M> {
-    fn guid_hash(&self) -> u64 {
-        crate::model_tag::<M>()
-    }
-
     fn body(&self) -> SnapshotBody<M> {
         SnapshotBody {
             model: self.model.clone(),
@@ -68,54 +97,50 @@ impl<M: Model> Instance<M> {
         self.initialized_view = None;
     }
 
-    /// fmi2GetFMUstate, into a new snapshot or over an existing one of this FMU.
-    pub fn get_fmu_state(&self, existing: Option<&mut Snapshot<M>>) -> CallResult<Option<Box<Snapshot<M>>>> {
+    /// fmi2GetFMUstate: a new FMU state, or over `existing` (one of this instance's).
+    pub fn get_fmu_state(&mut self, existing: *mut c_void) -> CallResult<*mut c_void> {
         self.require(Call::FmuState)?;
         let body = self.body();
-        match existing {
-            Some(snapshot) => {
-                snapshot.body = body;
-                Ok(None)
-            }
-            None => Ok(Some(Box::new(Snapshot {
-                header: SnapshotHeader { tag: SNAPSHOT_TAG, guid_hash: self.guid_hash() },
-                body,
-            }))),
+        if existing.is_null() {
+            Ok(self.snapshots.insert(Box::new(Snapshot { body })))
+        } else {
+            self.snapshots.get(existing)?.body = body;
+            Ok(existing)
         }
     }
 
-    pub fn set_fmu_state(&mut self, snapshot: &Snapshot<M>) -> CallResult {
+    pub fn set_fmu_state(&mut self, pointer: *mut c_void) -> CallResult {
         self.require(Call::FmuState)?;
-        self.restore(snapshot.body.clone());
+        let body = self.snapshots.get(pointer)?.body.clone();
+        self.restore(body);
         Ok(())
     }
 
-    /// Checks that a pointer handed in as an FMU state is a live snapshot of this FMU.
-    ///
-    /// # Safety
-    /// `pointer` must be NULL or point to readable memory of at least the header's size.
-    pub unsafe fn snapshot_from_pointer<'a>(&self, pointer: *mut std::ffi::c_void) -> CallResult<&'a mut Snapshot<M>> {
-        if pointer.is_null() {
-            return Err(CallError::Refused("FMUstate is NULL".into()));
-        }
-        let header = &*(pointer as *const SnapshotHeader);
-        if header.tag != SNAPSHOT_TAG {
-            return Err(CallError::Refused("FMUstate is not a live FMU state of this FMU (freed or foreign)".into()));
-        }
-        if header.guid_hash != self.guid_hash() {
-            return Err(CallError::Refused(format!(
-                "FMUstate belongs to another FMU, not to {}",
-                self.description.model_identifier
-            )));
-        }
-        Ok(&mut *(pointer as *mut Snapshot<M>))
+    /// fmi2FreeFMUstate of one of this instance's FMU states.
+    pub fn free_fmu_state(&mut self, pointer: *mut c_void) -> CallResult {
+        self.require(Call::FmuState)?;
+        self.snapshots.get(pointer)?;
+        self.snapshots.live.remove(&(pointer as usize));
+        Ok(())
     }
 
-    /// The serialized form of a snapshot.
-    pub fn serialize_snapshot(&self, snapshot: &Snapshot<M>) -> CallResult<Vec<u8>> {
+    /// The serialized form of one of this instance's FMU states.
+    pub fn serialize_fmu_state(&mut self, pointer: *mut c_void) -> CallResult<Vec<u8>> {
         self.require(Call::FmuState)?;
-        let payload = serde_json::to_vec(&snapshot.body)
+        let body = &self.snapshots.get(pointer)?.body;
+        let payload = serde_json::to_vec(body)
             .map_err(|e| CallError::Failed(format!("cannot serialize the FMU state: {e}")))?;
+        Ok(self.frame(&payload))
+    }
+
+    /// fmi2DeSerializeFMUstate: a new FMU state of this instance from bytes.
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> CallResult<*mut c_void> {
+        let snapshot = self.deserialize_snapshot(bytes)?;
+        Ok(self.snapshots.insert(snapshot))
+    }
+
+    /// The payload framed: magic, format version, GUID, length, payload, checksum.
+    fn frame(&self, payload: &[u8]) -> Vec<u8> {
         let guid = self.description.guid.as_bytes();
         let mut bytes = Vec::with_capacity(payload.len() + guid.len() + 32);
         bytes.extend_from_slice(MAGIC);
@@ -123,15 +148,15 @@ impl<M: Model> Instance<M> {
         bytes.extend_from_slice(&(guid.len() as u32).to_le_bytes());
         bytes.extend_from_slice(guid);
         bytes.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-        bytes.extend_from_slice(&payload);
+        bytes.extend_from_slice(payload);
         let checksum = fnv1a64(&bytes);
         bytes.extend_from_slice(&checksum.to_le_bytes());
-        Ok(bytes)
+        bytes
     }
 
     /// fmi2DeSerializeFMUstate: a new snapshot from bytes, refused unless they are an
     /// intact state of this very FMU in this format version.
-    pub fn deserialize_snapshot(&self, bytes: &[u8]) -> CallResult<Box<Snapshot<M>>> {
+    fn deserialize_snapshot(&self, bytes: &[u8]) -> CallResult<Box<Snapshot<M>>> {
         self.require(Call::FmuState)?;
         let refuse = |why: &str| CallError::Refused(format!("serialized FMU state refused: {why}"));
         let mut reader = Reader { bytes, at: 0 };
@@ -164,18 +189,7 @@ impl<M: Model> Instance<M> {
         }
         let body: SnapshotBody<M> = serde_json::from_slice(payload)
             .map_err(|e| refuse(&format!("unreadable content ({e})")))?;
-        Ok(Box::new(Snapshot {
-            header: SnapshotHeader { tag: SNAPSHOT_TAG, guid_hash: self.guid_hash() },
-            body,
-        }))
-    }
-}
-
-impl<M: Model> Drop for Snapshot<M> {
-    fn drop(&mut self) {
-        // A freed snapshot that is handed in again is recognised as not live (as far as
-        // the allocator leaves the memory alone, which is all a C API can do).
-        self.header.tag = 0;
+        Ok(Box::new(Snapshot { body }))
     }
 }
 

@@ -296,3 +296,28 @@ fn null_and_foreign_components_are_refused() {
         abi::free_instance::<C>(std::ptr::null_mut());
     }
 }
+
+#[test]
+fn fmu_states_belong_to_their_instance_and_go_with_it() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let a = ready(&f);
+    let b = ready(&f);
+    unsafe {
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::get_fmu_state::<C>(a, &mut state));
+        let mut second: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::get_fmu_state::<C>(a, &mut second));
+        assert_eq!(abi::set_fmu_state::<C>(b, state), fmi2Status::fmi2Error);
+        assert!(log.errors()[0].contains("not a live FMU state of this instance"), "{:?}", log.errors());
+        let mut freed = second;
+        ok(abi::free_fmu_state::<C>(a, &mut freed));
+        assert_eq!(abi::set_fmu_state::<C>(a, second), fmi2Status::fmi2Error, "freed");
+        ok(abi::set_fmu_state::<C>(a, state));
+        let component = abi::component::<C>(a).unwrap();
+        assert_eq!(component.instance.outstanding_fmu_states(), 1);
+        // The importer never frees `state`: fmi2FreeInstance does (valgrind sees no leak).
+        abi::free_instance::<C>(a);
+        abi::free_instance::<C>(b);
+    }
+}

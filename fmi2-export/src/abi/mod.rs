@@ -32,6 +32,8 @@ pub struct Component<M: Model> {
 
 impl<M: Model> Drop for Component<M> {
     fn drop(&mut self) {
+        // Best effort only: a component used after fmi2FreeInstance is undefined
+        // behaviour whatever we do; clearing the tag makes it likelier to be refused.
         self.tag = 0;
     }
 }

@@ -1,4 +1,6 @@
 //! fmi2GetFMUstate, SetFMUstate, FreeFMUstate and the three serialization functions.
+//! An `fmi2FMUstate` is an address the instance keeps in its registry of FMU states,
+//! so these functions never read through a pointer the importer hands in.
 
 use super::{slice, slice_mut, with_instance};
 use crate::ffi::*;
@@ -16,13 +18,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, fmu_state: *mut fmi2FMUs
         if fmu_state.is_null() {
             return Err(null("the FMUstate pointer"));
         }
-        if (*fmu_state).is_null() {
-            let snapshot = instance.get_fmu_state(None)?.expect("a new snapshot");
-            *fmu_state = Box::into_raw(snapshot) as fmi2FMUstate;
-        } else {
-            let existing = instance.snapshot_from_pointer(*fmu_state)?;
-            instance.get_fmu_state(Some(existing))?;
-        }
+        *fmu_state = instance.get_fmu_state(*fmu_state)?;
         Ok(())
     })
 }
@@ -30,10 +26,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, fmu_state: *mut fmi2FMUs
 /// # Safety
 /// As the standard describes the arguments.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, fmu_state: fmi2FMUstate) -> fmi2Status {
-    with_instance::<M>(c, "fmi2SetFMUstate", |instance| {
-        let snapshot = instance.snapshot_from_pointer(fmu_state)?;
-        instance.set_fmu_state(snapshot)
-    })
+    with_instance::<M>(c, "fmi2SetFMUstate", |instance| instance.set_fmu_state(fmu_state))
 }
 
 /// # Safety
@@ -46,8 +39,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, fmu_state: *mut fmi2FMU
         if (*fmu_state).is_null() {
             return Ok(());
         }
-        let snapshot = instance.snapshot_from_pointer(*fmu_state)?;
-        drop(Box::from_raw(snapshot as *mut crate::snapshot::Snapshot<M>));
+        instance.free_fmu_state(*fmu_state)?;
         *fmu_state = std::ptr::null_mut();
         Ok(())
     })
@@ -60,8 +52,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, fmu_state: f
         if size.is_null() {
             return Err(null("size"));
         }
-        let snapshot = instance.snapshot_from_pointer(fmu_state)?;
-        *size = instance.serialize_snapshot(snapshot)?.len();
+        *size = instance.serialize_fmu_state(fmu_state)?.len();
         Ok(())
     })
 }
@@ -75,8 +66,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     size: usize,
 ) -> fmi2Status {
     with_instance::<M>(c, "fmi2SerializeFMUstate", |instance| {
-        let snapshot = instance.snapshot_from_pointer(fmu_state)?;
-        let bytes = instance.serialize_snapshot(snapshot)?;
+        let bytes = instance.serialize_fmu_state(fmu_state)?;
         if size != bytes.len() {
             return Err(CallError::Refused(format!(
                 "size is {size} bytes but the state takes {} (ask fmi2SerializedFMUstateSize)",
@@ -102,8 +92,7 @@ pub unsafe fn de_serialize_fmu_state<M: Model>(
             return Err(null("the FMUstate pointer"));
         }
         let bytes = slice(serialized_state as *const u8, size, "serializedState")?;
-        let snapshot = instance.deserialize_snapshot(bytes)?;
-        *fmu_state = Box::into_raw(snapshot) as fmi2FMUstate;
+        *fmu_state = instance.deserialize_fmu_state(bytes)?;
         Ok(())
     })
 }
