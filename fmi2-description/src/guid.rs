@@ -1,12 +1,17 @@
 //! The GUID of an FMU: a hash of its model-description template, so that the binary
 //! (which computes it at build time) and the packaged XML can never disagree.
 
-/// 64-bit FNV-1a with a chosen offset basis.
-fn fnv1a(bytes: &[u8], offset_basis: u64) -> u64 {
+/// The offset basis of 64-bit FNV-1a.
+pub const FNV_OFFSET_BASIS: u64 = 0xcbf2_9ce4_8422_2325;
+
+/// 64-bit FNV-1a of `bytes` from `offset_basis`; usable in constants.
+pub const fn fnv1a(bytes: &[u8], offset_basis: u64) -> u64 {
     let mut hash = offset_basis;
-    for byte in bytes {
-        hash ^= u64::from(*byte);
+    let mut i = 0;
+    while i < bytes.len() {
+        hash ^= bytes[i] as u64;
         hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
+        i += 1;
     }
     hash
 }
@@ -15,7 +20,7 @@ fn fnv1a(bytes: &[u8], offset_basis: u64) -> u64 {
 /// the template text (line endings normalised, so a checkout on Windows agrees).
 pub fn guid_of_template(template: &str) -> String {
     let normalised = template.replace("\r\n", "\n");
-    let high = fnv1a(normalised.as_bytes(), 0xcbf2_9ce4_8422_2325);
+    let high = fnv1a(normalised.as_bytes(), FNV_OFFSET_BASIS);
     let low = fnv1a(normalised.as_bytes(), 0x6c62_272e_07bb_0142);
     format!(
         "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",

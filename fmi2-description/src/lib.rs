@@ -13,7 +13,7 @@ mod guid;
 mod parse;
 
 pub use codegen::rust_constants;
-pub use guid::guid_of_template;
+pub use guid::{fnv1a, guid_of_template, FNV_OFFSET_BASIS};
 pub use parse::{parse, ParseError};
 
 /// The FMI 2.0 base type of a scalar variable. Enumerations are read and written

@@ -22,24 +22,12 @@ pub use instance::{CallError, CallResult, Instance};
 pub use model::Model;
 pub use values::Value;
 
-/// FNV-1a of a byte string, usable in constants.
-pub const fn const_hash(bytes: &[u8]) -> u64 {
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    let mut i = 0;
-    while i < bytes.len() {
-        hash ^= bytes[i] as u64;
-        hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
-        i += 1;
-    }
-    hash
-}
-
 trait ModelTag {
     const TAG: u64;
 }
 
 impl<M: Model> ModelTag for M {
-    const TAG: u64 = const_hash(M::MODEL_DESCRIPTION.as_bytes());
+    const TAG: u64 = fmi2_description::fnv1a(M::MODEL_DESCRIPTION.as_bytes(), fmi2_description::FNV_OFFSET_BASIS);
 }
 
 /// A number that tells the models of this layer apart, computed at compile time from

@@ -71,12 +71,7 @@ impl<M: Model> Registry<M> {
 }
 
 fn fnv1a64(bytes: &[u8]) -> u64 {
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in bytes {
-        hash ^= u64::from(*b);
-        hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    hash
+    fmi2_description::fnv1a(bytes, fmi2_description::FNV_OFFSET_BASIS)
 }
 
 impl<M: Model> Instance<M> {
