@@ -152,13 +152,36 @@ pub struct ModelDescription {
     pub log_categories: Vec<String>,
     pub variables: Vec<Variable>,
     pub default_stop_time: Option<f64>,
+    /// (access type, value reference, index into `variables`), sorted.
+    pub reference_index: Vec<(u8, u32, usize)>,
+}
+
+fn access_rank(access: BaseType) -> u8 {
+    match access {
+        BaseType::Real => 0,
+        BaseType::Integer | BaseType::Enumeration => 1,
+        BaseType::Boolean => 2,
+        BaseType::String => 3,
+    }
 }
 
 impl ModelDescription {
     pub fn variable(&self, value_reference: u32, access: BaseType) -> Option<&Variable> {
-        self.variables
+        let key = (access_rank(access), value_reference);
+        let at = self.reference_index.binary_search_by_key(&key, |&(rank, vr, _)| (rank, vr)).ok()?;
+        self.variables.get(self.reference_index[at].2)
+    }
+
+    /// Sorts the lookup table of [`ModelDescription::variable`]; call after changing
+    /// `variables`.
+    pub fn index_references(&mut self) {
+        self.reference_index = self
+            .variables
             .iter()
-            .find(|v| v.value_reference == value_reference && v.access_type() == access)
+            .enumerate()
+            .map(|(i, v)| (access_rank(v.access_type()), v.value_reference, i))
+            .collect();
+        self.reference_index.sort_unstable();
     }
 
     pub fn by_name(&self, name: &str) -> Option<&Variable> {

@@ -99,6 +99,7 @@ pub fn parse(xml: &str) -> Result<ModelDescription, ParseError> {
         log_categories: Vec::new(),
         variables: Vec::new(),
         default_stop_time: None,
+        reference_index: Vec::new(),
     };
     let mut enumerations: HashMap<String, Vec<(String, i32)>> = HashMap::new();
     let mut current_type: Option<String> = None;
@@ -200,6 +201,7 @@ pub fn parse(xml: &str) -> Result<ModelDescription, ParseError> {
         return err("no CoSimulation element with a modelIdentifier");
     }
     check_unique_references(&description.variables)?;
+    description.index_references();
     Ok(description)
 }
 

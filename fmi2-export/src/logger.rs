@@ -16,6 +16,8 @@ pub struct Logger {
     instance_name: CString,
     /// Each declared category and whether it is on.
     categories: Vec<(String, bool)>,
+    /// Whether logCalls is on (asked at every call, so kept apart).
+    calls_on: bool,
     logging_on_at_instantiation: bool,
 }
 
@@ -36,6 +38,7 @@ impl Logger {
             environment,
             instance_name: to_c_string(instance_name),
             categories: declared.iter().map(|c| (c.clone(), false)).collect(),
+            calls_on: false,
             logging_on_at_instantiation: logging_on,
         };
         logger.reset();
@@ -49,6 +52,7 @@ impl Logger {
         for (name, on) in &mut self.categories {
             *on = name != CATEGORY_CALLS || logging_on;
         }
+        self.calls_on = self.is_on(CATEGORY_CALLS);
     }
 
     /// fmi2SetDebugLogging. An empty list applies to every category. An unknown name
@@ -66,6 +70,7 @@ impl Logger {
                 *on = logging_on;
             }
         }
+        self.calls_on = self.is_on(CATEGORY_CALLS);
         Ok(())
     }
 
@@ -82,7 +87,9 @@ impl Logger {
     }
 
     pub fn call(&self, message: &str) {
-        self.log(fmi2Status::fmi2OK, CATEGORY_CALLS, message);
+        if self.calls_on {
+            self.log(fmi2Status::fmi2OK, CATEGORY_CALLS, message);
+        }
     }
 
     pub fn log(&self, status: fmi2Status, category: &str, message: &str) {

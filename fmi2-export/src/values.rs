@@ -88,15 +88,15 @@ fn check_value(variable: &Variable, value: Value) -> Result<(), String> {
         }
         Value::Boolean(_) => return Ok(()),
     };
-    let unit = variable.unit.as_deref().map(|u| format!(" {u}")).unwrap_or_default();
+    let unit = || variable.unit.as_deref().map(|u| format!(" {u}")).unwrap_or_default();
     if let Some(min) = variable.min {
         if number < min {
-            return Err(format!("must be >= {min}{unit} (min of the model description), got {number}"));
+            return Err(format!("must be >= {min}{} (min of the model description), got {number}", unit()));
         }
     }
     if let Some(max) = variable.max {
         if number > max {
-            return Err(format!("must be <= {max}{unit} (max of the model description), got {number}"));
+            return Err(format!("must be <= {max}{} (max of the model description), got {number}", unit()));
         }
     }
     Ok(())
