@@ -49,12 +49,17 @@
 
   <DefaultExperiment startTime="0" stopTime="600" stepSize="0.1"/>
 
-  <!-- Value references: Reals 0-2 inputs, 3-10 outputs, 11-31 parameters, 32-45
-       calculated parameters; Booleans 0-1 outputs, 2 parameter, 3-4 calculated
+  <!-- Value references: Reals 0-2 inputs, 3-10 outputs, 11-31 parameters, 32-52
+       calculated parameters; Booleans 0-1 outputs, 2 parameter, 3-6 calculated
        parameters; Integer 0 parameter (each type is a separate namespace).
        The calculated parameters are worked out in fmi2ExitInitializationMode (and
        previewed in initialization mode) from the parameters then, and stay fixed: the
-       section 4 analysis is of the gains in use at initialization. The Real outputs are discrete: in Co-Simulation
+       section 4 analysis is of the gains in use at initialization. Two loops are
+       analysed: the paper's eq. 44 loop (observer fed with the demand u, steering
+       machine lag 1/(T_E s + 1); closedLoopBandwidth to largestClosedLoopPoleRealPart,
+       the model autoTune designs with), and the loop as implemented (implemented*:
+       observer fed with the measured rudder, servo-law actuator a/(s + a), a =
+       servoRateLimit servoGain, continuous-time, linearized). The Real outputs are discrete: in Co-Simulation
        that is the standard's convention for a sampled-data system whose values change
        only at its sample instants, and they are held in between. -->
   <ModelVariables>
@@ -203,11 +208,11 @@
       <Real unit="rad" displayUnit="deg" start="0.4363323129985824" min="0" max="1.5707963267948966"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="closedLoopBandwidth" valueReference="32" causality="calculatedParameter" variability="fixed" initial="calculated" description="Highest frequency where |L/(1+L)| of eq. 38 is -3 dB (L = C Gp of eq. 44, corrected eq. 40, nominal ship)">
+    <ScalarVariable name="closedLoopBandwidth" valueReference="32" causality="calculatedParameter" variability="fixed" initial="calculated" description="Highest frequency where |L/(1+L)| of eq. 38 is -3 dB (L = C Gp of eq. 44, corrected eq. 40, nominal ship; the paper's loop: observer fed with u, T_E lag)">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="gainMargin" valueReference="33" causality="calculatedParameter" variability="fixed" initial="calculated" description="Upper gain margin: factor by which the loop gain may grow before instability (0 when gainMarginExists is false)">
+    <ScalarVariable name="gainMargin" valueReference="33" causality="calculatedParameter" variability="fixed" initial="calculated" description="Upper gain margin of the paper's eq. 44 loop (observer fed with u, T_E lag; autoTune's design model): factor by which the loop gain, i.e. K, may grow before instability (0 when gainMarginExists is false). For the loop as implemented see implemented*">
       <Real/>
     </ScalarVariable>
     <!-- 39 -->
@@ -219,7 +224,7 @@
       <Boolean/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="lowerGainMargin" valueReference="35" causality="calculatedParameter" variability="fixed" initial="calculated" description="Lower gain margin (&lt; 1): factor to which the loop gain may fall before instability (the loop has a double integrator: conditionally stable); 0 when the gain may fall to zero or the closed loop is unstable">
+    <ScalarVariable name="lowerGainMargin" valueReference="35" causality="calculatedParameter" variability="fixed" initial="calculated" description="Lower gain margin (&lt; 1) of the paper's eq. 44 loop: factor to which the loop gain, i.e. K, may fall before instability (the loop has a double integrator: conditionally stable); 0 when the gain may fall to zero or the closed loop is unstable">
       <Real/>
     </ScalarVariable>
     <!-- 42 -->
@@ -227,7 +232,7 @@
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="phaseMargin" valueReference="37" causality="calculatedParameter" variability="fixed" initial="calculated" description="Smallest phase margin 180 deg + arg L over the gain crossovers (always exists; negative or meaningless when closedLoopStable is false)">
+    <ScalarVariable name="phaseMargin" valueReference="37" causality="calculatedParameter" variability="fixed" initial="calculated" description="Smallest phase margin 180 deg + arg L over the gain crossovers of the paper's eq. 44 loop (observer fed with u, T_E lag; always exists; negative or meaningless when closedLoopStable is false)">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 44 -->
@@ -235,7 +240,7 @@
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="closedLoopStable" valueReference="4" causality="calculatedParameter" variability="fixed" initial="calculated" description="All poles of the linear closed loop of section 4 (eq. 43) lie in the open left half plane">
+    <ScalarVariable name="closedLoopStable" valueReference="4" causality="calculatedParameter" variability="fixed" initial="calculated" description="All poles of the paper's linear closed loop of section 4 (eq. 43; observer fed with u, T_E lag) lie in the open left half plane">
       <Boolean/>
     </ScalarVariable>
     <!-- 46 -->
@@ -265,6 +270,42 @@
     <!-- 52 -->
     <ScalarVariable name="tunedServoGain" valueReference="45" causality="calculatedParameter" variability="fixed" initial="calculated" description="Servo law k2 in use: autoTune's 1/k1, else servoGain at initialization">
       <Real unit="1/rad"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="implementedPhaseMargin" valueReference="46" causality="calculatedParameter" variability="fixed" initial="calculated" description="Phase margin of the loop as implemented: observer fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, continuous-time, linearized, broken at the rudder demand delta_d: the smallest 180 deg + arg L_u over its gain crossovers (negative or meaningless when implementedClosedLoopStable is false)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="implementedGainCrossoverFrequency" valueReference="47" causality="calculatedParameter" variability="fixed" initial="calculated" description="Frequency of implementedPhaseMargin, where |L_u| = 1">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="implementedGainMargin" valueReference="48" causality="calculatedParameter" variability="fixed" initial="calculated" description="Upper gain margin of the loop as implemented: observer fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, continuous-time, linearized, broken at the rudder demand: factor by which the actuator gain (rudder per demand, seen by ship and observer) may grow before instability (0 when implementedGainMarginExists is false)">
+      <Real/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="implementedGainMarginExists" valueReference="5" causality="calculatedParameter" variability="fixed" initial="calculated" description="False when the implemented closed loop is unstable, or when no phase crossover of L_u limits the gain (infinite gain margin; implementedClosedLoopStable tells which)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="implementedLowerGainMargin" valueReference="49" causality="calculatedParameter" variability="fixed" initial="calculated" description="Lower gain margin (&lt; 1) of the loop as implemented: observer fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, continuous-time, linearized, broken at the rudder demand: factor to which the actuator gain may fall before instability; 0 when it may fall to zero or the closed loop is unstable">
+      <Real/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="implementedShipGainMargin" valueReference="50" causality="calculatedParameter" variability="fixed" initial="calculated" description="Factor by which the ship's K may grow before the loop as implemented: observer fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, continuous-time, linearized goes unstable (its gain margin broken at the heading measurement, where L is proportional to K); 0 when K may grow without bound or the closed loop is unstable">
+      <Real/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="implementedLowerShipGainMargin" valueReference="51" causality="calculatedParameter" variability="fixed" initial="calculated" description="Factor (&lt; 1) to which the ship's K may fall before the loop as implemented: observer fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, continuous-time, linearized goes unstable (lower gain margin broken at the heading measurement); 0 when K may fall to zero or the closed loop is unstable">
+      <Real/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="implementedClosedLoopStable" valueReference="6" causality="calculatedParameter" variability="fixed" initial="calculated" description="All poles of the loop as implemented: observer fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, continuous-time, linearized lie in the open left half plane">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="implementedLargestClosedLoopPoleRealPart" valueReference="52" causality="calculatedParameter" variability="fixed" initial="calculated" description="Largest real part of the closed-loop poles of the loop as implemented: observer fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, continuous-time, linearized (&lt; 0 when stable)">
+      <Real unit="1/s"/>
     </ScalarVariable>
   </ModelVariables>
 
@@ -314,6 +355,15 @@
       <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,12 @@
 an independent computation in numpy: the LESO (eq. 14) and control law (eq. 16) as a
 state-space controller solved at each frequency (not the transfer-function coefficients
 of eq. 40), crossovers found on a dense grid and refined by bisection, closed-loop poles
-as eigenvalues of the time-domain loop; and autoTune's closed loops in co-simulation."""
+as eigenvalues of the time-domain loop; and autoTune's closed loops in co-simulation.
+
+Two loops: the paper's eq. 44 loop (observer fed with u, steering lag T_E; `Loop`), and
+the loop as implemented (observer fed with the measured rudder, servo law driving the
+steering machine; `ImplementedLoop`, the FMU's implemented* values), whose K-stability
+limit is also checked by co-simulating the two FMUs."""
 
 import math
 
@@ -21,6 +26,10 @@ ANALYSIS = ("closedLoopBandwidth", "gainMargin", "gainMarginExists", "phaseCross
             "closedLoopStable", "largestClosedLoopPoleRealPart", "maxControlBandwidth",
             "tunedObserverBandwidth", "tunedControlBandwidth", "tunedControlGain",
             "tunedServoRateLimit", "tunedServoGain")
+IMPLEMENTED = ("implementedPhaseMargin", "implementedGainCrossoverFrequency", "implementedGainMargin",
+               "implementedGainMarginExists", "implementedLowerGainMargin", "implementedShipGainMargin",
+               "implementedLowerShipGainMargin", "implementedClosedLoopStable",
+               "implementedLargestClosedLoopPoleRealPart")
 
 
 class Loop:
@@ -53,38 +62,87 @@ class Loop:
         a[3:, 2] = self.l
         return np.linalg.eigvals(a)
 
-    def crossings(self, g):
-        """Frequencies where g(L(jw)) changes sign, dense grid + bisection."""
-        w = np.logspace(-5, 2, 100001)
-        v = np.sign(g(self.L(w)))
-        found = []
-        for i in np.nonzero(np.diff(v))[0]:
-            lo, hi = w[i], w[i + 1]
-            for _ in range(80):
-                mid = 0.5 * (lo + hi)
-                if np.sign(g(self.L(mid)))[0] == v[i]:
-                    lo = mid
-                else:
-                    hi = mid
-            found.append(0.5 * (lo + hi))
-        return found
+    def analyse(self):
+        result = margins(self.L, max(self.poles().real))
+        result["bandwidth"] = crossings(self.L, lambda l: np.abs(l / (1 + l)) - 0.5**0.5)[-1]
+        return result
+
+
+def crossings(L, g):
+    """Frequencies where g(L(jw)) changes sign, dense grid + bisection."""
+    w = np.logspace(-5, 2, 100001)
+    v = np.sign(g(L(w)))
+    found = []
+    for i in np.nonzero(np.diff(v))[0]:
+        lo, hi = w[i], w[i + 1]
+        for _ in range(80):
+            mid = 0.5 * (lo + hi)
+            if np.sign(g(L(mid)))[0] == v[i]:
+                lo = mid
+            else:
+                hi = mid
+        found.append(0.5 * (lo + hi))
+    return found
+
+
+def margins(L, pole):
+    """Phase margin, gain margins both ways (None: none) of the loop L, by definition."""
+    gc = crossings(L, lambda l: np.abs(l) - 1)
+    pc = [w for w in crossings(L, lambda l: l.imag) if L(w)[0].real < 0]
+    pm = min(((np.angle(L(w)[0]) + math.pi + math.pi) % (2 * math.pi) - math.pi, w) for w in gc)
+    factors = [(1 / abs(L(w)[0]), w) for w in pc]
+    upper = min((f for f in factors if f[0] > 1), default=None)
+    lower = max((f for f in factors if f[0] < 1), default=None)
+    return dict(stable=pole < 0, pole=pole, pm=pm, upper=upper, lower=lower)
+
+
+class ImplementedLoop:
+    """The loop as the autopilot runs it, from the time-domain equations, x = [delta, r,
+    phi, z1, z2, z3]: steering machine T_E delta' = delta_r - delta driven by the servo law
+    delta_r = T_E (-k1 k2 (delta - delta_d)) + delta (eqs. 30-33, tanh linearized), ship
+    T r' = K delta - r, phi' = r, LESO fed with the measured phi and the measured delta,
+    delta_d = (-wc^2 z1 - 2 wc z2 - z3)/b0. L_u: broken at delta_d; L_y: broken at the
+    heading measurement (the observer's phi), proportional to K."""
+
+    def __init__(self, K, T, wc, wo, b0, k1, k2, TE=2.5):
+        l = np.array([3 * wo, 3 * wo**2, wo**3])
+        a = np.zeros((6, 6))
+        self.b = np.zeros(6)  # delta_d -> x
+        self.b[0] = TE * k1 * k2 / TE
+        a[0, 0] = ((-TE * k1 * k2 + 1) - 1) / TE
+        a[1, 0], a[1, 1], a[2, 1] = K / T, -1 / T, 1
+        a[3:, 3] = -l
+        a[3, 4] = a[4, 5] = 1
+        a[4, 0] = b0
+        self.e = np.r_[0, 0, 0, l]  # measured heading -> x
+        self.c = np.r_[0, 0, 0, -wc**2, -2 * wc, -1] / b0  # x -> delta_d
+        self.a_u = a + np.outer(self.e, np.eye(6)[2])  # heading loop closed
+        self.a_y = a + np.outer(self.b, self.c)  # rudder demand loop closed
+
+    @staticmethod
+    def _transfer(a, b, c, w):
+        w = np.atleast_1d(np.asarray(w, dtype=float))
+        x = np.linalg.solve(1j * w[:, None, None] * np.eye(6) - a, np.broadcast_to(b, (len(w), 6))[..., None])
+        return -(x[..., 0] @ c)
+
+    def L_u(self, w):
+        return self._transfer(self.a_u, self.b, self.c, w)
+
+    def L_y(self, w):
+        return self._transfer(self.a_y, self.e, np.eye(6)[2], w)
+
+    def poles(self):
+        return np.linalg.eigvals(self.a_u + np.outer(self.b, self.c))
 
     def analyse(self):
         pole = max(self.poles().real)
-        gc = self.crossings(lambda l: np.abs(l) - 1)
-        pc = [w for w in self.crossings(lambda l: l.imag) if self.L(w)[0].real < 0]
-        bw = self.crossings(lambda l: np.abs(l / (1 + l)) - 0.5**0.5)[-1]
-        pm = min(((np.angle(self.L(w)[0]) + math.pi + math.pi) % (2 * math.pi) - math.pi, w) for w in gc)
-        factors = [(1 / abs(self.L(w)[0]), w) for w in pc]
-        upper = min((f for f in factors if f[0] > 1), default=None)
-        lower = max((f for f in factors if f[0] < 1), default=None)
-        return dict(bandwidth=bw, stable=pole < 0, pole=pole, pm=pm, upper=upper, lower=lower)
+        return dict(u=margins(self.L_u, pole), y=margins(self.L_y, pole))
 
 
 def analysed_by_fmu(autopilot_fmu, **parameters):
     with Fmu(str(autopilot_fmu)) as fmu:
         fmu.initialize(0.0, **parameters)
-        return fmu.get_many(ANALYSIS)
+        return fmu.get_many(ANALYSIS + IMPLEMENTED)
 
 
 CASES = [  # K, T, wc, wo, b0, T_E
@@ -93,6 +151,14 @@ CASES = [  # K, T, wc, wo, b0, T_E
     (0.1385, 166.191, 0.02, 1.0, 0.0009, 1.5),
     (4 * FULL[0], FULL[1], 0.04, 0.3, FULL[0] / FULL[1], 2.5),  # unstable
     (*FULL, 0.1, 10.0, FULL[0] / FULL[1], 2.5),
+]
+IMPLEMENTED_CASES = [  # K, T, wc, wo, b0, k1, k2, T_E
+    (*FULL, 0.04, 0.3, FULL[0] / FULL[1], 0.05, 20.0, 2.5),
+    (*FULL, 0.04, 0.3, 0.00065, 0.05, 20.0, 4.0),
+    (0.4359, 616.5128, 0.03, 0.15, 0.4359 / 616.5128, 0.1, 5.0, 2.5),
+    (0.1385, 166.191, 0.02, 1.0, 0.0009, 0.02, 20.0, 1.5),
+    (3.5 * FULL[0], FULL[1], 0.04, 0.3, FULL[0] / FULL[1], 0.05, 20.0, 2.5),  # the paper's loop: unstable
+    (4 * FULL[0], FULL[1], 0.04, 0.3, FULL[0] / FULL[1], 0.05, 20.0, 2.5),  # unstable
 ]
 
 
@@ -118,6 +184,61 @@ def test_calculated_parameters_match_an_independent_frequency_response(autopilot
         assert not fmu["gainMarginExists"]
         assert fmu["gainMargin"] == fmu["lowerGainMargin"] == fmu["phaseCrossoverFrequency"] == 0
     assert close(fmu["maxControlBandwidth"], 2 * K * 20 * DEG / 1.0)
+
+
+@pytest.mark.parametrize("K, T, wc, wo, b0, k1, k2, TE", IMPLEMENTED_CASES)
+def test_implemented_loop_parameters_match_an_independent_state_space(autopilot_fmu, K, T, wc, wo, b0, k1, k2,
+                                                                        TE):
+    fmu = analysed_by_fmu(autopilot_fmu, shipGain=K, shipTimeConstant=T, controlBandwidth=wc,
+                          observerBandwidth=wo, controlGain=b0, servoRateLimit=k1, servoGain=k2,
+                          steeringTimeConstant=TE)
+    ours = ImplementedLoop(K, T, wc, wo, b0, k1, k2, TE).analyse()
+    u, y = ours["u"], ours["y"]
+    close = lambda a, b: a == pytest.approx(b, rel=1e-7, abs=1e-12)
+    assert bool(fmu["implementedClosedLoopStable"]) == u["stable"]
+    assert close(fmu["implementedLargestClosedLoopPoleRealPart"], u["pole"])
+    assert close(fmu["implementedPhaseMargin"], u["pm"][0])
+    assert close(fmu["implementedGainCrossoverFrequency"], u["pm"][1])
+    none = lambda m: 0.0 if m is None or not u["stable"] else m[0]
+    assert bool(fmu["implementedGainMarginExists"]) == (u["stable"] and u["upper"] is not None)
+    assert close(fmu["implementedGainMargin"], none(u["upper"]))
+    assert close(fmu["implementedLowerGainMargin"], none(u["lower"]))
+    assert close(fmu["implementedShipGainMargin"], none(y["upper"]))
+    assert close(fmu["implementedLowerShipGainMargin"], none(y["lower"]))
+    if u["stable"]:  # the K range by its meaning: the poles of the scaled ship's loop
+        for factor, stable in ((0.999, True), (1.001, False)):
+            scaled = ImplementedLoop(K * factor * y["upper"][0], T, wc, wo, b0, k1, k2, TE)
+            assert (max(scaled.poles().real) < 0) == stable
+    # The paper's analysis is unchanged by all this.
+    paper = Loop(K, T, wc, wo, b0, TE).analyse()
+    assert bool(fmu["closedLoopStable"]) == paper["stable"] and close(fmu["phaseMargin"], paper["pm"][0])
+
+
+def small_step_error(ship_fmu, autopilot_fmu, factor):
+    """Heading error of a 0.002 rad setpoint step, calm sea, the paper's gains with
+    b0 = K/T of the full-load ship, on a ship with factor K: the largest |error| over
+    200-300 s and over 500-600 s."""
+    K, T = FULL
+    r = closed_loop(ship_fmu, autopilot_fmu, stop_time=600, step=0.1, setpoint=0.002,
+                    ship_parameters=dict(loadingCondition=0, nomotoGain=factor * K, nomotoTimeConstant=T),
+                    autopilot_parameters=dict(observerBandwidth=0.3, controlBandwidth=0.04, servoRateLimit=0.05,
+                                              servoGain=20.0, controlGain=K / T),
+                    ship_outputs=("heading",), autopilot_outputs=("rudderCommand",))
+    error, t = np.abs(np.unwrap(r["heading"]) - 0.002), r["time"]
+    return error[(t >= 200) & (t < 300)].max(), error[t >= 500].max()
+
+
+def test_co_simulation_keeps_the_implemented_k_limit_not_the_papers(ship_fmu, autopilot_fmu):
+    K, T = FULL
+    fmu = analysed_by_fmu(autopilot_fmu, shipGain=K, shipTimeConstant=T, controlGain=K / T)
+    limit = fmu["implementedShipGainMargin"]
+    assert fmu["gainMargin"] < 3.0 < 3.5 < limit < 3.8, (fmu["gainMargin"], limit)
+    # 3.5 K: beyond the paper's limit, inside the implemented one: the step settles.
+    early, late = small_step_error(ship_fmu, autopilot_fmu, 3.5)
+    assert late < 0.05 * early and late < 2e-5, (early, late)
+    # 3.8 K: beyond the implemented limit: the oscillation grows.
+    early, late = small_step_error(ship_fmu, autopilot_fmu, 3.8)
+    assert late > 1.5 * early and late > 1e-4, (early, late)
 
 
 @pytest.mark.parametrize("wc, paper", [(0.04, 0.267), (0.08, 0.313)])

@@ -48,7 +48,14 @@ ANALYSIS = ("closedLoopBandwidth", "gainMargin", "gainMarginExists", "phaseCross
             "lowerGainMargin", "lowerPhaseCrossoverFrequency", "phaseMargin", "gainCrossoverFrequency",
             "closedLoopStable", "largestClosedLoopPoleRealPart", "maxControlBandwidth",
             "tunedObserverBandwidth", "tunedControlBandwidth", "tunedControlGain",
-            "tunedServoRateLimit", "tunedServoGain")
+            "tunedServoRateLimit", "tunedServoGain",
+            # The loop as implemented (observer fed with the measured rudder, servo law).
+            "implementedPhaseMargin", "implementedGainCrossoverFrequency", "implementedGainMargin",
+            "implementedGainMarginExists", "implementedLowerGainMargin", "implementedShipGainMargin",
+            "implementedLowerShipGainMargin", "implementedClosedLoopStable",
+            "implementedLargestClosedLoopPoleRealPart")
+# K factors between the paper loop's and the implemented loop's limits, and around the latter.
+SMALL_SIGNAL_FACTORS = (2.5, 3.0, 3.5, 3.6, 3.8, 4.0)
 
 
 def autopilot_analysis(**parameters):
@@ -113,6 +120,28 @@ def margins_row(a):
     stable = "yes" if a["closedLoopStable"] else "**no**"
     return (f"{stable} | {a['largestClosedLoopPoleRealPart']:+.4f} | {gm_text(a)} | "
             f"{gm_text(a, 'lowerGainMargin')} | {a['phaseMargin'] / DEG:.1f} at {a['gainCrossoverFrequency']:.4f}")
+
+
+def implemented_row(a):
+    """The implemented loop's columns: stable, the K range (factors on this ship's K), the
+    phase margin at the rudder demand."""
+    if not a["implementedClosedLoopStable"]:
+        return f"**no** ({a['implementedLargestClosedLoopPoleRealPart']:+.4f}) | - | -"
+    lower, upper = a["implementedLowerShipGainMargin"], a["implementedShipGainMargin"]
+    k_range = f"{lower:.3f} to {upper:.3f}" if lower and upper else f"{lower:.3f} to {upper:.3f} (0: none)"
+    return (f"yes | {k_range} | {a['implementedPhaseMargin'] / DEG:.1f} at"
+            f" {a['implementedGainCrossoverFrequency']:.4f}")
+
+
+def small_step_run(K, T, b0, step=0.002):
+    """A small setpoint step (the tanh of the servo law stays linear), calm, 1200 s: the
+    largest |heading error| over 300-400 s and over 1100-1200 s."""
+    r = closed_loop(SHIP, AUTOPILOT, stop_time=1200, step=0.1, setpoint=step,
+                    ship_parameters=dict(loadingCondition=0, nomotoGain=K, nomotoTimeConstant=T),
+                    autopilot_parameters=dict(PAPER_GAINS, controlGain=b0),
+                    ship_outputs=("heading",), autopilot_outputs=("rudderCommand",))
+    error, t = np.abs(np.unwrap(r["heading"]) - step), r["time"]
+    return error[(t >= 300) & (t < 400)].max(), error[t >= 1100].max()
 
 
 def scaled_run(K, T, b0):
@@ -210,33 +239,87 @@ def section_robustness(lines):
               " upper margin nor fall below the lower one). The last three columns are our"
               " co-simulation of the scaled ship (NomotoShip FMU, custom K and T) with the"
               " autopilot FMU: a 1 rad step in calm water, then 900-1200 s.", "",
+              "Two linear loops are analysed. The first columns are the paper's eq. 44 loop, as the paper"
+              " writes it: the observer is fed with the controller output u = delta_d and the actuator is"
+              " the steering machine lag 1/(T_E s + 1). The three *implemented* columns are the loop the FMU"
+              " runs (its `implemented*` calculated parameters): the observer is fed with the measured"
+              " rudder and the servo law makes the actuator delta/delta_d = a/(s + a), a = k1 k2 = 1 rad/s"
+              " (continuous-time, tanh linearized). Its K range is the factor on the row's K within"
+              " which it stays stable (the gain margins of the loop broken at the heading measurement);"
+              " its phase margin is read at the rudder demand. The rows 3K and 3.5K are ours, between the"
+              " two loops' limits.", "",
               "| ship | stable | largest pole real part 1/s | gain margin (upper) at rad/s | lower gain margin at rad/s"
-              " | phase margin deg at rad/s | paper GM | paper PM deg | overshoot deg | heading error 900-1200 s deg"
-              " | rudder peak-to-peak 900-1200 s deg |", "|---" * 11 + "|"]
+              " | phase margin deg at rad/s | paper GM | paper PM deg | implemented: stable | implemented: K range"
+              " | implemented: phase margin deg at rad/s | overshoot deg | heading error 900-1200 s deg"
+              " | rudder peak-to-peak 900-1200 s deg |", "|---" * 14 + "|"]
     b0 = K_FULL / T_FULL
     nominal = autopilot_analysis(shipGain=K_FULL, shipTimeConstant=T_FULL, controlGain=b0, **PAPER_GAINS)
-    lines.append(f"| nominal | {margins_row(nominal)} | 37089 | 89.99 | {scaled_run(K_FULL, T_FULL, b0)} |")
-    for label, table, scale in (("T", PAPER_TABLE3, (1, 0)), ("K", PAPER_TABLE4, (0, 1))):
+    lines.append(f"| nominal | {margins_row(nominal)} | 37089 | 89.99 | {implemented_row(nominal)}"
+                 f" | {scaled_run(K_FULL, T_FULL, b0)} |")
+    paper_k = {**PAPER_TABLE4, 3: ("-", "-"), 3.5: ("-", "-")}
+    for label, table, scale in (("T", PAPER_TABLE3, (1, 0)), ("K", dict(sorted(paper_k.items())), (0, 1))):
         for f, (gm, pm) in table.items():
             K, T = K_FULL * (f if scale[1] else 1), T_FULL * (f if scale[0] else 1)
             a = autopilot_analysis(shipGain=K, shipTimeConstant=T, controlGain=b0, **PAPER_GAINS)
-            lines.append(f"| {f}{label} | {margins_row(a)} | {gm} | {pm} | {scaled_run(K, T, b0)} |")
+            lines.append(f"| {f:g}{label} | {margins_row(a)} | {gm} | {pm} | {implemented_row(a)}"
+                         f" | {scaled_run(K, T, b0)} |")
     paper_set = autopilot_analysis(shipGain=K_FULL, shipTimeConstant=T_FULL, controlGain=0.00065, **PAPER_GAINS)
     lines += ["", "With the paper's b0 = 0.00065 instead, the nominal loop has gain margins"
               f" {paper_set['lowerGainMargin']:.3f} (lower) and {paper_set['gainMargin']:.3f} (upper) and a"
-              f" phase margin of {paper_set['phaseMargin'] / DEG:.1f} deg.", "",
-              "**Verdict.** The paper's margins (gain margins of 10^3-10^6, phase margins of 89-90 deg)"
+              f" phase margin of {paper_set['phaseMargin'] / DEG:.1f} deg (implemented loop:"
+              f" K from {paper_set['implementedLowerShipGainMargin']:.3f}x to"
+              f" {paper_set['implementedShipGainMargin']:.3f}x, phase margin"
+              f" {paper_set['implementedPhaseMargin'] / DEG:.1f} deg).", "",
+              "### Small signals: the K limit of the loop as implemented", "",
+              "The nominal controller on ships of f K, a 0.002 rad setpoint step in calm water (small"
+              " enough for the servo law's tanh to stay linear), 1200 s; the largest |heading error|"
+              " early and late.", "",
+              "| f | paper's loop stable | implemented loop stable | implemented largest pole real part 1/s"
+              " | error 300-400 s rad | error 1100-1200 s rad | co-simulation |", "|---" * 7 + "|"]
+    disagree = []
+    for f in SMALL_SIGNAL_FACTORS:
+        a = autopilot_analysis(shipGain=f * K_FULL, shipTimeConstant=T_FULL, controlGain=b0, **PAPER_GAINS)
+        early, late = small_step_run(f * K_FULL, T_FULL, b0)
+        settles = late < early
+        if settles != bool(a["closedLoopStable"]):
+            disagree.append(f)
+        lines.append(f"| {f:g} | {'yes' if a['closedLoopStable'] else 'no'}"
+                     f" | {'yes' if a['implementedClosedLoopStable'] else 'no'}"
+                     f" | {a['implementedLargestClosedLoopPoleRealPart']:+.5f} | {early:.2e} | {late:.2e}"
+                     f" | {'settles' if settles else 'grows'} |")
+    limit_run = scaled_run(3.5 * K_FULL, T_FULL, b0).split(" | ")
+    # The same 3.5K ship after steps of 0.05 and 0.1 rad: does it settle?
+    medium = {step: small_step_run(3.5 * K_FULL, T_FULL, b0, step) for step in (0.05, 0.1)}
+    medium_text = ", ".join(f"{step} rad {'settles' if late < early else 'does not'}"
+                            for step, (early, late) in medium.items())
+    lines += ["", "**Verdict.** The paper's margins (gain margins of 10^3-10^6, phase margins of 89-90 deg)"
               " do not follow from its eqs. 36, 40 and 44, with or without the misprints. The honest"
-              f" nominal loop has a phase margin of {nominal['phaseMargin'] / DEG:.1f} deg, and K (the loop"
-              f" gain) may change only by a factor between {nominal['lowerGainMargin']:.3f} and"
-              f" {nominal['gainMargin']:.3f}. So at 4K the linear loop is unstable, and in co-simulation"
-              " the heading and rudder oscillate without end (last two columns). A larger T lowers the"
-              " gain above 1/T and the phase lead of the ship's pole: 4T is barely damped (see its"
-              " overshoot), 8T and beyond are unstable. The claim that K and T may each vary 1x..32x"
-              " with the loop keeping positive margins is false for the linear loop of the paper's"
-              " own equations, and our nonlinear sampled-data co-simulation agrees with the linear"
-              " verdict in every row. The LESO estimates the model mismatch as a disturbance, but the"
-              " estimate lags, and the lag costs phase.", ""]
+              f" nominal loop of those equations has a phase margin of {nominal['phaseMargin'] / DEG:.1f} deg,"
+              f" and K (the loop gain) may change only by a factor between {nominal['lowerGainMargin']:.3f}"
+              f" and {nominal['gainMargin']:.3f}. So the claim that K and T may each vary 1x..32x with"
+              " the loop keeping positive margins is false for the paper's own equations.", "",
+              "The loop the FMU runs is not the paper's eq. 44 loop, and it has much larger margins:"
+              f" a phase margin of {nominal['implementedPhaseMargin'] / DEG:.1f} deg at"
+              f" {nominal['implementedGainCrossoverFrequency']:.3f} rad/s (at the rudder demand, where no"
+              " phase crossover limits the gain: a steering gear that moves more or less rudder than"
+              " asked is tolerated, since the observer sees the actual rudder), and K may change by a"
+              f" factor between {nominal['implementedLowerShipGainMargin']:.3f} and"
+              f" {nominal['implementedShipGainMargin']:.3f}. It is still not the paper's 1x..32x: at 4K"
+              " and beyond, and at 8T and beyond, it is unstable too, and the co-simulated ships"
+              " do not settle (last two columns). A larger T lowers the gain above 1/T and the"
+              " phase lead of the ship's pole: 4T is barely damped (see its overshoot). The LESO"
+              " estimates the model mismatch as a disturbance, but the estimate lags, and the lag costs"
+              " phase.", "",
+              "Between the two limits the linear verdicts disagree, and the co-simulation sides with"
+              " the implemented loop in small signals: in the table just above, the paper's loop is"
+              f" unstable at {', '.join(f'{f:g}' for f in disagree)} K, where the small step settles;"
+              " above the implemented limit it grows. In large signals the servo law's rate limit"
+              " (k1 = 0.05 rad/s) adds lag: after the 1 rad step the 3.5K ship keeps a limit cycle"
+              f" of {limit_run[1]} deg heading error and {limit_run[2]} deg rudder peak-to-peak (its row"
+              f" above); a step of {medium_text}. The paper's loop is unstable at 3K too, yet there the"
+              " co-simulation settles even after the 1 rad step (its row)."
+              " The paper's linear loop is the conservative design model, and autoTune keeps"
+              " designing with it.", ""]
 
 
 def section_auto_tune(lines):
@@ -246,8 +329,13 @@ def section_auto_tune(lines):
               " rudder rate 3 deg/s, turnRudderLimit 20 deg for a 1 rad designHeadingChange, waveBandEdge"
               " 0.33 rad/s, minimumGainMargin 2 (both ways), minimumPhaseMargin 25 deg. The closed loop:"
               " the NomotoShip FMU at that loading condition, calm water, 1 rad step, 600 s.", "",
+              "The margins are the paper's eq. 44 loop's (the ones autoTune designs with); the two"
+              " *implemented* columns are the loop the FMU runs (K range and phase margin as in the"
+              " Tables 3 and 4 section).", "",
               "| draft m | K/T | (wc)max eq. 29 | wc | wo | k1 | k2 | bandwidth | gain margin | lower gain margin"
-              " | phase margin deg | 98 % at s | overshoot deg | peak rudder deg |", "|---" * 14 + "|"]
+              " | phase margin deg | implemented: K range | implemented: phase margin deg | 98 % at s"
+              " | overshoot deg | peak rudder deg |", "|---" * 16 + "|"]
+    implemented = []
     for condition, (draft, (K, T)) in enumerate(LOADING.items(), start=1):
         a = autopilot_analysis(autoTune=True, shipGain=K, shipTimeConstant=T)
         r = closed_loop(SHIP, AUTOPILOT, stop_time=600, step=0.1, setpoint=1.0,
@@ -258,14 +346,28 @@ def section_auto_tune(lines):
             f"| {draft} | {a['tunedControlGain']:.6f} | {a['maxControlBandwidth']:.4f} | {a['tunedControlBandwidth']:.4f}"
             f" | {a['tunedObserverBandwidth']:.4f} | {a['tunedServoRateLimit']:.4f} | {a['tunedServoGain']:.2f}"
             f" | {a['closedLoopBandwidth']:.4f} | {a['gainMargin']:.3f} | {a['lowerGainMargin']:.3f}"
-            f" | {a['phaseMargin'] / DEG:.1f} | {m['time_to_98_percent']:.1f} | {m['overshoot'] / DEG:.2f}"
-            f" | {m['peak_rudder'] / DEG:.1f} |")
+            f" | {a['phaseMargin'] / DEG:.1f} | {a['implementedLowerShipGainMargin']:.3f} to"
+            f" {a['implementedShipGainMargin']:.3f} | {a['implementedPhaseMargin'] / DEG:.1f}"
+            f" | {m['time_to_98_percent']:.1f} | {m['overshoot'] / DEG:.2f} | {m['peak_rudder'] / DEG:.1f} |")
+        implemented.append(a)
     lines += ["", "In every condition the wave-band constraint is the one that binds: wo stops where the"
               " -3 dB bandwidth reaches 0.33 rad/s (wo about 0.43, a little above the paper's 0.3),"
               " with both gain margins and the phase margin to spare. The turn reaches 98 % close to"
               " the 200 s asked for, without overshoot. The peak rudder is the 35 deg rudderLimit,"
               " not turnRudderLimit: eq. 29 bounds wc, but the first seconds of the turn are driven by"
-              " the reference model's feed-forward (wn = 0.03), which eq. 29 does not consider.", ""]
+              " the reference model's feed-forward (wn = 0.03), which eq. 29 does not consider.", "",
+              "The loop the FMU runs has more margin than the design model in every condition: phase"
+              f" margins of {min(a['implementedPhaseMargin'] for a in implemented) / DEG:.1f}-"
+              f"{max(a['implementedPhaseMargin'] for a in implemented) / DEG:.1f} deg (design model:"
+              f" {min(a['phaseMargin'] for a in implemented) / DEG:.1f}-"
+              f"{max(a['phaseMargin'] for a in implemented) / DEG:.1f}), K up to"
+              f" {min(a['implementedShipGainMargin'] for a in implemented):.2f}-"
+              f"{max(a['implementedShipGainMargin'] for a in implemented):.2f}x (design model:"
+              f" {min(a['gainMargin'] for a in implemented):.2f}-{max(a['gainMargin'] for a in implemented):.2f}x)"
+              f" and down to {min(a['implementedLowerShipGainMargin'] for a in implemented):.3f}-"
+              f"{max(a['implementedLowerShipGainMargin'] for a in implemented):.3f}x (design model:"
+              f" {min(a['lowerGainMargin'] for a in implemented):.3f}-"
+              f"{max(a['lowerGainMargin'] for a in implemented):.3f}x).", ""]
 
 
 def write_report(out):

@@ -1,11 +1,13 @@
 //! What initialization works out from the parameters: the gains in use (chosen by
-//! autoTune, or the parameters' own), the eq. 29 bound and the section 4 analysis of
-//! the loop those gains close around the nominal ship. These are the calculated
-//! parameters of the FMU, fixed from initialization on.
+//! autoTune, or the parameters' own), the eq. 29 bound, the section 4 analysis of the
+//! paper's loop (eq. 44) those gains close around the nominal ship, and the analysis of
+//! the loop as implemented (`implemented_loop`). These are the calculated parameters
+//! of the FMU, fixed from initialization on.
 
 use serde::{Deserialize, Serialize};
 
 use crate::auto_tune::{auto_tune, Gains, Request};
+use crate::implemented_loop::{ImplementedAnalysis, ImplementedLoop};
 use crate::loop_analysis::{max_control_bandwidth, Analysis, LoopModel};
 use crate::parameters::Parameters;
 use crate::tuning_parameters::TuningParameters;
@@ -17,8 +19,12 @@ pub struct Configuration {
     pub gains: Gains,
     /// (wc)max of eq. 29 for turnRudderLimit and designHeadingChange [rad/s].
     pub max_control_bandwidth: f64,
-    /// The section 4 analysis with `gains` around the nominal ship.
+    /// The section 4 analysis with `gains` around the nominal ship: the paper's eq. 44
+    /// loop (observer fed with u, T_E lag), the one autoTune uses.
     pub analysis: Analysis,
+    /// The same gains in the loop as implemented (observer fed with the measured
+    /// rudder, servo-law actuator a/(s + a), continuous-time).
+    pub implemented: ImplementedAnalysis,
     /// Whether `gains` came from autoTune.
     pub auto_tuned: bool,
 }
@@ -52,13 +58,19 @@ impl Configuration {
                 servo_gain: parameters.servo_gain,
             }
         };
-        let analysis = LoopModel {
+        let model = LoopModel {
             ship_gain: turning_ship_gain,
             ship_time_constant: tuning.ship_time_constant,
             steering_time_constant: parameters.steering_time_constant,
             control_bandwidth: gains.control_bandwidth,
             observer_bandwidth: gains.observer_bandwidth,
             control_gain: gains.control_gain,
+        };
+        let analysis = model.analyse()?;
+        let implemented = ImplementedLoop {
+            model,
+            servo_rate_limit: gains.servo_rate_limit,
+            servo_gain: gains.servo_gain,
         }
         .analyse()?;
         Ok(Self {
@@ -69,6 +81,7 @@ impl Configuration {
                 tuning.design_heading_change,
             ),
             analysis,
+            implemented,
             auto_tuned: tuning.auto_tune,
         })
     }

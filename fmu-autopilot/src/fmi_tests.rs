@@ -63,7 +63,7 @@ fn every_variable_of_the_model_description_is_answered() {
         count(BaseType::Boolean),
         count(BaseType::Integer),
     );
-    assert_eq!((reals, booleans, integers), (46, 5, 1));
+    assert_eq!((reals, booleans, integers), (53, 7, 1));
     assert!(model.get_real(reals).is_none() && model.get_boolean(booleans).is_none());
     assert!(model.get_integer(integers).is_none());
     // Value references 0.. without gaps in each namespace.
@@ -274,4 +274,81 @@ fn auto_tune_gains_are_in_use_and_held() {
     impossible.set_real(vr::MINIMUM_PHASE_MARGIN, 1.2).unwrap();
     let error = Model::initialize(&mut impossible, 0.0).unwrap_err();
     assert!(error.contains("minimumPhaseMargin"), "{error}");
+}
+
+#[test]
+fn implemented_loop_parameters_come_from_initialization() {
+    let mut model = with_start_values();
+    Model::initialize(&mut model, 0.0).unwrap();
+    let c = model.configuration().unwrap().clone();
+    let (u, y) = (&c.implemented.at_rudder_demand, &c.implemented.at_heading);
+    let get = |r| model.get_real(r).unwrap();
+    assert_eq!(get(vr::IMPLEMENTED_PHASE_MARGIN), u.phase_margin.value);
+    assert_eq!(
+        get(vr::IMPLEMENTED_GAIN_CROSSOVER_FREQUENCY),
+        u.phase_margin.frequency
+    );
+    assert_eq!(
+        get(vr::IMPLEMENTED_GAIN_MARGIN),
+        u.gain_margin.map_or(0.0, |m| m.value)
+    );
+    assert_eq!(
+        get(vr::IMPLEMENTED_LOWER_GAIN_MARGIN),
+        u.lower_gain_margin.map_or(0.0, |m| m.value)
+    );
+    assert_eq!(
+        get(vr::IMPLEMENTED_SHIP_GAIN_MARGIN),
+        y.gain_margin.unwrap().value
+    );
+    assert_eq!(
+        get(vr::IMPLEMENTED_LOWER_SHIP_GAIN_MARGIN),
+        y.lower_gain_margin.unwrap().value
+    );
+    assert_eq!(
+        get(vr::IMPLEMENTED_LARGEST_CLOSED_LOOP_POLE_REAL_PART),
+        u.largest_pole_real_part
+    );
+    assert_eq!(
+        model.get_boolean(vr::IMPLEMENTED_CLOSED_LOOP_STABLE),
+        Some(true)
+    );
+    assert_eq!(
+        model.get_boolean(vr::IMPLEMENTED_GAIN_MARGIN_EXISTS),
+        Some(u.gain_margin.is_some())
+    );
+    // The implemented loop has more margin than the paper's: larger phase margin, wider
+    // K range.
+    assert!(get(vr::IMPLEMENTED_PHASE_MARGIN) > get(vr::PHASE_MARGIN));
+    assert!(get(vr::IMPLEMENTED_SHIP_GAIN_MARGIN) > get(vr::GAIN_MARGIN));
+
+    // 3.5 x K with b0 = K/T of the nominal ship: the paper's loop is unstable, the
+    // implemented one is not; at 4 x K neither is (implemented limit 3.67 x K).
+    for (factor, implemented_stable) in [(3.5, true), (4.0, false)] {
+        let mut m = with_start_values();
+        m.set_real(vr::SHIP_GAIN, factor * 0.0702).unwrap();
+        m.set_real(vr::CONTROL_GAIN, 0.0702 / 141.6738).unwrap();
+        Model::initialize(&mut m, 0.0).unwrap();
+        assert_eq!(m.get_boolean(vr::CLOSED_LOOP_STABLE), Some(false));
+        assert_eq!(
+            m.get_boolean(vr::IMPLEMENTED_CLOSED_LOOP_STABLE),
+            Some(implemented_stable)
+        );
+        let pole = m
+            .get_real(vr::IMPLEMENTED_LARGEST_CLOSED_LOOP_POLE_REAL_PART)
+            .unwrap();
+        assert_eq!(pole < 0.0, implemented_stable);
+        if !implemented_stable {
+            assert_eq!(
+                m.get_boolean(vr::IMPLEMENTED_GAIN_MARGIN_EXISTS),
+                Some(false)
+            );
+            for r in [
+                vr::IMPLEMENTED_GAIN_MARGIN,
+                vr::IMPLEMENTED_SHIP_GAIN_MARGIN,
+                vr::IMPLEMENTED_LOWER_SHIP_GAIN_MARGIN,
+            ] {
+                assert_eq!(m.get_real(r), Some(0.0));
+            }
+        }
+    }
 }

@@ -2,6 +2,12 @@
 //! the nominal ship, its closed-loop bandwidth, stability margins and poles, and the
 //! control-bandwidth bound of eq. 29 (section 3.2).
 //!
+//! This is the paper's eq. 44 loop: the observer is fed with the controller output u
+//! (= delta_d) and the actuator is the steering machine lag 1/(T_E s + 1). It is the
+//! design model autoTune uses (the conservative one). The loop the autopilot runs
+//! differs (observer fed with the measured rudder, servo-law actuator): that one is
+//! analysed in `implemented_loop`, with the same machinery (`loop_margins`).
+//!
 //! Feedback part of the controller (eq. 40 with the two misprints corrected, see
 //! PAPER-NOTES section 4; it is eq. 35 over the integrating form of eq. 34):
 //!     C(s)  = (1/b0) (Cn2 s^2 + Cn1 s + Cn0) / (s (s^2 + Cd1 s + Cd0))
@@ -36,7 +42,8 @@ use std::f64::consts::PI;
 
 use crate::polynomial as poly;
 
-/// The linear loop of section 4: nominal ship, steering machine and controller gains.
+/// The linear loop of section 4 (the paper's eq. 44: observer fed with u, T_E lag):
+/// nominal ship, steering machine and controller gains.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LoopModel {
     /// K [1/s], as the controller sees it (rudderDirection times the hull's K).
@@ -128,8 +135,7 @@ impl LoopModel {
     /// L(jw).
     pub fn open_loop_at(&self, w: f64) -> Complex<f64> {
         let (n, d) = self.open_loop();
-        let s = Complex::new(0.0, w);
-        poly::evaluate_complex(&n, s) / poly::evaluate_complex(&d, s)
+        ratio_at(&n, &d, w)
     }
 
     /// L/(1+L) at jw (eq. 38).
@@ -176,71 +182,114 @@ impl LoopModel {
         self.check()?;
         let (n, d) = self.open_loop();
         let n2 = poly::squared_magnitude_on_imaginary_axis(&n);
-        let d2 = poly::squared_magnitude_on_imaginary_axis(&d);
         let closed2 = poly::squared_magnitude_on_imaginary_axis(&poly::add(&n, &d));
-
-        let to_frequency = |x: f64| x.sqrt();
         let bandwidth = poly::positive_sign_changes(&poly::add(
             &poly::scale(&n2, 2.0),
             &poly::scale(&closed2, -1.0),
         ))
         .into_iter()
-        .map(to_frequency)
+        .map(f64::sqrt)
         .next_back()
         .ok_or("loop analysis: |L/(1+L)| never crosses -3 dB")?;
-
-        let gain_crossovers: Vec<f64> =
-            poly::positive_sign_changes(&poly::add(&n2, &poly::scale(&d2, -1.0)))
-                .into_iter()
-                .map(to_frequency)
-                .collect();
-        let (re, im) = poly::product_on_imaginary_axis(&n, &d);
-        let phase_crossovers: Vec<f64> = poly::positive_sign_changes(&im)
-            .into_iter()
-            .filter(|x| poly::evaluate(&re, *x) < 0.0)
-            .map(to_frequency)
-            .collect();
-
-        let poles = poly::roots(&poly::add(&n, &d));
-        let largest_pole_real_part = poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max);
-        let stable = largest_pole_real_part < 0.0;
-
-        let phase_margin = gain_crossovers
-            .iter()
-            .map(|&w| Margin {
-                value: wrap_phase(self.open_loop_at(w).arg() + PI),
-                frequency: w,
-            })
-            .min_by(|a, b| a.value.total_cmp(&b.value))
-            .ok_or("loop analysis: |L| never crosses 1")?;
-
-        let factors = phase_crossovers.iter().map(|&w| Margin {
-            value: 1.0 / self.open_loop_at(w).norm(),
-            frequency: w,
-        });
-        let (gain_margin, lower_gain_margin) = if stable {
-            let upper = factors
-                .clone()
-                .filter(|m| m.value > 1.0)
-                .min_by(|a, b| a.value.total_cmp(&b.value));
-            let lower = factors
-                .filter(|m| m.value < 1.0)
-                .max_by(|a, b| a.value.total_cmp(&b.value));
-            (upper, lower)
-        } else {
-            (None, None)
-        };
+        let m = loop_margins(&n, &d)?;
         Ok(Analysis {
             bandwidth,
-            stable,
-            largest_pole_real_part,
-            gain_margin,
-            lower_gain_margin,
-            phase_margin,
-            gain_crossovers,
-            phase_crossovers,
+            stable: m.stable,
+            largest_pole_real_part: m.largest_pole_real_part,
+            gain_margin: m.gain_margin,
+            lower_gain_margin: m.lower_gain_margin,
+            phase_margin: m.phase_margin,
+            gain_crossovers: m.gain_crossovers,
+            phase_crossovers: m.phase_crossovers,
         })
     }
+}
+
+/// Poles, stability and margins of a loop L = n/d broken at one point, whatever loop
+/// it is (the paper's of eq. 44 here, the implemented one in `implemented_loop`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LoopMargins {
+    /// All closed-loop poles (the roots of n + d) lie in the open left half plane.
+    pub stable: bool,
+    /// The largest real part of the closed-loop poles [1/s].
+    pub largest_pole_real_part: f64,
+    /// Upper gain margin (> 1); None when the gain may grow without bound, or when the
+    /// closed loop is unstable.
+    pub gain_margin: Option<Margin>,
+    /// Lower gain margin (< 1); None when the gain may fall to zero, or when the closed
+    /// loop is unstable.
+    pub lower_gain_margin: Option<Margin>,
+    /// The smallest phase margin [rad] over the gain crossovers.
+    pub phase_margin: Margin,
+    /// All gain crossovers [rad/s], ascending.
+    pub gain_crossovers: Vec<f64>,
+    /// All phase crossovers (L real negative) [rad/s], ascending.
+    pub phase_crossovers: Vec<f64>,
+}
+
+/// n(jw)/d(jw).
+pub fn ratio_at(n: &[f64], d: &[f64], w: f64) -> Complex<f64> {
+    let s = Complex::new(0.0, w);
+    poly::evaluate_complex(n, s) / poly::evaluate_complex(d, s)
+}
+
+/// Crossovers, poles and margins of L = n/d (see the module comment). L must fall
+/// through |L| = 1 somewhere, as every loop here does (|L| from infinity at w -> 0 to
+/// zero at w -> infinity).
+pub fn loop_margins(n: &[f64], d: &[f64]) -> Result<LoopMargins, String> {
+    let n2 = poly::squared_magnitude_on_imaginary_axis(n);
+    let d2 = poly::squared_magnitude_on_imaginary_axis(d);
+    let to_frequency = |x: f64| x.sqrt();
+    let gain_crossovers: Vec<f64> =
+        poly::positive_sign_changes(&poly::add(&n2, &poly::scale(&d2, -1.0)))
+            .into_iter()
+            .map(to_frequency)
+            .collect();
+    let (re, im) = poly::product_on_imaginary_axis(n, d);
+    let phase_crossovers: Vec<f64> = poly::positive_sign_changes(&im)
+        .into_iter()
+        .filter(|x| poly::evaluate(&re, *x) < 0.0)
+        .map(to_frequency)
+        .collect();
+
+    let poles = poly::roots(&poly::add(n, d));
+    let largest_pole_real_part = poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max);
+    let stable = largest_pole_real_part < 0.0;
+
+    let phase_margin = gain_crossovers
+        .iter()
+        .map(|&w| Margin {
+            value: wrap_phase(ratio_at(n, d, w).arg() + PI),
+            frequency: w,
+        })
+        .min_by(|a, b| a.value.total_cmp(&b.value))
+        .ok_or("loop analysis: |L| never crosses 1")?;
+
+    let factors = phase_crossovers.iter().map(|&w| Margin {
+        value: 1.0 / ratio_at(n, d, w).norm(),
+        frequency: w,
+    });
+    let (gain_margin, lower_gain_margin) = if stable {
+        let upper = factors
+            .clone()
+            .filter(|m| m.value > 1.0)
+            .min_by(|a, b| a.value.total_cmp(&b.value));
+        let lower = factors
+            .filter(|m| m.value < 1.0)
+            .max_by(|a, b| a.value.total_cmp(&b.value));
+        (upper, lower)
+    } else {
+        (None, None)
+    };
+    Ok(LoopMargins {
+        stable,
+        largest_pole_real_part,
+        gain_margin,
+        lower_gain_margin,
+        phase_margin,
+        gain_crossovers,
+        phase_crossovers,
+    })
 }
 
 /// An angle wrapped to (-pi, pi].
