@@ -164,6 +164,21 @@ impl Autopilot {
         &self.outputs
     }
 
+    /// During the run, autoTune's design rule turnRudderLimit <= rudderLimit (checked
+    /// across parameters at initialization) also holds for a retuned rudderLimit.
+    pub(crate) fn check_rudder_limit_against_the_tuning(&self) -> Result<(), String> {
+        let tuning = self.tuning_parameters();
+        let limit = self.parameters().rudder_limit;
+        if self.is_initialized() && tuning.auto_tune && limit < tuning.turn_rudder_limit {
+            return Err(format!(
+                "must not go below turnRudderLimit {:.2} deg while autoTune is on (got {:.2} deg)",
+                tuning.turn_rudder_limit.to_degrees(),
+                limit.to_degrees()
+            ));
+        }
+        Ok(())
+    }
+
     pub fn is_initialized(&self) -> bool {
         self.run.is_some()
     }

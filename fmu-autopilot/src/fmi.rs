@@ -197,6 +197,9 @@ impl Model for Autopilot {
                 };
                 rule.check(value)?;
                 *field = value;
+                if other == vr::RUDDER_LIMIT {
+                    self.check_rudder_limit_against_the_tuning()?;
+                }
             }
         }
         Ok(())

@@ -268,6 +268,10 @@ fn auto_tune_gains_are_in_use_and_held() {
     let error = model.set_real(vr::OBSERVER_BANDWIDTH, 0.5).unwrap_err();
     assert!(error.contains("autoTune"), "{error}");
     model.set_real(vr::RUDDER_LIMIT, 0.5).unwrap();
+    // The design rule turnRudderLimit <= rudderLimit holds during the run too.
+    let turn_limit = model.get_real(vr::TURN_RUDDER_LIMIT).unwrap();
+    let error = model.set_real(vr::RUDDER_LIMIT, turn_limit * 0.5).unwrap_err();
+    assert!(error.contains("turnRudderLimit"), "{error}");
     // And an impossible request fails initialization with the constraint.
     let mut impossible = with_start_values();
     impossible.set_boolean(vr::AUTO_TUNE, true).unwrap();
