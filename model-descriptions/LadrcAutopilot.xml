@@ -72,8 +72,8 @@
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <!-- 3 -->
-    <ScalarVariable name="rudderAngle" valueReference="2" causality="input" variability="continuous" description="Measured actual rudder angle delta; fed to the observer, so saturation and rate limits of the steering gear need no anti-windup">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="rudderAngle" valueReference="2" causality="input" variability="continuous" description="Measured actual rudder angle delta (within +-90 deg); fed to the observer, so saturation and rate limits of the steering gear need no anti-windup">
+      <Real unit="rad" displayUnit="deg" start="0" min="-1.5707963267948966" max="1.5707963267948966"/>
     </ScalarVariable>
     <!-- 4 -->
     <ScalarVariable name="rudderCommand" valueReference="3" causality="output" variability="discrete" initial="calculated" description="Command delta_r to the steering machine, servo law eqs. 30-33; positive turns to increasing heading. May lead the rudder limit by up to steeringTimeConstant*servoRateLimit">
@@ -124,8 +124,8 @@
       <Real unit="rad/s" start="0.04" min="0" max="10"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="controlGain" valueReference="13" causality="parameter" variability="tunable" description="Control gain estimate b0, about K/T of the ship, in rad/s2 of yaw acceleration per rad of rudder (eq. 13; must be > 0)">
-      <Real unit="1/s2" start="0.00065" min="0" max="1"/>
+    <ScalarVariable name="controlGain" valueReference="13" causality="parameter" variability="tunable" description="Control gain estimate b0, about K/T of the ship, in rad/s2 of yaw acceleration per rad of rudder (eq. 13; at least 1e-9: the rudder demand divides by it)">
+      <Real unit="1/s2" start="0.00065" min="1e-9" max="1"/>
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="servoRateLimit" valueReference="14" causality="parameter" variability="tunable" description="Servo law k1: the largest rudder rate the autopilot asks for (eq. 32; must be > 0)">

@@ -1,0 +1,102 @@
+//! A seeded fuzz test of LadrcAutopilot through the C functions of its packaged FMU:
+//! random sets of every variable (settable or not) with often hostile values, random
+//! steps (some huge, some from the wrong time), reads, state round trips and resets,
+//! in step mode. The oracle: every call returns fmi2OK or fmi2Error, never panics; an
+//! fmi2Error logs exactly one line and changes nothing (the serialized state is equal);
+//! after a successful step every Real output is finite.
+//!
+//! Bounded in time: FUZZ_SECONDS (default 4 s; CI), FUZZ_SEED (default 1).
+
+use fmi2_description::BaseType;
+use fmi2_export::ffi::fmi2Status;
+use fmu_conformance::fmu_file::LoadedFmu;
+use fmu_conformance::rng::Rng;
+use fmu_conformance::Slave;
+use std::time::{Duration, Instant};
+
+fn env_or<T: std::str::FromStr>(name: &str, default: T) -> T {
+    std::env::var(name).ok().and_then(|s| s.parse().ok()).unwrap_or(default)
+}
+
+#[test]
+fn random_calls_keep_the_autopilot_consistent() {
+    let Some(loaded) = LoadedFmu::packaged("LadrcAutopilot") else {
+        eprintln!("SKIPPED: target/fmu/LadrcAutopilot.fmu is not built yet");
+        return;
+    };
+    let fmu = loaded.expect("load LadrcAutopilot.fmu");
+    let mut s = Slave::new(&fmu.api, &fmu.description, "autopilot");
+    s.initialize(None, &[]);
+    let mut rng = Rng::new(env_or("FUZZ_SEED", 1));
+    let budget = Duration::from_secs_f64(env_or("FUZZ_SECONDS", 4.0));
+    let variables: Vec<_> = s.description.variables.clone();
+    let reals: Vec<_> = variables.iter().filter(|v| v.access_type() == BaseType::Real).cloned().collect();
+    let started = Instant::now();
+    let (mut calls, mut refused) = (0u64, 0u64);
+    while started.elapsed() < budget {
+        let before = s.serialize().expect("serialize");
+        s.log.take();
+        let (what, status) = match rng.below(10) {
+            0..=3 => {
+                let v = rng.pick(&variables).clone();
+                let value = if rng.chance(0.5) {
+                    rng.nasty_real()
+                } else {
+                    match &v.min {
+                        Some(min) => rng.uniform(*min, v.max.unwrap_or(min + 10.0)),
+                        None => rng.uniform(-10.0, 10.0),
+                    }
+                };
+                (format!("set {} = {value}", v.name), s.set(&v.name, value))
+            }
+            4..=7 => {
+                let h = if rng.chance(0.9) { *rng.pick(&[0.05, 0.1, 0.3, 1.0, 7.5]) } else { rng.nasty_real() };
+                let status = if rng.chance(0.05) {
+                    unsafe { (s.api.fmi2DoStep)(s.c, s.time + 1.0, h, 1) }
+                } else {
+                    s.step(h)
+                };
+                if status == fmi2Status::fmi2OK {
+                    for v in &reals {
+                        let x = s.get(&v.name);
+                        assert!(x.is_finite(), "after step {h}: '{}' = {x}", v.name);
+                    }
+                }
+                (format!("doStep {h}"), status)
+            }
+            8 => {
+                let bytes = before.clone();
+                (String::from("restore"), if s.restore(&bytes).is_ok() { fmi2Status::fmi2OK } else { fmi2Status::fmi2Error })
+            }
+            _ => {
+                let v = rng.pick(&variables).clone();
+                let x = s.get(&v.name);
+                assert!(x.is_finite(), "'{}' reads {x}", v.name);
+                (format!("get {}", v.name), fmi2Status::fmi2OK)
+            }
+        };
+        calls += 1;
+        let lines = s.log.take();
+        assert!(lines.iter().all(|l| !l.message.contains("internal error")), "{what}: {lines:?}");
+        match status {
+            fmi2Status::fmi2OK => assert!(lines.is_empty(), "{what}: OK but logged {lines:?}"),
+            fmi2Status::fmi2Error => {
+                refused += 1;
+                if let Ok(path) = std::env::var("FUZZ_DUMP") {
+                    std::fs::write(path, &before).ok();
+                }
+                assert_eq!(lines.len(), 1, "{what}: {lines:?}");
+                assert!(s.serialize().expect("serialize after a refusal") == before, "{what} changed the instance: {lines:?}; before: {}", String::from_utf8_lossy(&before[62..before.len().min(1500)]));
+            }
+            other => panic!("{what}: status {other:?}"),
+        }
+        if rng.chance(0.002) {
+            unsafe {
+                assert_eq!((s.api.fmi2Reset)(s.c), fmi2Status::fmi2OK);
+            }
+            s.initialize(None, &[]);
+        }
+    }
+    eprintln!("fuzz_autopilot: {calls} calls, {refused} refused, in {:.1} s", started.elapsed().as_secs_f64());
+    assert!(calls > 100 && refused > 0 && refused < calls);
+}
