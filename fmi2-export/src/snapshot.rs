@@ -27,32 +27,43 @@ struct SnapshotBody<M: Model> {
     time: f64,
 }
 
-/// The FMU states an instance has handed out, by address. An `fmi2FMUstate` is valid
-/// exactly when it is a key here, so a pointer from another instance or FMU, or one
-/// already freed, is recognised without reading it; fmi2FreeInstance frees what the
-/// importer did not.
+/// The FMU states an instance has handed out, by handle. An `fmi2FMUstate` is an
+/// opaque handle, never dereferenced: a number that this instance never hands out
+/// twice (a counter, mixed with the instance's own address so that two instances
+/// practically never share one). A handle is valid exactly when it is a key here, so a
+/// freed one, or one of another instance or FMU, is refused without being read, and
+/// fmi2FreeInstance frees what the importer did not.
 pub struct Registry<M: Model> {
-    live: HashMap<usize, Box<Snapshot<M>>>,
+    live: HashMap<u64, Box<Snapshot<M>>>,
+    handed_out: u64,
 }
 
 impl<M: Model> Default for Registry<M> {
     fn default() -> Self {
-        Registry { live: HashMap::new() }
+        Registry { live: HashMap::new(), handed_out: 0 }
     }
 }
 
 impl<M: Model> Registry<M> {
     fn insert(&mut self, snapshot: Box<Snapshot<M>>) -> *mut c_void {
-        let address = &*snapshot as *const Snapshot<M> as *mut c_void;
-        self.live.insert(address as usize, snapshot);
-        address
+        // The registry does not move once its instance is boxed behind the component.
+        let salt = (self as *const Self as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        let handle = loop {
+            self.handed_out += 1;
+            let handle = salt ^ self.handed_out;
+            if handle != 0 {
+                break handle;
+            }
+        };
+        self.live.insert(handle, snapshot);
+        handle as usize as *mut c_void
     }
 
     fn get(&mut self, pointer: *mut c_void) -> CallResult<&mut Snapshot<M>> {
         if pointer.is_null() {
             return Err(CallError::Refused("FMUstate is NULL".into()));
         }
-        self.live.get_mut(&(pointer as usize)).map(|b| &mut **b).ok_or_else(|| {
+        self.live.get_mut(&(pointer as usize as u64)).map(|b| &mut **b).ok_or_else(|| {
             CallError::Refused(
                 "FMUstate is not a live FMU state of this instance (it belongs to another FMU or instance, or was freed)"
                     .into(),
@@ -115,7 +126,7 @@ impl<M: Model> Instance<M> {
     pub fn free_fmu_state(&mut self, pointer: *mut c_void) -> CallResult {
         self.require(Call::FmuState)?;
         self.snapshots.get(pointer)?;
-        self.snapshots.live.remove(&(pointer as usize));
+        self.snapshots.live.remove(&(pointer as usize as u64));
         Ok(())
     }
 

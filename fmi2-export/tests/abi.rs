@@ -321,3 +321,24 @@ fn fmu_states_belong_to_their_instance_and_go_with_it() {
         abi::free_instance::<C>(b);
     }
 }
+
+#[test]
+fn a_freed_fmu_state_stays_refused_even_when_its_memory_is_reused() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = ready(&f);
+    unsafe {
+        let mut first: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::get_fmu_state::<C>(c, &mut first));
+        let stale = first;
+        ok(abi::free_fmu_state::<C>(c, &mut first));
+        // The allocator may well give the next state the same memory: the handle differs.
+        let mut second: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::get_fmu_state::<C>(c, &mut second));
+        assert_ne!(second, stale);
+        assert_eq!(abi::set_fmu_state::<C>(c, stale), fmi2Status::fmi2Error);
+        ok(abi::set_fmu_state::<C>(c, second));
+        ok(abi::free_fmu_state::<C>(c, &mut second));
+        abi::free_instance::<C>(c);
+    }
+}

@@ -26,11 +26,11 @@ use crate::parameters::Parameters;
 use crate::signals::{Inputs, Outputs};
 use crate::tuning_parameters::TuningParameters;
 
-/// The LADRC heading autopilot of Li, Cao, Li 2018 as a sampled-data controller.
 /// The most samples one doStep takes: 1e8 samples of 0.1 s are 116 days, about
 /// fifteen seconds of work. A longer step is refused as a bad argument.
 pub const MAX_SAMPLES_PER_STEP: u64 = 100_000_000;
 
+/// The LADRC heading autopilot of Li, Cao, Li 2018 as a sampled-data controller.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Autopilot {
     parameters: Parameters,

@@ -67,12 +67,21 @@ impl Configuration {
             control_gain: gains.control_gain,
         };
         let analysis = model.analyse()?;
+        // Informational: extreme parameters whose implemented loop cannot be analysed
+        // numerically still initialize (see ImplementedAnalysis::not_computed).
         let implemented = ImplementedLoop {
             model,
             servo_rate_limit: gains.servo_rate_limit,
             servo_gain: gains.servo_gain,
         }
-        .analyse()?;
+        .analyse()
+        .ok()
+        .filter(|a| {
+            [&a.at_rudder_demand, &a.at_heading].iter().all(|m| {
+                m.largest_pole_real_part.is_finite() && m.phase_margin.value.is_finite() && m.phase_margin.frequency.is_finite()
+            })
+        })
+        .unwrap_or_else(ImplementedAnalysis::not_computed);
         Ok(Self {
             gains,
             max_control_bandwidth: max_control_bandwidth(

@@ -34,7 +34,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::loop_analysis::{loop_margins, LoopMargins, LoopModel};
+use crate::loop_analysis::{loop_margins, LoopMargins, LoopModel, Margin};
 use crate::polynomial as poly;
 
 /// The implemented loop: the paper's `LoopModel` numbers (its T_E is not used: it
@@ -55,6 +55,24 @@ pub struct ImplementedAnalysis {
     pub at_rudder_demand: LoopMargins,
     /// Broken at the heading measurement: L_y, whose gain margins are factors on K.
     pub at_heading: LoopMargins,
+}
+
+impl ImplementedAnalysis {
+    /// What the FMU reports when the analysis of the implemented loop cannot be
+    /// computed numerically (extreme parameters): every figure 0, every flag false.
+    /// It is informational, so it never fails initialization.
+    pub fn not_computed() -> Self {
+        let none = LoopMargins {
+            stable: false,
+            largest_pole_real_part: 0.0,
+            gain_margin: None,
+            lower_gain_margin: None,
+            phase_margin: Margin { value: 0.0, frequency: 0.0 },
+            gain_crossovers: Vec::new(),
+            phase_crossovers: Vec::new(),
+        };
+        Self { at_rudder_demand: none.clone(), at_heading: none }
+    }
 }
 
 impl ImplementedLoop {

@@ -120,7 +120,13 @@ pub fn roots(p: &[f64]) -> Vec<Complex<f64>> {
     for k in 0..n {
         companion[(k, n - 1)] = -scaled[k] / lead;
     }
-    found.extend(companion.complex_eigenvalues().iter().map(|z| z * sigma));
+    // A bounded number of QR iterations: an importer must never wait on a companion
+    // matrix that does not converge. Then the roots are NaN, which every caller treats
+    // as "no crossing / not computed".
+    match nalgebra::linalg::Schur::try_new(companion, f64::EPSILON, 1000 * n) {
+        Some(schur) => found.extend(schur.complex_eigenvalues().iter().map(|z| z * sigma)),
+        None => found.extend(std::iter::repeat_n(Complex::new(f64::NAN, f64::NAN), n)),
+    }
     found
 }
 

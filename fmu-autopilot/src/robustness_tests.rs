@@ -34,8 +34,13 @@ fn the_closed_form_sample_count_matches_counting_one_by_one() {
             t += h;
         }
         assert_eq!(one_step.samples_taken(), many.samples_taken(), "start {start}, h {h}");
-        let expected = ((h * 10.0 - 1e-9 * 0.1) / 0.1).ceil() as u64;
-        assert_eq!(one_step.samples_taken(), expected, "start {start}, h {h}");
+        // The oracle: the one-by-one count the closed form replaced.
+        let end = start + h * 10.0 - 1e-9 * 0.1;
+        let mut k = 0u64;
+        while start + k as f64 * 0.1 < end {
+            k += 1;
+        }
+        assert_eq!(one_step.samples_taken(), k, "start {start}, h {h}");
     }
 }
 
@@ -70,4 +75,23 @@ fn a_ship_circling_for_many_turns_keeps_steering_precisely() {
     assert!(error.abs() < 0.5f64.to_radians(), "holds the last setpoint: {error}");
     let z1 = autopilot.controller_state().unwrap().z[0];
     assert!(z1.abs() < 5.0 * TAU, "the observer heading was re-based: {z1}");
+}
+
+#[test]
+fn extreme_parameters_initialize_in_bounded_time() {
+    // Found by review: these in-range gains made the eigenvalue iteration of the
+    // implemented loop's analysis run forever, or fail initialization.
+    for (wo, wc, b0, k1, k2) in [(100.0, 0.001, 1e-6, 1e-4, 1e-3), (10.0, 0.04, 1.0, 1e-4, 1e-3), (0.001, 10.0, 0.1, 0.05, 0.001)] {
+        let mut p = crate::parameters::Parameters::default();
+        p.observer_bandwidth = wo;
+        p.control_bandwidth = wc;
+        p.control_gain = b0;
+        p.servo_rate_limit = k1;
+        p.servo_gain = k2;
+        let mut autopilot = Autopilot::with_parameters(p).unwrap();
+        let started = std::time::Instant::now();
+        let result = autopilot.initialize(0.0);
+        assert!(started.elapsed().as_secs() < 5, "bounded time");
+        assert!(result.is_ok(), "({wo}, {wc}, {b0}, {k1}, {k2}): {result:?}");
+    }
 }
