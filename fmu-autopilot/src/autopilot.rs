@@ -104,7 +104,11 @@ impl Autopilot {
                 self.check_tunable(name)?;
             }
         }
-        self.parameters = parameters;
+        let previous = std::mem::replace(&mut self.parameters, parameters);
+        if let Err(rule) = self.check_rudder_limit_against_the_tuning() {
+            self.parameters = previous;
+            return Err(format!("rudderLimit: {rule}"));
+        }
         Ok(())
     }
 

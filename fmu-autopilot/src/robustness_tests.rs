@@ -95,3 +95,15 @@ fn extreme_parameters_initialize_in_bounded_time() {
         assert!(result.is_ok(), "({wo}, {wc}, {b0}, {k1}, {k2}): {result:?}");
     }
 }
+
+#[test]
+fn the_rust_api_keeps_the_auto_tune_rudder_rule_too() {
+    let mut autopilot = Autopilot::new();
+    autopilot.tuning_parameters_mut().auto_tune = true;
+    autopilot.initialize(0.0).unwrap();
+    let mut lowered = autopilot.parameters().clone();
+    lowered.rudder_limit = autopilot.tuning_parameters().turn_rudder_limit * 0.5;
+    let error = autopilot.set_parameters(lowered).unwrap_err();
+    assert!(error.contains("turnRudderLimit"), "{error}");
+    assert_eq!(autopilot.parameters().rudder_limit, crate::parameters::Parameters::default().rudder_limit);
+}
