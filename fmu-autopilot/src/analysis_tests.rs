@@ -140,9 +140,9 @@ fn closed_loop_poles_are_the_state_space_eigenvalues() {
         }
         let analysis = m.analyse().unwrap();
         let largest = theirs.iter().map(|z| z.re).fold(f64::MIN, f64::max);
-        assert_eq!(analysis.stable, largest < 0.0, "{m:?}");
+        assert_eq!(analysis.margins.stable, largest < 0.0, "{m:?}");
         assert_close(
-            analysis.largest_pole_real_part,
+            analysis.margins.largest_pole_real_part,
             largest,
             1e-6,
             "largest real part",
@@ -181,18 +181,18 @@ fn crossovers_and_bandwidth_match_a_dense_sweep() {
             .filter(|&w| l(w).re < 0.0)
             .collect();
         let bandwidth = sweep(&l, |l| (l / (l + 1.0)).norm() - 0.5f64.sqrt());
-        assert_eq!(a.gain_crossovers.len(), gain.len(), "{m:?}");
+        assert_eq!(a.margins.gain_crossovers.len(), gain.len(), "{m:?}");
         assert_eq!(
-            a.phase_crossovers.len(),
+            a.margins.phase_crossovers.len(),
             phase.len(),
             "{m:?}: {:?} vs {phase:?}",
-            a.phase_crossovers
+            a.margins.phase_crossovers
         );
         for (x, y) in a
-            .gain_crossovers
+            .margins.gain_crossovers
             .iter()
             .zip(&gain)
-            .chain(a.phase_crossovers.iter().zip(&phase))
+            .chain(a.margins.phase_crossovers.iter().zip(&phase))
         {
             assert_close(*x, *y, 1e-9, "crossover");
         }
@@ -205,7 +205,7 @@ fn crossovers_and_bandwidth_match_a_dense_sweep() {
                 p.sin().atan2(p.cos())
             })
             .fold(f64::MAX, f64::min);
-        assert!((a.phase_margin.value - pm).abs() < 1e-9, "{m:?}");
+        assert!((a.margins.phase_margin.value - pm).abs() < 1e-9, "{m:?}");
     }
 }
 
@@ -222,12 +222,12 @@ fn gain_margins_bound_the_stable_range_of_the_loop_gain() {
     let mut checked = 0;
     for m in cases() {
         let a = m.analyse().unwrap();
-        if !a.stable {
-            assert!(a.gain_margin.is_none() && a.lower_gain_margin.is_none());
+        if !a.margins.stable {
+            assert!(a.margins.gain_margin.is_none() && a.margins.lower_gain_margin.is_none());
             continue;
         }
         let upper = a
-            .gain_margin
+            .margins.gain_margin
             .expect("a phase crossover above the gain crossover")
             .value;
         assert!(upper > 1.0);
@@ -236,7 +236,7 @@ fn gain_margins_bound_the_stable_range_of_the_loop_gain() {
             "{m:?}"
         );
         let lower = a
-            .lower_gain_margin
+            .margins.lower_gain_margin
             .expect("the double integrator: conditionally stable")
             .value;
         assert!(lower < 1.0);

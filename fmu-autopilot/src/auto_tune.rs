@@ -61,10 +61,10 @@ impl Request<'_> {
     pub fn failed_constraints(&self, analysis: &Analysis) -> Vec<String> {
         let t = self.tuning;
         let mut failed = Vec::new();
-        if !analysis.stable {
+        if !analysis.margins.stable {
             failed.push(format!(
                 "the closed loop is unstable (a pole at real part {:.3e} 1/s)",
-                analysis.largest_pole_real_part
+                analysis.margins.largest_pole_real_part
             ));
         }
         if analysis.bandwidth >= t.wave_band_edge {
@@ -74,7 +74,7 @@ impl Request<'_> {
             ));
         }
         if let Some(m) = analysis
-            .gain_margin
+            .margins.gain_margin
             .filter(|m| m.value < t.minimum_gain_margin)
         {
             failed.push(format!(
@@ -83,7 +83,7 @@ impl Request<'_> {
             ));
         }
         if let Some(m) = analysis
-            .lower_gain_margin
+            .margins.lower_gain_margin
             .filter(|m| m.value * t.minimum_gain_margin > 1.0)
         {
             failed.push(format!(
@@ -92,10 +92,10 @@ impl Request<'_> {
                 1.0 / t.minimum_gain_margin
             ));
         }
-        if analysis.phase_margin.value < t.minimum_phase_margin {
+        if analysis.margins.phase_margin.value < t.minimum_phase_margin {
             failed.push(format!(
                 "phase margin {:.2} deg < minimumPhaseMargin {:.2} deg",
-                analysis.phase_margin.value.to_degrees(),
+                analysis.margins.phase_margin.value.to_degrees(),
                 t.minimum_phase_margin.to_degrees()
             ));
         }

@@ -69,12 +69,12 @@ fn the_nine_loading_conditions_are_tuned_within_every_constraint() {
         };
         let a = analyse(g.observer_bandwidth);
         assert!(
-            a.stable && a.bandwidth < p.wave_band_edge,
+            a.margins.stable && a.bandwidth < p.wave_band_edge,
             "{draft} m: {a:?}"
         );
-        assert!(a.gain_margin.unwrap().value >= p.minimum_gain_margin);
-        assert!(a.lower_gain_margin.map_or(0.0, |m| m.value) <= 1.0 / p.minimum_gain_margin);
-        assert!(a.phase_margin.value >= p.minimum_phase_margin);
+        assert!(a.margins.gain_margin.unwrap().value >= p.minimum_gain_margin);
+        assert!(a.margins.lower_gain_margin.map_or(0.0, |m| m.value) <= 1.0 / p.minimum_gain_margin);
+        assert!(a.margins.phase_margin.value >= p.minimum_phase_margin);
         assert!(!r
             .failed_constraints(&analyse(g.observer_bandwidth * 1.0001))
             .is_empty());
@@ -201,7 +201,7 @@ fn a_hull_with_negative_k_is_steered_with_rudder_direction_minus_one() {
             .unwrap();
         autopilot.inputs.heading_setpoint = 1.0;
         autopilot.initialize(0.0).unwrap();
-        let analysed_stable = autopilot.configuration().unwrap().analysis.stable;
+        let analysed_stable = autopilot.configuration().unwrap().analysis.margins.stable;
         (
             closed_loop(&mut autopilot, &mut ship, 1.0, 0.0, 400.0, 0.1),
             analysed_stable,

@@ -75,13 +75,13 @@ fn calculated_real(c: Option<&Configuration>, value_reference: u32) -> Option<f6
     let frequency = |m: Option<crate::loop_analysis::Margin>| m.map_or(0.0, |m| m.frequency);
     Some(match value_reference {
         vr::CLOSED_LOOP_BANDWIDTH => a.bandwidth,
-        vr::GAIN_MARGIN => value(a.gain_margin),
-        vr::PHASE_CROSSOVER_FREQUENCY => frequency(a.gain_margin),
-        vr::LOWER_GAIN_MARGIN => value(a.lower_gain_margin),
-        vr::LOWER_PHASE_CROSSOVER_FREQUENCY => frequency(a.lower_gain_margin),
-        vr::PHASE_MARGIN => a.phase_margin.value,
-        vr::GAIN_CROSSOVER_FREQUENCY => a.phase_margin.frequency,
-        vr::LARGEST_CLOSED_LOOP_POLE_REAL_PART => a.largest_pole_real_part,
+        vr::GAIN_MARGIN => value(a.margins.gain_margin),
+        vr::PHASE_CROSSOVER_FREQUENCY => frequency(a.margins.gain_margin),
+        vr::LOWER_GAIN_MARGIN => value(a.margins.lower_gain_margin),
+        vr::LOWER_PHASE_CROSSOVER_FREQUENCY => frequency(a.margins.lower_gain_margin),
+        vr::PHASE_MARGIN => a.margins.phase_margin.value,
+        vr::GAIN_CROSSOVER_FREQUENCY => a.margins.phase_margin.frequency,
+        vr::LARGEST_CLOSED_LOOP_POLE_REAL_PART => a.margins.largest_pole_real_part,
         vr::MAX_CONTROL_BANDWIDTH => c.max_control_bandwidth,
         vr::TUNED_OBSERVER_BANDWIDTH => c.gains.observer_bandwidth,
         vr::TUNED_CONTROL_BANDWIDTH => c.gains.control_bandwidth,
@@ -154,10 +154,10 @@ impl Model for Autopilot {
             vr::RUDDER_LIMIT_REACHED => Some(o.rudder_limit_reached),
             vr::OFF_HEADING_ALARM => Some(o.off_heading_alarm),
             vr::AUTO_TUNE => Some(self.tuning_parameters().auto_tune),
-            vr::CLOSED_LOOP_STABLE => Some(self.configuration().is_some_and(|c| c.analysis.stable)),
+            vr::CLOSED_LOOP_STABLE => Some(self.configuration().is_some_and(|c| c.analysis.margins.stable)),
             vr::GAIN_MARGIN_EXISTS => Some(
                 self.configuration()
-                    .is_some_and(|c| c.analysis.gain_margin.is_some()),
+                    .is_some_and(|c| c.analysis.margins.gain_margin.is_some()),
             ),
             vr::IMPLEMENTED_CLOSED_LOOP_STABLE => Some(
                 self.configuration()

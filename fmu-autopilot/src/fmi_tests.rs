@@ -210,17 +210,17 @@ fn calculated_parameters_come_from_initialization() {
     let a = model.configuration().unwrap().analysis.clone();
     let get = |r| model.get_real(r).unwrap();
     assert_eq!(get(vr::CLOSED_LOOP_BANDWIDTH), a.bandwidth);
-    assert_eq!(get(vr::GAIN_MARGIN), a.gain_margin.unwrap().value);
+    assert_eq!(get(vr::GAIN_MARGIN), a.margins.gain_margin.unwrap().value);
     assert_eq!(
         get(vr::PHASE_CROSSOVER_FREQUENCY),
-        a.gain_margin.unwrap().frequency
+        a.margins.gain_margin.unwrap().frequency
     );
     assert_eq!(
         get(vr::LOWER_GAIN_MARGIN),
-        a.lower_gain_margin.unwrap().value
+        a.margins.lower_gain_margin.unwrap().value
     );
-    assert_eq!(get(vr::PHASE_MARGIN), a.phase_margin.value);
-    assert_eq!(get(vr::GAIN_CROSSOVER_FREQUENCY), a.phase_margin.frequency);
+    assert_eq!(get(vr::PHASE_MARGIN), a.margins.phase_margin.value);
+    assert_eq!(get(vr::GAIN_CROSSOVER_FREQUENCY), a.margins.phase_margin.frequency);
     assert_eq!(get(vr::TUNED_OBSERVER_BANDWIDTH), 0.3);
     assert_eq!(get(vr::TUNED_CONTROL_GAIN), 0.00065);
     assert_eq!(model.get_boolean(vr::CLOSED_LOOP_STABLE), Some(true));

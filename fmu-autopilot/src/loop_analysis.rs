@@ -86,22 +86,8 @@ pub struct Analysis {
     /// The highest frequency where |L/(1+L)| = 1/sqrt(2) (-3 dB of its DC gain 1);
     /// above it |L/(1+L)| stays below -3 dB [rad/s].
     pub bandwidth: f64,
-    /// All closed-loop poles lie in the open left half plane.
-    pub stable: bool,
-    /// The largest real part of the closed-loop poles [1/s].
-    pub largest_pole_real_part: f64,
-    /// Upper gain margin (> 1) at its phase crossover; None when the gain may grow
-    /// without bound, or when the closed loop is unstable.
-    pub gain_margin: Option<Margin>,
-    /// Lower gain margin (< 1) at its phase crossover; None when the gain may fall to
-    /// zero, or when the closed loop is unstable.
-    pub lower_gain_margin: Option<Margin>,
-    /// The smallest phase margin [rad] over the gain crossovers.
-    pub phase_margin: Margin,
-    /// All gain crossovers [rad/s], ascending.
-    pub gain_crossovers: Vec<f64>,
-    /// All phase crossovers (L real negative) [rad/s], ascending.
-    pub phase_crossovers: Vec<f64>,
+    /// Poles, stability and margins of the loop.
+    pub margins: LoopMargins,
 }
 
 impl LoopModel {
@@ -192,16 +178,7 @@ impl LoopModel {
         .next_back()
         .ok_or("loop analysis: |L/(1+L)| never crosses -3 dB")?;
         let m = loop_margins(&n, &d)?;
-        Ok(Analysis {
-            bandwidth,
-            stable: m.stable,
-            largest_pole_real_part: m.largest_pole_real_part,
-            gain_margin: m.gain_margin,
-            lower_gain_margin: m.lower_gain_margin,
-            phase_margin: m.phase_margin,
-            gain_crossovers: m.gain_crossovers,
-            phase_crossovers: m.phase_crossovers,
-        })
+        Ok(Analysis { bandwidth, margins: m })
     }
 }
 

@@ -82,12 +82,14 @@ fn extreme_parameters_initialize_in_bounded_time() {
     // Found by review: these in-range gains made the eigenvalue iteration of the
     // implemented loop's analysis run forever, or fail initialization.
     for (wo, wc, b0, k1, k2) in [(100.0, 0.001, 1e-6, 1e-4, 1e-3), (10.0, 0.04, 1.0, 1e-4, 1e-3), (0.001, 10.0, 0.1, 0.05, 0.001)] {
-        let mut p = crate::parameters::Parameters::default();
-        p.observer_bandwidth = wo;
-        p.control_bandwidth = wc;
-        p.control_gain = b0;
-        p.servo_rate_limit = k1;
-        p.servo_gain = k2;
+        let p = crate::parameters::Parameters {
+            observer_bandwidth: wo,
+            control_bandwidth: wc,
+            control_gain: b0,
+            servo_rate_limit: k1,
+            servo_gain: k2,
+            ..Default::default()
+        };
         let mut autopilot = Autopilot::with_parameters(p).unwrap();
         let started = std::time::Instant::now();
         let result = autopilot.initialize(0.0);
