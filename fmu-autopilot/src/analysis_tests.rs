@@ -189,7 +189,8 @@ fn crossovers_and_bandwidth_match_a_dense_sweep() {
             a.margins.phase_crossovers
         );
         for (x, y) in a
-            .margins.gain_crossovers
+            .margins
+            .gain_crossovers
             .iter()
             .zip(&gain)
             .chain(a.margins.phase_crossovers.iter().zip(&phase))
@@ -227,7 +228,8 @@ fn gain_margins_bound_the_stable_range_of_the_loop_gain() {
             continue;
         }
         let upper = a
-            .margins.gain_margin
+            .margins
+            .gain_margin
             .expect("a phase crossover above the gain crossover")
             .value;
         assert!(upper > 1.0);
@@ -236,7 +238,8 @@ fn gain_margins_bound_the_stable_range_of_the_loop_gain() {
             "{m:?}"
         );
         let lower = a
-            .margins.lower_gain_margin
+            .margins
+            .lower_gain_margin
             .expect("the double integrator: conditionally stable")
             .value;
         assert!(lower < 1.0);

@@ -74,7 +74,8 @@ impl Request<'_> {
             ));
         }
         if let Some(m) = analysis
-            .margins.gain_margin
+            .margins
+            .gain_margin
             .filter(|m| m.value < t.minimum_gain_margin)
         {
             failed.push(format!(
@@ -83,7 +84,8 @@ impl Request<'_> {
             ));
         }
         if let Some(m) = analysis
-            .margins.lower_gain_margin
+            .margins
+            .lower_gain_margin
             .filter(|m| m.value * t.minimum_gain_margin > 1.0)
         {
             failed.push(format!(

@@ -73,7 +73,9 @@ fn the_nine_loading_conditions_are_tuned_within_every_constraint() {
             "{draft} m: {a:?}"
         );
         assert!(a.margins.gain_margin.unwrap().value >= p.minimum_gain_margin);
-        assert!(a.margins.lower_gain_margin.map_or(0.0, |m| m.value) <= 1.0 / p.minimum_gain_margin);
+        assert!(
+            a.margins.lower_gain_margin.map_or(0.0, |m| m.value) <= 1.0 / p.minimum_gain_margin
+        );
         assert!(a.margins.phase_margin.value >= p.minimum_phase_margin);
         assert!(!r
             .failed_constraints(&analyse(g.observer_bandwidth * 1.0001))

@@ -220,7 +220,10 @@ fn calculated_parameters_come_from_initialization() {
         a.margins.lower_gain_margin.unwrap().value
     );
     assert_eq!(get(vr::PHASE_MARGIN), a.margins.phase_margin.value);
-    assert_eq!(get(vr::GAIN_CROSSOVER_FREQUENCY), a.margins.phase_margin.frequency);
+    assert_eq!(
+        get(vr::GAIN_CROSSOVER_FREQUENCY),
+        a.margins.phase_margin.frequency
+    );
     assert_eq!(get(vr::TUNED_OBSERVER_BANDWIDTH), 0.3);
     assert_eq!(get(vr::TUNED_CONTROL_GAIN), 0.00065);
     assert_eq!(model.get_boolean(vr::CLOSED_LOOP_STABLE), Some(true));
@@ -270,7 +273,9 @@ fn auto_tune_gains_are_in_use_and_held() {
     model.set_real(vr::RUDDER_LIMIT, 0.5).unwrap();
     // The design rule turnRudderLimit <= rudderLimit holds during the run too.
     let turn_limit = model.get_real(vr::TURN_RUDDER_LIMIT).unwrap();
-    let error = model.set_real(vr::RUDDER_LIMIT, turn_limit * 0.5).unwrap_err();
+    let error = model
+        .set_real(vr::RUDDER_LIMIT, turn_limit * 0.5)
+        .unwrap_err();
     assert!(error.contains("turnRudderLimit"), "{error}");
     // And an impossible request fails initialization with the constraint.
     let mut impossible = with_start_values();

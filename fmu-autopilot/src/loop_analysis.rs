@@ -178,7 +178,10 @@ impl LoopModel {
         .next_back()
         .ok_or("loop analysis: |L/(1+L)| never crosses -3 dB")?;
         let m = loop_margins(&n, &d)?;
-        Ok(Analysis { bandwidth, margins: m })
+        Ok(Analysis {
+            bandwidth,
+            margins: m,
+        })
     }
 }
 
