@@ -5,35 +5,11 @@
 
 use fmi2_description::{BaseType, ModelDescription, StartValue};
 use fmi2_export::ffi::*;
+use fmi2_export::host::LogRecorder;
 use libloading::{Library, Symbol};
 use std::ffi::{CStr, CString};
 use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
-
-struct Logged(Mutex<Vec<String>>);
-
-unsafe extern "C" fn record(
-    env: fmi2ComponentEnvironment,
-    _name: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    message: fmi2String,
-) {
-    let logged = &*(env as *const Logged);
-    let text = |p: fmi2String| if p.is_null() { String::new() } else { CStr::from_ptr(p).to_string_lossy().into_owned() };
-    logged.0.lock().unwrap().push(format!("[{status:?}] [{}] {}", text(category), text(message)));
-}
-
-fn callbacks(logged: &Logged) -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions {
-        logger: fmi2_export::host::logger_callback(record),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: logged as *const Logged as *mut _,
-    }
-}
 
 /// Unpacks the binary of the archive into `target/fmu/.check/<id>/`.
 fn unpack_binary(fmu_path: &Path, model_identifier: &str) -> Result<PathBuf, String> {
@@ -84,9 +60,9 @@ const SYMBOLS: [&str; 34] = [
 pub fn check_fmu(fmu_path: &Path, xml: &str, model_identifier: &str) -> Result<(), String> {
     let description = fmi2_description::parse(xml).map_err(|e| e.to_string())?;
     let binary = unpack_binary(fmu_path, model_identifier)?;
-    let logged = Logged(Mutex::new(Vec::new()));
+    let logged = LogRecorder::default();
     let result = unsafe { exercise(&binary, &description, &logged) };
-    let lines = logged.0.into_inner().unwrap();
+    let lines: Vec<String> = logged.take().iter().map(ToString::to_string).collect();
     result.map_err(|e| format!("{model_identifier}: {e}; the FMU logged: {lines:?}"))?;
     if !lines.is_empty() {
         return Err(format!("{model_identifier} logged during a clean run: {lines:?}"));
@@ -102,7 +78,7 @@ fn expect(status: fmi2Status, what: &str) -> Result<(), String> {
     }
 }
 
-unsafe fn exercise(binary: &Path, description: &ModelDescription, logged: &Logged) -> Result<(), String> {
+unsafe fn exercise(binary: &Path, description: &ModelDescription, logged: &LogRecorder) -> Result<(), String> {
     let library = Library::new(binary).map_err(|e| format!("cannot load {}: {e}", binary.display()))?;
     for name in SYMBOLS {
         library
@@ -126,7 +102,7 @@ unsafe fn exercise(binary: &Path, description: &ModelDescription, logged: &Logge
     let get_integer = symbol!(library, "fmi2GetInteger", GetInteger);
     let get_boolean = symbol!(library, "fmi2GetBoolean", GetInteger);
 
-    let functions = callbacks(logged);
+    let functions = logged.callbacks();
     let name = CString::new("build-fmu-check").unwrap();
     let guid = CString::new(description.guid.clone()).unwrap();
     let c = instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &functions, 0, 0);

@@ -4,64 +4,16 @@
 use crate::api::Fmi2Api;
 use fmi2_description::{BaseType, ModelDescription};
 use fmi2_export::ffi::*;
-use std::ffi::{CStr, CString};
-use std::os::raw::c_char;
-use std::sync::{Arc, Mutex};
+use std::ffi::CString;
+use std::sync::Arc;
 
-/// One logged line: status and message (category in brackets in front).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Line {
-    pub status: fmi2Status,
-    pub category: String,
-    pub message: String,
-}
-
-/// Everything an instance logged; the component environment points here.
-#[derive(Default)]
-pub struct Log(Mutex<Vec<Line>>);
-
-impl Log {
-    pub fn lines(&self) -> Vec<Line> {
-        self.0.lock().unwrap().clone()
-    }
-    pub fn take(&self) -> Vec<Line> {
-        std::mem::take(&mut *self.0.lock().unwrap())
-    }
-    pub fn len(&self) -> usize {
-        self.0.lock().unwrap().len()
-    }
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-}
-
-unsafe extern "C" fn record(
-    env: fmi2ComponentEnvironment,
-    _name: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    message: fmi2String,
-) {
-    let log = &*(env as *const Log);
-    let text = |p: *const c_char| if p.is_null() { String::new() } else { CStr::from_ptr(p).to_string_lossy().into_owned() };
-    log.0.lock().unwrap().push(Line { status, category: text(category), message: text(message) });
-}
+/// One logged line, and everything an instance logged (the component environment
+/// points at the log): the export layer's host helpers.
+pub use fmi2_export::host::{LogRecorder as Log, LoggedLine as Line};
 
 /// Callbacks whose logger appends to `log` (which must outlive every instance using them).
 pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
-    type Plain = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
-    // SAFETY: the FMUs of this workspace call the logger with exactly these five
-    // arguments and no variadic ones, which a non-variadic C callee receives alike.
-    let logger = unsafe {
-        std::mem::transmute::<Plain, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(record)
-    };
-    fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: log as *const Log as *mut _,
-    }
+    log.callbacks()
 }
 
 /// One instance of an FMU. Freed on drop.

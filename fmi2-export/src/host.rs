@@ -1,12 +1,15 @@
-//! For Rust code that hosts an FMU (build-fmu's check, the tests): the logger callback
-//! of `fmi2CallbackFunctions` from a plain Rust function.
+//! For Rust code that hosts an FMU (build-fmu's check, the conformance crate, the
+//! tests): the logger callback of `fmi2CallbackFunctions` from a plain Rust function,
+//! and a recorder of every line an FMU logs.
 //!
 //! The C logger is variadic, and stable Rust cannot define a variadic function. The
 //! FMUs of this workspace call the logger with exactly five arguments and no variadic
 //! ones (see `logger`), which a non-variadic C callee receives alike on the ABIs FMI
 //! targets, so a five-argument function can stand in for it when hosting them.
 
-use crate::ffi::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, fmi2String};
+use crate::ffi::{fmi2CallbackFunctions, fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, fmi2String};
+use std::ffi::CStr;
+use std::sync::Mutex;
 
 /// A logger that takes the message as it is (no printf formatting).
 pub type PlainLogger =
@@ -25,4 +28,80 @@ pub fn logger_callback(logger: PlainLogger) -> fmi2CallbackLogger {
     );
     // SAFETY: see the module documentation.
     Some(unsafe { std::mem::transmute::<PlainLogger, Variadic>(logger) })
+}
+
+/// One line an FMU logged.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoggedLine {
+    pub instance: String,
+    pub status: fmi2Status,
+    pub category: String,
+    pub message: String,
+}
+
+impl std::fmt::Display for LoggedLine {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "[{:?}] [{}] {}", self.status, self.category, self.message)
+    }
+}
+
+/// Every line the FMU instances given its [`LogRecorder::callbacks`] log. The
+/// component environment points at the recorder, so it must outlive those instances.
+#[derive(Default)]
+pub struct LogRecorder {
+    lines: Mutex<Vec<LoggedLine>>,
+}
+
+impl LogRecorder {
+    /// `fmi2CallbackFunctions` that log into this recorder (no memory callbacks: the
+    /// FMUs of this workspace never call them).
+    pub fn callbacks(&self) -> fmi2CallbackFunctions {
+        fmi2CallbackFunctions {
+            logger: logger_callback(record),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: self as *const LogRecorder as *mut _,
+        }
+    }
+
+    pub fn lines(&self) -> Vec<LoggedLine> {
+        self.lines.lock().unwrap().clone()
+    }
+
+    /// The lines so far, leaving the recorder empty.
+    pub fn take(&self) -> Vec<LoggedLine> {
+        std::mem::take(&mut *self.lines.lock().unwrap())
+    }
+
+    pub fn len(&self) -> usize {
+        self.lines.lock().unwrap().len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+unsafe extern "C" fn record(
+    environment: fmi2ComponentEnvironment,
+    instance: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    message: fmi2String,
+) {
+    // SAFETY: the environment is the recorder of `LogRecorder::callbacks`; the strings
+    // are NUL-terminated or NULL.
+    let recorder = &*(environment as *const LogRecorder);
+    let text = |p: fmi2String| {
+        if p.is_null() {
+            String::new()
+        } else {
+            CStr::from_ptr(p).to_string_lossy().into_owned()
+        }
+    };
+    let line = LoggedLine { instance: text(instance), status, category: text(category), message: text(message) };
+    if let Ok(mut lines) = recorder.lines.lock() {
+        lines.push(line);
+    }
 }

@@ -4,11 +4,10 @@
 #![allow(dead_code)]
 
 use fmi2_export::ffi::*;
+use fmi2_export::host::LogRecorder;
 use fmi2_export::{abi, Model};
 use serde::{Deserialize, Serialize};
-use std::ffi::{CStr, CString};
-use std::os::raw::c_char;
-use std::sync::Mutex;
+use std::ffi::CString;
 
 pub const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="Counter" guid="@GUID@">
@@ -110,44 +109,24 @@ impl Model for Counter {
     }
 }
 
-/// Everything the logger received, per test (the environment pointer is the log).
+/// Everything the logger received, per test, as (instance, status, category, message).
 #[derive(Default)]
-pub struct Log {
-    pub lines: Mutex<Vec<(String, i32, String, String)>>,
-}
+pub struct Log(LogRecorder);
 
 impl Log {
     pub fn lines(&self) -> Vec<(String, i32, String, String)> {
-        self.lines.lock().unwrap().clone()
+        self.0.lines().into_iter().map(|l| (l.instance, l.status as i32, l.category, l.message)).collect()
     }
     pub fn clear(&self) {
-        self.lines.lock().unwrap().clear();
+        self.0.take();
     }
     pub fn errors(&self) -> Vec<String> {
         self.lines().into_iter().filter(|l| l.1 == 3).map(|l| l.3).collect()
     }
 }
 
-unsafe extern "C" fn record(
-    env: fmi2ComponentEnvironment,
-    name: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    message: fmi2String,
-) {
-    let log = &*(env as *const Log);
-    let text = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
-    log.lines.lock().unwrap().push((text(name), status as i32, text(category), text(message)));
-}
-
 pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions {
-        logger: fmi2_export::host::logger_callback(record),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: log as *const Log as *mut _,
-    }
+    log.0.callbacks()
 }
 
 pub fn guid() -> CString {
