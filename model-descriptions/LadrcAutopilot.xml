@@ -41,6 +41,16 @@
     <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
 
+  <TypeDefinitions>
+    <SimpleType name="SteeringMode" description="How hard the autopilot works in waves (with waveFilter on); the calm-water turn is the same in every mode">
+      <Enumeration>
+        <Item name="economy" value="1" description="least rudder: wave observer LF bandwidth 0.06 rad/s"/>
+        <Item name="normal" value="2" description="wave observer LF bandwidth 0.1 rad/s"/>
+        <Item name="precise" value="3" description="tightest course: wave observer LF bandwidth 0.15 rad/s"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal, with the reason"/>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard, with the reason"/>
@@ -49,9 +59,9 @@
 
   <DefaultExperiment startTime="0" stopTime="600" stepSize="0.1"/>
 
-  <!-- Value references: Reals 0-2 inputs, 3-10 outputs, 11-31 parameters, 32-52
-       calculated parameters; Booleans 0-1 outputs, 2 parameter, 3-6 calculated
-       parameters; Integer 0 parameter (each type is a separate namespace).
+  <!-- Value references: Reals 0-2 inputs, 3-10 and 53-56 outputs, 11-31 and 57 parameters,
+       32-52 calculated parameters; Booleans 0-1 and 7 outputs, 2 and 8 parameters, 3-6
+       calculated parameters; Integer 0 and Enumeration 1 parameters (each type is a separate namespace).
        The calculated parameters are worked out in fmi2ExitInitializationMode (and
        previewed in initialization mode) from the parameters then, and stay fixed: the
        section 4 analysis is of the gains in use at initialization. Two loops are
@@ -307,6 +317,38 @@
     <ScalarVariable name="implementedLargestClosedLoopPoleRealPart" valueReference="52" causality="calculatedParameter" variability="fixed" initial="calculated" description="Largest real part of the closed-loop poles of the loop as implemented: observer fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, continuous-time, linearized (&lt; 0 when stable)">
       <Real unit="1/s"/>
     </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="estimatedWaveFrequency" valueReference="53" causality="output" variability="discrete" initial="calculated" description="Wave peak (encounter) frequency at the wave filter's notch: waveFrequency when given, else the online estimate from the measured heading (held during turns and in calm water, range 0.3-1.3 rad/s, 0.6 rad/s until the first estimate); 0 with waveFilter off">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="estimatedWaveHeading" valueReference="54" causality="output" variability="discrete" initial="calculated" description="Wave-frequency heading the wave filter takes out: the measured heading less estimatedLowFrequencyHeading (0 with waveFilter off)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="estimatedLowFrequencyHeading" valueReference="55" causality="output" variability="discrete" initial="calculated" description="Low-frequency heading estimate z1 of the observer, wrapped to [0, 2 pi): without the first-order wave motion when waveFilter is on">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="rudderTravel" valueReference="56" causality="output" variability="discrete" initial="calculated" description="Accumulated |d delta| of the measured rudder angle over the samples since the start">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="rudderRateLimited" valueReference="7" causality="output" variability="discrete" initial="calculated" description="True at a sample where the servo law asks for its largest rudder rate k1 (at least 95 % of servoRateLimit)">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="waveFilter" valueReference="8" causality="parameter" variability="fixed" description="Wave filter on: the extended state observer also models the first-order wave heading (at estimatedWaveFrequency) and sees the heading through a 0.12 rad/s low-pass it models too, with the steering mode's LF bandwidth; off: the paper's controller (observerBandwidth, no filter)">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 68 -->
+    <ScalarVariable name="waveFrequency" valueReference="57" causality="parameter" variability="fixed" description="Wave peak (encounter) frequency of the notch; 0 = estimate it online from the measured heading (must be >= 0)">
+      <Real unit="rad/s" start="0" min="0" max="3"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="steeringMode" valueReference="1" causality="parameter" variability="tunable" description="economy, normal or precise: the LF observer bandwidth behind the wave filter (no effect with waveFilter off)">
+      <Enumeration declaredType="SteeringMode" start="2"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <!-- Outputs are computed only at the controller's sample instants, inside fmi2DoStep,
@@ -327,6 +369,11 @@
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -364,6 +411,11 @@
       <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -98,6 +98,9 @@ impl Autopilot {
         if self.run.is_some() && parameters.rudder_direction != self.parameters.rudder_direction {
             return Err("rudderDirection: is fixed after initialization".into());
         }
+        if self.run.is_some() && parameters.wave_filter != self.parameters.wave_filter {
+            return Err("waveFilter: is fixed after initialization".into());
+        }
         let (old, new) = (self.parameters.table(), parameters.table());
         for ((name, before, _), (_, after, _)) in old.iter().zip(new.iter()) {
             if before != after {

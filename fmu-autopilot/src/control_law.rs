@@ -68,7 +68,16 @@ impl ServoLaw {
         let wanted_rate = -self.rate_limit * (self.gain * rudder_error).tanh(); // g, eq. 32
         self.steering_time_constant * wanted_rate + rudder
     }
+
+    /// Whether the rudder rate the law asks for is at its limit k1 (at least
+    /// `RATE_LIMITED_FRACTION` of it): |tanh(k2 (delta - delta_d))| >= 0.95.
+    pub fn is_rate_limited(&self, rudder: f64, demand: f64) -> bool {
+        (self.gain * (rudder - demand)).tanh().abs() >= RATE_LIMITED_FRACTION
+    }
 }
+
+/// The fraction of k1 from which the servo law counts as rate-limited.
+pub const RATE_LIMITED_FRACTION: f64 = 0.95;
 
 #[cfg(test)]
 mod tests {
@@ -121,6 +130,10 @@ mod tests {
             assert!(delta <= demand + 1e-12, "overshoot: {delta}");
         }
         assert!(largest_rate <= 0.05 && largest_rate > 0.049);
+        // 0.95 k1 is reached at |k2 delta_e| = atanh(0.95) = 1.8318.
+        let edge = 1.8318 / 20.0;
+        assert!(servo.is_rate_limited(0.1 + edge + 1e-4, 0.1) && servo.is_rate_limited(0.1 - edge - 1e-4, 0.1));
+        assert!(!servo.is_rate_limited(0.1 + edge - 1e-4, 0.1));
         assert!((delta - demand).abs() < 1e-3, "{delta}");
     }
 }

@@ -38,6 +38,8 @@ use crate::observer::DiscreteObserver;
 use crate::parameters::Parameters;
 use crate::reference::{DesiredHeading, ReferenceModel, ReferenceState};
 use crate::signals::{Inputs, Outputs};
+use crate::wave_frequency::{EstimatorDesign, FrequencyEstimator, INITIAL_FREQUENCY};
+use crate::wave_observer::{WaveObserver, STATES};
 
 /// The parameters of one sample and everything derived from them.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -49,6 +51,8 @@ pub struct Design {
     servo: ServoLaw,
     /// Per-sample decay e^{-wc h} of the bumpless transfer offset.
     offset_decay: f64,
+    /// The wave-frequency estimator's constants, with the wave filter on.
+    estimator: Option<EstimatorDesign>,
 }
 
 impl Design {
@@ -69,8 +73,79 @@ impl Design {
                 steering_time_constant: p.steering_time_constant,
             },
             offset_decay: (-p.control_bandwidth * p.sample_period).exp(),
+            estimator: p.wave_filter.then(|| EstimatorDesign::new(p.sample_period)),
         }
     }
+
+    /// The notch frequency in use: the given one, else the online estimate.
+    fn wave_frequency(&self, estimator: &FrequencyEstimator) -> f64 {
+        if self.parameters.wave_frequency > 0.0 {
+            self.parameters.wave_frequency
+        } else {
+            estimator.frequency
+        }
+    }
+}
+
+/// What the wave filter carries from one sample to the next.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WaveState {
+    /// The wave observer's estimates (psi_LF, r_LF, f, xi1, xi2, q1, q2 of
+    /// `wave_observer`).
+    pub estimates: [f64; STATES],
+    /// The measurement low-pass as computed from the measured heading (q1, q2).
+    pub measurement: [f64; 2],
+    pub estimator: FrequencyEstimator,
+    /// The observer for the wave frequency in use and the design's wo and b0.
+    pub observer: WaveObserver,
+    /// In a seaway (wave motion seen): the control law uses the wave observer's
+    /// estimates; in calm water the paper's LESO's (bumpless either way).
+    pub seaway: bool,
+}
+
+/// The wave frequency in use moves the observer's notch when it has moved by more than
+/// this fraction since the observer was designed.
+const REDESIGN_FRACTION: f64 = 0.005;
+
+impl WaveState {
+    /// At rest at the measured `heading`, or None if no observer can be designed.
+    fn new(design: &Design, heading: f64) -> Option<Self> {
+        let p = &design.parameters;
+        let start = if p.wave_frequency > 0.0 { p.wave_frequency } else { INITIAL_FREQUENCY };
+        Some(Self {
+            estimates: [heading, 0.0, 0.0, 0.0, 0.0, heading, 0.0],
+            measurement: [heading, 0.0],
+            estimator: FrequencyEstimator::new(start),
+            observer: design.wave_observer(start)?,
+            seaway: false,
+        })
+    }
+}
+
+impl Design {
+    fn wave_observer(&self, wave_frequency: f64) -> Option<WaveObserver> {
+        let p = &self.parameters;
+        WaveObserver::new(p.steering_mode.observer_bandwidth(), p.control_gain, wave_frequency, p.sample_period)
+    }
+
+    /// `observer` if it is designed for these parameters and (within
+    /// `REDESIGN_FRACTION`) this wave frequency, else a new one.
+    fn wave_observer_for(&self, observer: &WaveObserver, wave_frequency: f64) -> WaveObserver {
+        let p = &self.parameters;
+        let same = observer.is_for(p.steering_mode.observer_bandwidth(), p.control_gain, p.sample_period)
+            && (wave_frequency / observer.wave_frequency - 1.0).abs() <= REDESIGN_FRACTION;
+        if same {
+            observer.clone()
+        } else {
+            self.wave_observer(wave_frequency).unwrap_or_else(|| observer.clone())
+        }
+    }
+}
+
+/// A turn, for the frequency estimator: the reference model is moving (more than
+/// 0.05 deg/s) or the setpoint is more than 1 deg away from phi_d.
+fn turning(reference: &ReferenceState, setpoint: f64) -> bool {
+    reference.rate.abs() > 0.05_f64.to_radians() || (setpoint - reference.heading).abs() > 1.0_f64.to_radians()
 }
 
 /// What one sample hands to the next.
@@ -90,52 +165,108 @@ pub struct ControllerState {
     /// Bumpless transfer offset of the rudder demand after a parameter change [rad].
     pub demand_offset: f64,
     pub alarm: OffHeadingAlarm,
+    /// The wave filter's and estimator's memory (None without the filter).
+    pub wave: Option<WaveState>,
+    /// Accumulated |d delta| of the measured rudder [rad], and the rudder as measured.
+    pub rudder_travel: f64,
+    pub measured_rudder: f64,
 }
 
 /// Observer update, setpoint and reference, and the unlimited demand of one sample.
 struct Estimate {
+    /// The paper's LESO (eqs. 14-15), always run.
     z: [f64; 3],
+    /// What the control law uses: `z`, or in a seaway the wave observer's LF estimates.
+    z_law: [f64; 3],
     reference: ReferenceState,
     setpoint: f64,
     desired: DesiredHeading,
     demand: f64,
+    /// The demand with the previous sample's choice of estimates less `demand`: what
+    /// keeps the demand continuous when the autopilot switches between them.
+    switch_offset: f64,
+    wave: Option<WaveState>,
+    /// The measured heading less the LF heading estimate (0 without the wave filter).
+    wave_heading: f64,
 }
 
+/// Wave motion (RMS of the measured less the LF heading) from which the autopilot is in
+/// a seaway and steers on the wave observer, and below which it is back in calm water
+/// (hysteresis) [rad].
+pub const SEAWAY_AMPLITUDE: f64 = 0.01 * std::f64::consts::PI / 180.0;
+pub const CALM_AMPLITUDE: f64 = 0.005 * std::f64::consts::PI / 180.0;
+
 fn estimate(design: &Design, previous: Option<&ControllerState>, inputs: &Inputs) -> Estimate {
-    let (z, reference, setpoint) = match previous {
-        None => {
-            // Bumpless start at the measured heading (taken in [0, 2 pi): an input of
-            // any range, however large, starts the continuous heading near zero).
-            let heading = wrap_to_two_pi(inputs.heading);
-            let setpoint = unwrap_towards(heading, inputs.heading_setpoint);
-            (
-                [heading, 0.0, 0.0],
-                ReferenceState::at_rest(heading),
-                setpoint,
-            )
-        }
-        Some(state) => {
-            let predicted = design.observer.predict(&state.z, state.rudder);
-            // The observer runs on a continuous heading: unwrap the measurement.
-            let heading = unwrap_towards(predicted[0], inputs.heading);
-            let z = design.observer.correct(&predicted, heading);
-            // A new setpoint is reached the short way from the present phi_d.
-            let setpoint = if inputs.heading_setpoint == state.setpoint_input {
-                state.setpoint
-            } else {
-                unwrap_towards(state.reference.heading, inputs.heading_setpoint)
-            };
-            (z, state.reference, setpoint)
-        }
+    let Some(state) = previous else {
+        // Bumpless start at the measured heading (taken in [0, 2 pi): an input of any
+        // range, however large, starts the continuous heading near zero).
+        let heading = wrap_to_two_pi(inputs.heading);
+        let setpoint = unwrap_towards(heading, inputs.heading_setpoint);
+        let reference = ReferenceState::at_rest(heading);
+        let desired = design.reference.desired(&reference, setpoint);
+        let z = [heading, 0.0, 0.0];
+        return Estimate {
+            z,
+            z_law: z,
+            reference,
+            setpoint,
+            desired,
+            demand: design.law.demand(&z, &desired),
+            switch_offset: 0.0,
+            wave: design.estimator.and_then(|_| WaveState::new(design, heading)),
+            wave_heading: 0.0,
+        };
     };
-    let desired = design.reference.desired(&reference, setpoint);
-    let demand = design.law.demand(&z, &desired);
+    let predicted = design.observer.predict(&state.z, state.rudder);
+    // The observer runs on a continuous heading: unwrap the measurement.
+    let heading = unwrap_towards(predicted[0], inputs.heading);
+    let z = design.observer.correct(&predicted, heading);
+    // A new setpoint is reached the short way from the present phi_d.
+    let setpoint = if inputs.heading_setpoint == state.setpoint_input {
+        state.setpoint
+    } else {
+        unwrap_towards(state.reference.heading, inputs.heading_setpoint)
+    };
+    let desired = design.reference.desired(&state.reference, setpoint);
+    let (z_law, wave, switch_offset) = match (design.estimator.as_ref(), state.wave.as_ref()) {
+        (Some(estimator_design), Some(previous)) => {
+            // The wave-filtering observer (wave_observer.rs) on the filtered heading;
+            // the heading measured now enters the filter for the next sample.
+            let observer = design.wave_observer_for(&previous.observer, previous.observer.wave_frequency);
+            let predicted = observer.predict(&previous.estimates, state.rudder);
+            let estimates = observer.correct(&predicted, previous.measurement[0]);
+            let mut estimator = previous.estimator.clone();
+            estimator.update(estimator_design, heading - estimates[0], heading - z[0], turning(&state.reference, setpoint));
+            let amplitude = estimator.wave_amplitude(estimator_design);
+            let seaway = amplitude >= SEAWAY_AMPLITUDE || (previous.seaway && amplitude >= CALM_AMPLITUDE);
+            let lf = |seaway: bool| if seaway { [estimates[0], estimates[1], estimates[2]] } else { z };
+            let switch_offset = if seaway == previous.seaway {
+                0.0
+            } else {
+                design.law.demand(&lf(previous.seaway), &desired) - design.law.demand(&lf(seaway), &desired)
+            };
+            let wave = WaveState {
+                estimates,
+                measurement: observer.filter(&previous.measurement, heading),
+                observer: design.wave_observer_for(&observer, design.wave_frequency(&estimator)),
+                estimator,
+                seaway,
+            };
+            (lf(seaway), Some(wave), switch_offset)
+        }
+        _ => (z, None, 0.0),
+    };
+    let demand = design.law.demand(&z_law, &desired);
     Estimate {
         z,
-        reference,
+        z_law,
+        reference: state.reference,
         setpoint,
         desired,
         demand,
+        switch_offset,
+        wave_heading: if wave.is_some() { heading - z_law[0] } else { 0.0 },
+        wave,
     }
 }
 
@@ -158,17 +289,22 @@ pub fn sample(
         (Some(old), Some(state)) if old.parameters != design.parameters => {
             // What the previous parameters would demand now ...
             let before = estimate(old, Some(state), inputs);
-            let demand_before = before.demand + decayed_offset(old, state);
+            let demand_before = before.demand + before.switch_offset + decayed_offset(old, state);
             // ... and the new ones, with z3 consistent with the new b0.
             let mut rebased = state.clone();
-            rebased.z[2] -= (p.control_gain - old.parameters.control_gain) * state.rudder;
+            let rebase = (p.control_gain - old.parameters.control_gain) * state.rudder;
+            rebased.z[2] -= rebase;
+            if let Some(wave) = rebased.wave.as_mut() {
+                wave.estimates[2] -= rebase;
+            }
             let now = estimate(design, Some(&rebased), inputs);
             let offset = demand_before - now.demand;
             (now, offset)
         }
         _ => {
-            let offset = previous.map_or(0.0, |state| decayed_offset(design, state));
-            (estimate(design, previous, inputs), offset)
+            let now = estimate(design, previous, inputs);
+            let offset = previous.map_or(0.0, |state| decayed_offset(design, state)) + now.switch_offset;
+            (now, offset)
         }
     };
     // The law and the observer work in turning rudder u = rudderDirection delta; the
@@ -178,6 +314,9 @@ pub fn sample(
     let (turning_demand, limit_reached) = limit_rudder(unlimited_demand, p.rudder_limit);
     let demand = p.direction() * turning_demand;
     let command = design.servo.command(inputs.rudder_angle, demand);
+    let rudder_travel = previous.map_or(0.0, |state| {
+        state.rudder_travel + (inputs.rudder_angle - state.measured_rudder).abs()
+    });
 
     let mut alarm = previous.map(|s| s.alarm.clone()).unwrap_or_default();
     let deviation = smallest_signed_angle(inputs.heading - now.desired.heading);
@@ -194,12 +333,20 @@ pub fn sample(
         rudder_demand: demand,
         heading_reference: wrap_to_two_pi(now.desired.heading),
         heading_reference_rate: now.desired.rate,
-        estimated_heading: wrap_to_two_pi(now.z[0]),
-        estimated_yaw_rate: now.z[1],
-        estimated_disturbance: now.z[2],
+        estimated_heading: wrap_to_two_pi(now.z_law[0]),
+        estimated_yaw_rate: now.z_law[1],
+        estimated_disturbance: now.z_law[2],
         heading_error: smallest_signed_angle(inputs.heading - inputs.heading_setpoint),
         rudder_limit_reached: limit_reached,
         off_heading_alarm: alarm_raised,
+        estimated_wave_frequency: match (&now.wave, &design.estimator) {
+            (Some(wave), Some(_)) => design.wave_frequency(&wave.estimator),
+            _ => 0.0,
+        },
+        estimated_wave_heading: now.wave_heading,
+        estimated_low_frequency_heading: wrap_to_two_pi(now.z_law[0]),
+        rudder_rate_limited: design.servo.is_rate_limited(inputs.rudder_angle, demand),
+        rudder_travel,
     };
     let state = ControllerState {
         z: now.z,
@@ -209,6 +356,9 @@ pub fn sample(
         rudder: p.direction() * inputs.rudder_angle,
         demand_offset,
         alarm,
+        wave: now.wave,
+        rudder_travel,
+        measured_rudder: inputs.rudder_angle,
     };
     (rebased_near_zero(state), outputs)
 }
@@ -227,6 +377,12 @@ fn rebased_near_zero(mut state: ControllerState) -> ControllerState {
         state.z[0] -= shift;
         state.reference.heading -= shift;
         state.setpoint -= shift;
+        if let Some(wave) = state.wave.as_mut() {
+            // The filter states q1 (estimated and computed) are headings too.
+            wave.estimates[0] -= shift;
+            wave.estimates[5] -= shift;
+            wave.measurement[0] -= shift;
+        }
     }
     state
 }

@@ -6,7 +6,7 @@ use fmi2_export::model::Model;
 
 use crate::autopilot::Autopilot;
 use crate::configuration::Configuration;
-use crate::parameters::{check_rudder_direction, Parameters, Rule};
+use crate::parameters::{check_rudder_direction, Parameters, Rule, SteeringMode};
 use crate::tuning_parameters::TuningParameters;
 use crate::vr;
 
@@ -26,6 +26,7 @@ fn parameter_field(p: &mut Parameters, value_reference: u32) -> Option<(&mut f64
         vr::SAMPLE_PERIOD => (&mut p.sample_period, Positive),
         vr::OFF_HEADING_LIMIT => (&mut p.off_heading_limit, Positive),
         vr::OFF_HEADING_DELAY => (&mut p.off_heading_delay, NonNegative),
+        vr::WAVE_FREQUENCY => (&mut p.wave_frequency, NonNegative),
         _ => return None,
     })
 }
@@ -122,6 +123,10 @@ impl Model for Autopilot {
             vr::ESTIMATED_YAW_RATE => o.estimated_yaw_rate,
             vr::ESTIMATED_DISTURBANCE => o.estimated_disturbance,
             vr::HEADING_ERROR => o.heading_error,
+            vr::ESTIMATED_WAVE_FREQUENCY => o.estimated_wave_frequency,
+            vr::ESTIMATED_WAVE_HEADING => o.estimated_wave_heading,
+            vr::ESTIMATED_LOW_FREQUENCY_HEADING => o.estimated_low_frequency_heading,
+            vr::RUDDER_TRAVEL => o.rudder_travel,
             other => {
                 let mut parameters = self.parameters().clone();
                 let mut tuning = self.tuning_parameters().clone();
@@ -134,17 +139,26 @@ impl Model for Autopilot {
     }
 
     fn get_integer(&self, value_reference: u32) -> Option<i32> {
-        (value_reference == vr::RUDDER_DIRECTION).then_some(self.parameters().rudder_direction)
+        match value_reference {
+            vr::RUDDER_DIRECTION => Some(self.parameters().rudder_direction),
+            vr::STEERING_MODE => Some(self.parameters().steering_mode as i32),
+            _ => None,
+        }
     }
 
     fn set_integer(&mut self, value_reference: u32, value: i32) -> Result<(), String> {
-        if value_reference != vr::RUDDER_DIRECTION {
-            return Err(format!(
-                "value reference {value_reference} is not a settable Integer"
-            ));
+        match value_reference {
+            vr::RUDDER_DIRECTION => {
+                check_rudder_direction(value)?;
+                self.parameters_mut().rudder_direction = value;
+            }
+            vr::STEERING_MODE => self.parameters_mut().steering_mode = SteeringMode::from_value(value)?,
+            _ => {
+                return Err(format!(
+                    "value reference {value_reference} is not a settable Integer"
+                ))
+            }
         }
-        check_rudder_direction(value)?;
-        self.parameters_mut().rudder_direction = value;
         Ok(())
     }
 
@@ -153,6 +167,8 @@ impl Model for Autopilot {
         match value_reference {
             vr::RUDDER_LIMIT_REACHED => Some(o.rudder_limit_reached),
             vr::OFF_HEADING_ALARM => Some(o.off_heading_alarm),
+            vr::RUDDER_RATE_LIMITED => Some(o.rudder_rate_limited),
+            vr::WAVE_FILTER => Some(self.parameters().wave_filter),
             vr::AUTO_TUNE => Some(self.tuning_parameters().auto_tune),
             vr::CLOSED_LOOP_STABLE => Some(self.configuration().is_some_and(|c| c.analysis.margins.stable)),
             vr::GAIN_MARGIN_EXISTS => Some(
@@ -172,12 +188,15 @@ impl Model for Autopilot {
     }
 
     fn set_boolean(&mut self, value_reference: u32, value: bool) -> Result<(), String> {
-        if value_reference != vr::AUTO_TUNE {
-            return Err(format!(
-                "value reference {value_reference} is not a settable Boolean"
-            ));
+        match value_reference {
+            vr::AUTO_TUNE => self.tuning_parameters_mut().auto_tune = value,
+            vr::WAVE_FILTER => self.parameters_mut().wave_filter = value,
+            _ => {
+                return Err(format!(
+                    "value reference {value_reference} is not a settable Boolean"
+                ))
+            }
         }
-        self.tuning_parameters_mut().auto_tune = value;
         Ok(())
     }
 

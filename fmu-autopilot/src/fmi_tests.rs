@@ -27,8 +27,10 @@ fn with_start_values() -> Autopilot {
     model
 }
 
-const FIXED: [&str; 12] = [
+const FIXED: [&str; 14] = [
     "samplePeriod",
+    "waveFilter",
+    "waveFrequency",
     "rudderDirection",
     "autoTune",
     "shipGain",
@@ -52,7 +54,7 @@ fn every_variable_of_the_model_description_is_answered() {
         let answered = match v.base_type {
             BaseType::Real => model.get_real(r).is_some(),
             BaseType::Boolean => model.get_boolean(r).is_some(),
-            BaseType::Integer => model.get_integer(r).is_some(),
+            BaseType::Integer | BaseType::Enumeration => model.get_integer(r).is_some(),
             other => panic!("{}: unexpected type {other:?}", v.name),
         };
         assert!(answered, "{}", v.name);
@@ -61,17 +63,19 @@ fn every_variable_of_the_model_description_is_answered() {
     let (reals, booleans, integers) = (
         count(BaseType::Real),
         count(BaseType::Boolean),
-        count(BaseType::Integer),
+        count(BaseType::Integer) + count(BaseType::Enumeration),
     );
-    assert_eq!((reals, booleans, integers), (53, 7, 1));
+    assert_eq!((reals, booleans, integers), (58, 9, 2));
     assert!(model.get_real(reals).is_none() && model.get_boolean(booleans).is_none());
     assert!(model.get_integer(integers).is_none());
-    // Value references 0.. without gaps in each namespace.
+    // Value references 0.. without gaps in each namespace (Integer and Enumeration
+    // share fmi2GetInteger's).
     for base in [BaseType::Real, BaseType::Boolean, BaseType::Integer] {
+        let same = |b: BaseType| b == base || (base == BaseType::Integer && b == BaseType::Enumeration);
         let mut refs: Vec<u32> = d
             .variables
             .iter()
-            .filter(|v| v.base_type == base)
+            .filter(|v| same(v.base_type))
             .map(|v| v.value_reference)
             .collect();
         refs.sort();
@@ -132,7 +136,7 @@ fn invalid_parameter_values_are_rejected_and_change_nothing() {
         let before = model.get_real(v.value_reference).unwrap();
         // Within the variable's own min and max, but against its rule.
         let bad = match v.name.as_str() {
-            "offHeadingDelay" | "designHeadingChange" | "minimumPhaseMargin" => -1.0,
+            "offHeadingDelay" | "designHeadingChange" | "minimumPhaseMargin" | "waveFrequency" => -1.0,
             "minimumGainMargin" => 0.5,
             _ => 0.0,
         };
@@ -166,6 +170,13 @@ fn invalid_parameter_values_are_rejected_and_change_nothing() {
         .contains("+1 or -1"));
     model.set_integer(vr::RUDDER_DIRECTION, -1).unwrap();
     assert_eq!(model.get_integer(vr::RUDDER_DIRECTION), Some(-1));
+    let error = model.set_integer(vr::STEERING_MODE, 4).unwrap_err();
+    assert!(error.starts_with("steeringMode: ") && error.contains("precise"), "{error}");
+    assert_eq!(model.get_integer(vr::STEERING_MODE), Some(2));
+    model.set_integer(vr::STEERING_MODE, 1).unwrap();
+    assert_eq!(model.parameters().steering_mode, crate::parameters::SteeringMode::Economy);
+    model.set_boolean(vr::WAVE_FILTER, false).unwrap();
+    assert!(!model.parameters().wave_filter);
     assert!(model.set_boolean(vr::CLOSED_LOOP_STABLE, true).is_err());
     assert!(
         model.set_real(vr::SHIP_GAIN, -0.07).is_ok(),

@@ -37,6 +37,8 @@ pub mod polynomial;
 pub mod reference;
 pub mod signals;
 pub mod tuning_parameters;
+pub mod wave_frequency;
+pub mod wave_observer;
 pub mod zoh;
 
 #[cfg(test)]

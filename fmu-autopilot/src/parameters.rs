@@ -37,6 +37,49 @@ pub struct Parameters {
     /// the demand and the command it gives, so b0 > 0 for either hull. Fixed once
     /// initialized.
     pub rudder_direction: i32,
+    /// The wave filter (`wave_observer`: the LESO grown by wave states and by its
+    /// measurement low-pass, at the steering mode's LF bandwidth) steers in a seaway;
+    /// in calm water the paper's LESO (`observer_bandwidth`) does. false: the paper's
+    /// controller always. Fixed once initialized.
+    pub wave_filter: bool,
+    /// Wave peak (encounter) frequency of the filter's notch [rad/s]; 0 = estimated
+    /// online (`wave_frequency`).
+    pub wave_frequency: f64,
+    /// Economy, normal or precise: the LF observer bandwidth behind the wave filter.
+    pub steering_mode: SteeringMode,
+}
+
+/// The steering modes of the wave-filtering autopilot: a lower LF observer bandwidth
+/// behind the wave filter asks for less rudder in waves and holds the course less
+/// tightly. The calm-water turn is set by the reference model and feed-forward.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum SteeringMode {
+    Economy = 1,
+    Normal = 2,
+    Precise = 3,
+}
+
+impl SteeringMode {
+    /// The mode of an FMI Enumeration value (the `SteeringMode` items of the XML).
+    pub fn from_value(value: i32) -> Result<Self, String> {
+        match value {
+            1 => Ok(Self::Economy),
+            2 => Ok(Self::Normal),
+            3 => Ok(Self::Precise),
+            _ => Err(format!("steeringMode: must be 1 (economy), 2 (normal) or 3 (precise), got {value}")),
+        }
+    }
+
+    /// The LF observer bandwidth wo of the wave observer [rad/s]: chosen on the
+    /// linearized loop with the Pierson-Moskowitz wave heading of NomotoShip (README,
+    /// "Wave filtering": rudder travel against LF heading error, Hs 3-7 m).
+    pub fn observer_bandwidth(self) -> f64 {
+        match self {
+            Self::Economy => 0.06,
+            Self::Normal => 0.1,
+            Self::Precise => 0.15,
+        }
+    }
 }
 
 impl Default for Parameters {
@@ -57,6 +100,9 @@ impl Default for Parameters {
             off_heading_limit: 10.0_f64.to_radians(),
             off_heading_delay: 20.0,
             rudder_direction: 1,
+            wave_filter: true,
+            wave_frequency: 0.0,
+            steering_mode: SteeringMode::Normal,
         }
     }
 }
@@ -94,7 +140,7 @@ impl Rule {
 
 impl Parameters {
     /// Every parameter as (model-description name, value, rule).
-    pub fn table(&self) -> [(&'static str, f64, Rule); 12] {
+    pub fn table(&self) -> [(&'static str, f64, Rule); 13] {
         use Rule::*;
         [
             ("observerBandwidth", self.observer_bandwidth, Positive),
@@ -118,6 +164,7 @@ impl Parameters {
             ("samplePeriod", self.sample_period, Positive),
             ("offHeadingLimit", self.off_heading_limit, Positive),
             ("offHeadingDelay", self.off_heading_delay, NonNegative),
+            ("waveFrequency", self.wave_frequency, NonNegative),
         ]
     }
 
@@ -158,7 +205,7 @@ mod tests {
     #[test]
     fn every_rule_is_enforced() {
         type Breaks = fn(&mut Parameters);
-        let breaking: [(&str, Breaks, &str); 13] = [
+        let breaking: [(&str, Breaks, &str); 14] = [
             ("observerBandwidth", |p| p.observer_bandwidth = 0.0, "> 0"),
             ("controlBandwidth", |p| p.control_bandwidth = -0.04, "> 0"),
             ("controlGain", |p| p.control_gain = 0.0, "> 0"),
@@ -180,6 +227,7 @@ mod tests {
             ("samplePeriod", |p| p.sample_period = 0.0, "> 0"),
             ("offHeadingLimit", |p| p.off_heading_limit = 0.0, "> 0"),
             ("offHeadingDelay", |p| p.off_heading_delay = -1.0, ">= 0"),
+            ("waveFrequency", |p| p.wave_frequency = -0.5, ">= 0"),
         ];
         for (name, breaks, rule) in breaking {
             let mut p = Parameters::default();

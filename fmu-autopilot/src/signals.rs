@@ -36,6 +36,18 @@ pub struct Outputs {
     pub rudder_limit_reached: bool,
     /// Off-heading alarm
     pub off_heading_alarm: bool,
+    /// The wave (encounter) frequency of the filter's notch in use [rad/s] (0 without
+    /// the wave filter)
+    pub estimated_wave_frequency: f64,
+    /// The wave-frequency heading the filter removes [rad] (0 without it)
+    pub estimated_wave_heading: f64,
+    /// The low-frequency heading the observer is fed, wrapped to [0, 2 pi) (the
+    /// measured heading without the wave filter)
+    pub estimated_low_frequency_heading: f64,
+    /// The servo law asks for its largest rate k1 (at least 95 % of it) at this sample
+    pub rudder_rate_limited: bool,
+    /// Accumulated |d delta| of the measured rudder since the start [rad]
+    pub rudder_travel: f64,
 }
 
 impl Outputs {
@@ -50,6 +62,10 @@ impl Outputs {
             self.estimated_yaw_rate,
             self.estimated_disturbance,
             self.heading_error,
+            self.estimated_wave_frequency,
+            self.estimated_wave_heading,
+            self.estimated_low_frequency_heading,
+            self.rudder_travel,
         ]
         .iter()
         .all(|x| x.is_finite())

@@ -1,0 +1,303 @@
+//! Online estimate of the wave peak (encounter) frequency from the wave-frequency part
+//! of the measured heading (not in the paper; see the README, "Wave filtering").
+//!
+//! The autopilot does not know the sea. It estimates the peak of the spectrum of the
+//! wave motion it filters out, with a bank of exponentially windowed discrete Fourier
+//! sums (a sliding periodogram):
+//! - the wave signal (measured heading less the filtered low-frequency heading) is
+//!   averaged over blocks of about one second;
+//! - for each candidate frequency w_i (0.25 .. 1.5 rad/s, 0.01 apart) a complex sum
+//!   X_i <- e^{-D/tau_w} e^{-j w_i D} X_i + x_m is kept (window tau_w = 60 s, frequency
+//!   resolution about 1/tau_w), and its power |X_i|^2 is averaged over tau_p = 200 s;
+//! - the peak of that spectrum, smoothed over +-0.04 rad/s and refined by a parabola
+//!   through the three bins around it, is the raw estimate; the frequency in use
+//!   follows it with a 60 s time constant, so the notch moves smoothly.
+//!
+//! Guards: nothing is accumulated during turns (the reference model moving, when the
+//! heading change is not wave motion), nor in calm water (wave motion below
+//! `MINIMUM_WAVE_AMPLITUDE` RMS), and no raw estimate outside `FREQUENCY_RANGE` (the
+//! encounter peak of wind seas for a ship under way) is taken; until the first
+//! accepted estimate, and whenever the guards hold it, the frequency stays as it was
+//! (the starting value: `INITIAL_FREQUENCY`).
+
+use serde::{Deserialize, Serialize};
+
+/// Lowest and highest candidate frequency of the bank [rad/s].
+const LOWEST_BIN: f64 = 0.25;
+const BIN_SPACING: f64 = 0.01;
+const BINS: usize = 126;
+/// Accepted range of the peak estimate [rad/s].
+pub const FREQUENCY_RANGE: (f64, f64) = (0.3, 1.3);
+/// Where the estimate starts before the first accepted peak [rad/s] (a moderate sea,
+/// Hs about 4.5 m in the Pierson-Moskowitz model).
+pub const INITIAL_FREQUENCY: f64 = 0.6;
+/// Wave-frequency heading below this RMS is calm water [rad] (0.01 deg).
+pub const MINIMUM_WAVE_AMPLITUDE: f64 = 0.01 * std::f64::consts::PI / 180.0;
+/// Block length over which the signal is averaged before the bank [s].
+const BLOCK: f64 = 1.0;
+/// Window of each Fourier sum, averaging of the powers, response of the estimate [s].
+const WINDOW: f64 = 60.0;
+const POWER_AVERAGING: f64 = 200.0;
+const RESPONSE: f64 = 60.0;
+/// Accumulated (unfrozen) time before the first estimate is accepted [s].
+const WARM_UP: f64 = 120.0;
+/// Half-width of the smoothing of the spectrum across bins.
+const SMOOTHING_BINS: usize = 4;
+
+/// The estimator's constants for one sample period.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct EstimatorDesign {
+    /// Samples per block.
+    block_samples: u32,
+    /// Block duration D [s].
+    block: f64,
+}
+
+impl EstimatorDesign {
+    pub fn new(sample_period: f64) -> Self {
+        let block_samples = (BLOCK / sample_period).round().clamp(1.0, 1e6) as u32;
+        Self {
+            block_samples,
+            block: f64::from(block_samples) * sample_period,
+        }
+    }
+
+    /// Whether the wave band can be seen at all: blocks short enough that the highest
+    /// candidate frequency is below the Nyquist frequency.
+    pub fn can_estimate(&self) -> bool {
+        frequency_of(BINS - 1) * self.block < std::f64::consts::PI
+    }
+}
+
+fn frequency_of(bin: usize) -> f64 {
+    LOWEST_BIN + BIN_SPACING * bin as f64
+}
+
+/// The estimator's memory.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FrequencyEstimator {
+    /// The estimate in use [rad/s].
+    pub frequency: f64,
+    block_sum: f64,
+    /// The same block sum of the residual that measures the wave motion's amplitude.
+    residual_sum: f64,
+    block_count: u32,
+    /// Re and Im of each bin's windowed sum.
+    sums: Vec<[f64; 2]>,
+    powers: Vec<f64>,
+    /// The previous block mean, and the averaged square of the difference of
+    /// successive block means [rad^2]: the wave band's power, with slow heading
+    /// changes (the tail of a turn, an observer's lag) differenced away.
+    previous_mean: Option<f64>,
+    variance: f64,
+    /// Unfrozen time accumulated [s].
+    accumulated: f64,
+}
+
+impl FrequencyEstimator {
+    pub fn new(initial_frequency: f64) -> Self {
+        Self {
+            frequency: initial_frequency,
+            block_sum: 0.0,
+            residual_sum: 0.0,
+            block_count: 0,
+            sums: vec![[0.0; 2]; BINS],
+            powers: vec![0.0; BINS],
+            previous_mean: None,
+            variance: 0.0,
+            accumulated: 0.0,
+        }
+    }
+
+    pub fn is_finite(&self) -> bool {
+        self.frequency.is_finite()
+            && self.block_sum.is_finite()
+            && self.residual_sum.is_finite()
+            && self.variance.is_finite()
+            && self.previous_mean.is_none_or(f64::is_finite)
+            && self.accumulated.is_finite()
+            && self.sums.iter().flatten().chain(&self.powers).all(|x| x.is_finite())
+    }
+
+    /// The wave motion's amplitude as seen in the residual [rad]: the RMS of the
+    /// residual's block-mean differences scaled back by their gain 2 sin(w D / 2) at the
+    /// frequency in use (the RMS of a narrow band around it).
+    pub fn wave_amplitude(&self, design: &EstimatorDesign) -> f64 {
+        let gain = 2.0 * (self.frequency * design.block / 2.0).sin().abs().max(1e-3);
+        self.variance.sqrt() / gain
+    }
+
+    /// One sample of the wave signal `wave` [rad] (whose spectrum's peak is sought) and
+    /// of the `residual` [rad] that measures the amplitude (a signal that holds the
+    /// wave motion, or part of it, and nothing slow that lasts: the paper's LESO's
+    /// heading residual); `hold` freezes the estimate (a turn).
+    pub fn update(&mut self, design: &EstimatorDesign, wave: f64, residual: f64, hold: bool) {
+        if hold || !design.can_estimate() {
+            // A turn: what was accumulated in the present block is dropped too, and the
+            // next difference starts afresh.
+            self.block_sum = 0.0;
+            self.residual_sum = 0.0;
+            self.block_count = 0;
+            self.previous_mean = None;
+            return;
+        }
+        self.block_sum += wave;
+        self.residual_sum += residual;
+        self.block_count += 1;
+        if self.block_count < design.block_samples {
+            return;
+        }
+        let count = f64::from(self.block_count);
+        let (mean, residual) = (self.block_sum / count, self.residual_sum / count);
+        self.block_sum = 0.0;
+        self.residual_sum = 0.0;
+        self.block_count = 0;
+        self.add_block(design, mean, residual);
+    }
+
+    fn add_block(&mut self, design: &EstimatorDesign, mean: f64, residual: f64) {
+        let block = design.block;
+        let decay = (-block / WINDOW).exp();
+        let averaging = block / POWER_AVERAGING;
+        for (bin, (sum, power)) in self.sums.iter_mut().zip(self.powers.iter_mut()).enumerate() {
+            let (sin, cos) = (frequency_of(bin) * block).sin_cos();
+            // X <- decay e^{-j w D} X + x
+            let [re, im] = *sum;
+            *sum = [decay * (cos * re + sin * im) + mean, decay * (cos * im - sin * re)];
+            *power += averaging * (sum[0] * sum[0] + sum[1] * sum[1] - *power);
+        }
+        if let Some(previous) = self.previous_mean.replace(residual) {
+            self.variance += averaging * ((residual - previous).powi(2) - self.variance);
+        }
+        self.accumulated += block;
+        if self.accumulated < WARM_UP || self.wave_amplitude(design) < MINIMUM_WAVE_AMPLITUDE {
+            return;
+        }
+        if let Some(peak) = self.peak() {
+            self.frequency += (block / RESPONSE).min(1.0) * (peak - self.frequency);
+        }
+    }
+
+    /// The peak of the smoothed spectrum, or None outside `FREQUENCY_RANGE`.
+    fn peak(&self) -> Option<f64> {
+        let smoothed: Vec<f64> = (0..BINS)
+            .map(|i| {
+                let (lo, hi) = (i.saturating_sub(SMOOTHING_BINS), (i + SMOOTHING_BINS).min(BINS - 1));
+                (lo..=hi)
+                    .map(|j| {
+                        let weight = (SMOOTHING_BINS + 1 - i.abs_diff(j)) as f64;
+                        weight * self.powers[j]
+                    })
+                    .sum::<f64>()
+            })
+            .collect();
+        let (best, _) = smoothed
+            .iter()
+            .enumerate()
+            .fold((0, f64::MIN), |(bi, bv), (i, &v)| if v > bv { (i, v) } else { (bi, bv) });
+        if best == 0 || best == BINS - 1 {
+            return None;
+        }
+        let (left, centre, right) = (smoothed[best - 1], smoothed[best], smoothed[best + 1]);
+        let curvature = left - 2.0 * centre + right;
+        let offset = if curvature < 0.0 { 0.5 * (left - right) / curvature } else { 0.0 };
+        let peak = frequency_of(best) + offset.clamp(-0.5, 0.5) * BIN_SPACING;
+        (FREQUENCY_RANGE.0..=FREQUENCY_RANGE.1).contains(&peak).then_some(peak)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A narrow-band random sea: a sum of sines with random phases around `peak`,
+    /// amplitude `rms` [rad], from a fixed linear congruential sequence.
+    fn sea(peak: f64, rms: f64, seed: u64) -> impl Fn(f64) -> f64 {
+        let mut state = seed;
+        let mut next = move || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let components: Vec<(f64, f64, f64)> = (0..60)
+            .map(|i| {
+                let w = peak * (0.7 + 0.6 * (i as f64 + next()) / 60.0);
+                // a spectrum falling off symmetric around the peak
+                let a = (-((w - peak) / (0.12 * peak)).powi(2)).exp();
+                (w, a, std::f64::consts::TAU * next())
+            })
+            .collect();
+        let norm = (components.iter().map(|c| c.1 * c.1 / 2.0).sum::<f64>()).sqrt();
+        move |t| components.iter().map(|&(w, a, p)| rms * a / norm * (w * t + p).sin()).sum()
+    }
+
+    fn run(estimator: &mut FrequencyEstimator, signal: impl Fn(f64) -> f64, from: f64, seconds: f64, h: f64) {
+        let design = EstimatorDesign::new(h);
+        for k in 0..(seconds / h) as usize {
+            let x = signal(from + k as f64 * h);
+            estimator.update(&design, x, x, false);
+        }
+    }
+
+    #[test]
+    fn converges_for_peaks_from_0_35_to_0_8_rad_s() {
+        for (i, peak) in [0.35, 0.475, 0.6, 0.8].into_iter().enumerate() {
+            for start in [0.4, 1.0] {
+                let mut estimator = FrequencyEstimator::new(start);
+                run(&mut estimator, sea(peak, 0.0175, 7 + i as u64), 0.0, 600.0, 0.1);
+                let error = estimator.frequency / peak - 1.0;
+                assert!(error.abs() < 0.1, "peak {peak}, from {start}: {}", estimator.frequency);
+            }
+        }
+    }
+
+    #[test]
+    fn holds_in_calm_water_and_during_turns() {
+        let mut estimator = FrequencyEstimator::new(0.6);
+        // Calm: a tiny residue below the amplitude guard.
+        run(&mut estimator, sea(0.9, 0.2 * MINIMUM_WAVE_AMPLITUDE, 3), 0.0, 900.0, 0.1);
+        assert_eq!(estimator.frequency, 0.6);
+        // A turn with waves: frozen.
+        let design = EstimatorDesign::new(0.1);
+        let waves = sea(0.9, 0.0175, 4);
+        for k in 0..6000 {
+            let x = waves(k as f64 * 0.1);
+            estimator.update(&design, x, x, true);
+        }
+        assert_eq!(estimator.frequency, 0.6);
+        // Out of range peaks are not taken.
+        run(&mut estimator, sea(0.2, 0.0175, 5), 0.0, 900.0, 0.1);
+        assert!((estimator.frequency - 0.6).abs() < 0.05, "{}", estimator.frequency);
+    }
+
+    #[test]
+    fn amplitude_is_the_rms_of_the_wave_band_and_ignores_slow_drift() {
+        let mut estimator = FrequencyEstimator::new(0.5);
+        // 0.5 deg RMS of waves on top of a slowly decaying 10 deg offset.
+        let rms = 0.5_f64.to_radians();
+        let waves = sea(0.5, rms, 11);
+        let drift = |t: f64| 10.0_f64.to_radians() * (-t / 100.0).exp();
+        let design = EstimatorDesign::new(0.1);
+        for k in 0..12_000 {
+            let t = k as f64 * 0.1;
+            estimator.update(&design, waves(t), waves(t) + drift(t), false);
+        }
+        let amplitude = estimator.wave_amplitude(&design);
+        assert!((amplitude / rms - 1.0).abs() < 0.25, "{} deg", amplitude.to_degrees());
+        // A slow swing alone (0.2 deg at 0.01 rad/s, twenty times the guard): below it.
+        let mut calm = FrequencyEstimator::new(0.5);
+        for k in 0..12_000 {
+            let t = k as f64 * 0.1;
+            calm.update(&design, 0.0, 0.2_f64.to_radians() * (0.01 * t).sin(), false);
+        }
+        assert!(calm.wave_amplitude(&design) < 0.5 * MINIMUM_WAVE_AMPLITUDE);
+    }
+
+    #[test]
+    fn too_long_sample_periods_hold_the_estimate() {
+        assert!(EstimatorDesign::new(0.1).can_estimate());
+        assert!(!EstimatorDesign::new(3.0).can_estimate());
+        let mut estimator = FrequencyEstimator::new(0.6);
+        run(&mut estimator, sea(0.5, 0.0175, 6), 0.0, 3000.0, 3.0);
+        assert_eq!(estimator.frequency, 0.6);
+    }
+}
