@@ -71,17 +71,34 @@ def main(steps, repeats=20):
     print(f"closed-loop step in FMPy (6 ctypes calls): {cosim * 1e6:8.2f} us")
     print(f"FMPy call overhead (6 x fmi2GetReal of one variable): {calls * 1e6:8.2f} us")
     print(f"our FMUs add: {native_work * 1e6:.2f} us = {100 * native_work / calls:.1f} % of FMPy's own cost")
+
+    # The helper shipcosim.closed_loop, per step: the difference between a long and a
+    # short run (so that loading, instantiating and initializing the two FMUs, which
+    # both runs do, drops out), best of `repeats`, beside the call floor measured again
+    # in between on the first instances, still open (other jobs on the machine change both).
+    ship_fmu, autopilot_fmu = FMU_DIR / "NomotoShip.fmu", FMU_DIR / "LadrcAutopilot.fmu"
+    floor = calls
+    short, long_ = 100, max(steps, 1000)
+    for label, outputs in (
+        ("records the 15 default outputs (2 Booleans)", {}),
+        ("records 3 outputs, as the Dask sweep", dict(ship_outputs=("heading", "rudderAngle"),
+                                                     autopilot_outputs=("rudderCommand",))),
+    ):
+        def run(n):
+            return lambda: closed_loop(ship_fmu, autopilot_fmu, stop_time=n * STEP, step=STEP, setpoint=0.5,
+                                       ship_parameters={"significantWaveHeight": 7.0}, **outputs)
+        best_short, best_long = float("inf"), float("inf")
+        for _ in range(max(repeats // 4, 3)):
+            best_short = min(best_short, best_of(1, run(short)))
+            best_long = min(best_long, best_of(1, run(long_)))
+            floor = min(floor, best_of(1, overhead) / steps)
+        per_step = (best_long - best_short) / (long_ - short)
+        setup = best_short - short * per_step
+        print(f"shipcosim.closed_loop ({label}): {per_step * 1e6:.2f} us per step = "
+              f"{per_step / floor:.2f}x the call floor ({floor * 1e6:.2f} us), real-time factor "
+              f"{STEP / per_step:.0f}x; plus {setup * 1e3:.1f} ms per run to load and initialize the two FMUs")
     ship.close()
     autopilot.close()
-
-    # The convenience helper (names, 15 outputs recorded per step), for comparison.
-    n = max(steps // 10, 100)
-    start = time.perf_counter()
-    closed_loop(FMU_DIR / "NomotoShip.fmu", FMU_DIR / "LadrcAutopilot.fmu", stop_time=n * STEP, step=STEP,
-                setpoint=0.5, ship_parameters={"significantWaveHeight": 7.0})
-    per_step = (time.perf_counter() - start) / n
-    print(f"shipcosim.closed_loop (records 15 outputs by name per step): {per_step * 1e6:.1f} us per step, "
-          f"real-time factor {STEP / per_step:.0f}x")
 
 
 if __name__ == "__main__":

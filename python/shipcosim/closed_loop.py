@@ -1,13 +1,27 @@
-"""The paper's closed loop (Li, Cao, Li 2018, section 6.3): the LadrcAutopilot FMU
-steering the NomotoShip FMU, stepped in Gauss-Seidel order (autopilot, then ship) at a
-fixed communication step, with heading -> heading, rudderAngle -> rudderAngle and
-rudderCommand -> rudderCommand."""
+"""The paper's closed loop (Li, Cao, Li 2018, section 6.3): an autopilot FMU steering a
+ship FMU, stepped in Gauss-Seidel order (autopilot, then ship) at a fixed communication
+step, with heading -> heading, rudderAngle -> rudderAngle and rudderCommand ->
+rudderCommand.
+
+Any autopilot with that connection contract works (inputs headingSetpoint, heading,
+rudderAngle; output rudderCommand: LadrcAutopilot, PidAutopilot...), and any ship with
+input rudderCommand and outputs heading and rudderAngle (NomotoShip, a foreign hull).
+
+Each step makes the FMUs' own fmi2 calls by value reference, resolved once before the
+loop: the ship's fmi2GetReal of every recorded Real (and the two it passes on) writes
+straight into a row of a preallocated numpy array, likewise the autopilot's after its
+step, plus one fmi2GetBoolean (fmi2GetInteger) per FMU only when Booleans (Integers or
+Enumerations) are recorded; the three autopilot inputs go in one fmi2SetReal. So a step
+is 6 ctypes calls (7 or 8 with Booleans) and no name lookup.
+"""
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
-from .fmu import Fmu
+from .fmu import C_TYPES, Fmu
 
 SHIP_OUTPUTS = ("heading", "yawRate", "rudderAngle", "lowFrequencyHeading", "waveHeading")
 AUTOPILOT_OUTPUTS = (
@@ -22,6 +36,76 @@ AUTOPILOT_OUTPUTS = (
     "rudderLimitReached",
     "offHeadingAlarm",
 )
+# The connection contract.
+SHIP_TO_AUTOPILOT = ("heading", "rudderAngle")
+AUTOPILOT_INPUTS = ("headingSetpoint",) + SHIP_TO_AUTOPILOT
+AUTOPILOT_TO_SHIP = "rudderCommand"
+
+
+class _Block:
+    """Variables of one FMI type of one FMU, read with one fmi2Get* call straight into
+    row k of a preallocated (rows x n) numpy array."""
+
+    def __init__(self, fmu, kind, names, rows):
+        ctype, suffix = C_TYPES[kind]
+        self.function_name = f"fmi2Get{suffix}"
+        self.function = fmu.c_function(self.function_name)
+        self.names = names
+        self.vrs = fmu.value_references(names)
+        self.width = len(names)
+        self.array = np.zeros((rows, self.width), dtype=np.float64 if ctype is ctypes.c_double else np.int32)
+        self.address, self.row_bytes = self.array.ctypes.data, self.array.strides[0]
+
+
+class _Recorder:
+    """The recorded variables of one FMU: a Real block (``first`` names at its start,
+    recorded or not: the values the loop passes on) and one block for the Booleans and
+    one for the Integers and Enumerations, if any are recorded."""
+
+    def __init__(self, fmu, names, rows, first=()):
+        self.fmu = fmu
+        self.component = fmu.slave.component
+        self.names = list(names)
+        by_kind = {"Real": []}
+        for name in dict.fromkeys(list(first) + self.names):   # in order, once each
+            kind = fmu._vr(name).type   # KeyError naming the FMU when it has no such variable
+            if kind not in C_TYPES:
+                raise TypeError(f"{fmu.description.modelName}.{name} is a {kind}: closed_loop records "
+                                f"Real, Integer, Enumeration and Boolean variables")
+            by_kind.setdefault("Integer" if kind == "Enumeration" else kind, []).append(name)
+        self.blocks = [_Block(fmu, kind, block, rows) for kind, block in by_kind.items() if block]
+        reals = self.blocks[0]
+        self.get_reals, self.real_vrs, self.real_width = reals.function, reals.vrs, reals.width
+        self.real_address, self.real_row_bytes = reals.address, reals.row_bytes
+        # A ctypes view of the Real rows: indexing it gives a Python float, cheaply.
+        self.real_values = (ctypes.c_double * reals.array.size).from_buffer(reals.array)
+        self.others = self.blocks[1:]
+
+    def sample(self, k):
+        """Row k of every block (the loop inlines the Real block and calls
+        ``sample_others``)."""
+        status = self.get_reals(self.component, self.real_vrs, self.real_width, self.real_address + k * self.real_row_bytes)
+        if status > 1:
+            self.fmu.check(status, "fmi2GetReal")
+        self.sample_others(k)
+
+    def sample_others(self, k):
+        for block in self.others:
+            status = block.function(self.component, block.vrs, block.width, block.address + k * block.row_bytes)
+            if status > 1:
+                self.fmu.check(status, block.function_name)
+
+    def results(self):
+        """Each recorded name's column as a contiguous float array (Booleans 0.0 / 1.0)."""
+        columns = {}
+        for block in self.blocks:
+            for j, name in enumerate(block.names):
+                columns[name] = np.array(block.array[:, j], dtype=float)
+        return {name: columns[name] for name in self.names}
+
+
+def _present(fmu, names):
+    return tuple(n for n in names if fmu.has(n))
 
 
 def closed_loop(
@@ -33,20 +117,26 @@ def closed_loop(
     ship_parameters=None,
     autopilot_parameters=None,
     rudder_override=None,
-    ship_outputs=SHIP_OUTPUTS,
-    autopilot_outputs=AUTOPILOT_OUTPUTS,
+    ship_outputs=None,
+    autopilot_outputs=None,
 ):
     """Run the closed loop; returns a dict of numpy arrays, one per output plus
     ``time`` and ``headingSetpoint``, sampled at every communication point (t = 0
     included), and ``log``: the lines both FMUs logged.
 
+    ``ship_outputs`` / ``autopilot_outputs``: the variables to record (Real, Integer,
+    Enumeration or Boolean, recorded as floats). By default those of SHIP_OUTPUTS /
+    AUTOPILOT_OUTPUTS that the FMU has, so any autopilot with the connection contract
+    runs without naming its outputs; a name given explicitly must exist.
+
     ``setpoint`` is a number [rad] or a function of time. ``rudder_override(t)``, when
     given and not None at t, replaces the autopilot's command to the ship (a jammed or
     hand-steered rudder); the autopilot still sees the actual rudder angle.
     """
-    setpoint_at = setpoint if callable(setpoint) else (lambda _t, s=setpoint: s)
-    ship = Fmu(str(ship_fmu), instance_name="ship")
-    autopilot = Fmu(str(autopilot_fmu), instance_name="autopilot")
+    constant_setpoint = not callable(setpoint)
+    setpoint_at = (lambda _t, s=setpoint: s) if constant_setpoint else setpoint
+    ship = Fmu(str(ship_fmu), instance_name="ship", extract_once=True)
+    autopilot = Fmu(str(autopilot_fmu), instance_name="autopilot", extract_once=True)
     try:
         ship.initialize(0.0, **(ship_parameters or {}))
         # The autopilot starts from the ship's initial outputs (bumpless start).
@@ -57,38 +147,85 @@ def closed_loop(
             heading=ship.get("heading"),
             rudderAngle=ship.get("rudderAngle"),
         )
+        ship_outputs = _present(ship, SHIP_OUTPUTS) if ship_outputs is None else tuple(ship_outputs)
+        autopilot_outputs = (_present(autopilot, AUTOPILOT_OUTPUTS) if autopilot_outputs is None
+                             else tuple(autopilot_outputs))
         steps = int(round(stop_time / step))
-        names = list(ship_outputs) + list(autopilot_outputs)
-        record = {n: np.empty(steps + 1) for n in names}
-        record["time"] = np.arange(steps + 1) * step
-        record["headingSetpoint"] = np.empty(steps + 1)
+        ship_record = _Recorder(ship, ship_outputs, steps + 1, first=SHIP_TO_AUTOPILOT)
+        autopilot_record = _Recorder(autopilot, autopilot_outputs, steps + 1, first=(AUTOPILOT_TO_SHIP,))
+        setpoints = np.empty(steps + 1)
 
-        def exchange(t):
-            # Ship outputs at t -> autopilot inputs.
-            autopilot.set(
-                headingSetpoint=setpoint_at(t),
-                heading=ship.get("heading"),
-                rudderAngle=ship.get("rudderAngle"),
-            )
-
-        def sample(k, t):
-            for n in ship_outputs:
-                record[n][k] = ship.get(n)
-            for n in autopilot_outputs:
-                record[n][k] = autopilot.get(n)
-            record["headingSetpoint"][k] = setpoint_at(t)
+        sc, ac = ship.slave.component, autopilot.slave.component
+        ship_set, ship_do_step = ship.c_function("fmi2SetReal"), ship.c_function("fmi2DoStep")
+        autopilot_set, autopilot_do_step = autopilot.c_function("fmi2SetReal"), autopilot.c_function("fmi2DoStep")
+        ship_command_vr = ship.value_references([AUTOPILOT_TO_SHIP])
+        ship_command = (ctypes.c_double * 1)()
+        autopilot_input_vrs = autopilot.value_references(AUTOPILOT_INPUTS)
+        autopilot_inputs = (ctypes.c_double * 3)()
+        # Row k of the Real records: heading and rudderAngle first in the ship's,
+        # rudderCommand first in the autopilot's.
+        ship_values, ship_width = ship_record.real_values, ship_record.real_width
+        autopilot_values, autopilot_width = autopilot_record.real_values, autopilot_record.real_width
+        ship_get, ship_vrs = ship_record.get_reals, ship_record.real_vrs
+        ship_address, ship_row_bytes = ship_record.real_address, ship_record.real_row_bytes
+        autopilot_get, autopilot_vrs = autopilot_record.get_reals, autopilot_record.real_vrs
+        autopilot_address, autopilot_row_bytes = autopilot_record.real_address, autopilot_record.real_row_bytes
+        ship_others = ship_record.sample_others if ship_record.others else None
+        autopilot_others = autopilot_record.sample_others if autopilot_record.others else None
 
         # Outputs at t = 0 as initialization computed them.
-        sample(0, 0.0)
+        ship_record.sample(0)
+        autopilot_record.sample(0)
+        setpoints[0] = setpoint_at(0.0)
+        if constant_setpoint:
+            setpoints[1:] = setpoint
+            autopilot_inputs[0] = setpoint
+        # The communication points passed to fmi2DoStep are summed up, as Fmu.step does.
+        t_autopilot, t_ship = autopilot.time, ship.time
         for k in range(steps):
             t = k * step
-            exchange(t)
-            autopilot.step(step)
-            command = autopilot.get("rudderCommand")
-            override = rudder_override(t) if rudder_override is not None else None
-            ship.set(rudderCommand=command if override is None else override)
-            ship.step(step)
-            sample(k + 1, t + step)
+            # Ship outputs at t -> autopilot inputs.
+            if not constant_setpoint:
+                autopilot_inputs[0] = setpoint_at(t)
+            row = k * ship_width
+            autopilot_inputs[1] = ship_values[row]
+            autopilot_inputs[2] = ship_values[row + 1]
+            status = autopilot_set(ac, autopilot_input_vrs, 3, autopilot_inputs)
+            if status > 1:
+                autopilot.check(status, "fmi2SetReal")
+            status = autopilot_do_step(ac, t_autopilot, step, 1)
+            if status > 1:
+                autopilot.check(status, "fmi2DoStep")
+            t_autopilot += step
+            status = autopilot_get(ac, autopilot_vrs, autopilot_width, autopilot_address + (k + 1) * autopilot_row_bytes)
+            if status > 1:
+                autopilot.check(status, "fmi2GetReal")
+            if autopilot_others is not None:
+                autopilot_others(k + 1)
+            command = autopilot_values[(k + 1) * autopilot_width]
+            if rudder_override is not None:
+                override = rudder_override(t)
+                if override is not None:
+                    command = override
+            ship_command[0] = command
+            status = ship_set(sc, ship_command_vr, 1, ship_command)
+            if status > 1:
+                ship.check(status, "fmi2SetReal")
+            status = ship_do_step(sc, t_ship, step, 1)
+            if status > 1:
+                ship.check(status, "fmi2DoStep")
+            t_ship += step
+            status = ship_get(sc, ship_vrs, ship_width, ship_address + (k + 1) * ship_row_bytes)
+            if status > 1:
+                ship.check(status, "fmi2GetReal")
+            if ship_others is not None:
+                ship_others(k + 1)
+            if not constant_setpoint:
+                setpoints[k + 1] = setpoint_at(t + step)
+        autopilot.time, ship.time = t_autopilot, t_ship
+        record = {**ship_record.results(), **autopilot_record.results()}
+        record["time"] = np.arange(steps + 1) * step
+        record["headingSetpoint"] = setpoints
         record["log"] = ship.log + autopilot.log
         return record
     finally:

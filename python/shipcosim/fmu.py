@@ -1,12 +1,16 @@
 """One FMI 2.0 Co-Simulation instance driven through FMPy's FMU2Slave, addressed by
-variable names, with every line the FMU logs collected in ``log``."""
+variable names, with every line the FMU logs collected in ``log``; and, for loops that
+call the same functions every step, the FMU's own ``fmi2*`` functions by value
+reference (``value_references``, ``c_function``, ``check``)."""
 
 from __future__ import annotations
 
+import atexit
 import itertools
+import os
 import shutil
 import tempfile
-from ctypes import byref, c_void_p
+from ctypes import byref, c_double, c_int, c_size_t, c_uint, c_void_p
 from dataclasses import dataclass, field
 
 from fmpy import extract, read_model_description
@@ -24,6 +28,20 @@ except ImportError:  # older FMPy: messages arrive unformatted, which is fine fo
     addLoggerProxy = None
 
 STATUS = {0: "OK", 1: "Warning", 2: "Discard", 3: "Error", 4: "Fatal", 5: "Pending"}
+
+# Argument types of the FMU's functions as ``c_function`` binds them: arrays are passed
+# as addresses (a ctypes array or an int), so a caller can point fmi2GetReal straight
+# into a row of a numpy array.
+_ARRAY_CALL = [c_void_p, c_void_p, c_size_t, c_void_p]
+C_ARGUMENTS = {
+    "fmi2GetReal": _ARRAY_CALL, "fmi2SetReal": _ARRAY_CALL,
+    "fmi2GetInteger": _ARRAY_CALL, "fmi2SetInteger": _ARRAY_CALL,
+    "fmi2GetBoolean": _ARRAY_CALL, "fmi2SetBoolean": _ARRAY_CALL,
+    "fmi2DoStep": [c_void_p, c_double, c_double, c_int],
+}
+# FMI type of a variable -> the C type of its values and the getter/setter suffix.
+C_TYPES = {"Real": (c_double, "Real"), "Integer": (c_int, "Integer"),
+           "Enumeration": (c_int, "Integer"), "Boolean": (c_int, "Boolean")}
 
 
 # FMPy's native logger proxy (which does the printf formatting) keeps ONE Python logger
@@ -60,19 +78,49 @@ class LogLine:
     message: str
 
 
+# extract_once: (real path, size, mtime) -> (model description, unzipped directory),
+# the directories removed when the process exits.
+_EXTRACTED = {}
+
+
+@atexit.register
+def _remove_extracted():
+    for _description, directory in _EXTRACTED.values():
+        shutil.rmtree(directory, ignore_errors=True)
+
+
+def _extracted_once(path):
+    stat = os.stat(path)
+    key = (os.path.realpath(path), stat.st_size, stat.st_mtime_ns)
+    if key not in _EXTRACTED:
+        _EXTRACTED[key] = (read_model_description(path), extract(path, unzipdir=tempfile.mkdtemp(prefix="fmu-")))
+    return _EXTRACTED[key]
+
+
 @dataclass
 class Fmu:
-    """An instantiated FMU. ``parameters`` are set in initialization mode."""
+    """An instantiated FMU. ``parameters`` are set in initialization mode.
+
+    ``extract_once``: reuse this process's extraction (and parsed model description) of
+    the same file, kept until the process exits, instead of unzipping it into a fresh
+    directory removed by ``close``. Saves about 20 ms per instance (closed_loop uses it).
+    Instances of one file that are alive at the same time then load the same copy of
+    its binary, so they share its global state: fine for FMUs that support several
+    instances per process, as ours do."""
 
     path: str
     instance_name: str = "instance"
     logging_on: bool = False
     log: list = field(default_factory=list)
+    extract_once: bool = False
 
     def __post_init__(self):
-        self.description = read_model_description(self.path)
+        if self.extract_once:
+            self.description, self._unzipped = _extracted_once(self.path)
+        else:
+            self.description = read_model_description(self.path)
+            self._unzipped = extract(self.path, unzipdir=tempfile.mkdtemp(prefix="fmu-"))
         self.variables = {v.name: v for v in self.description.modelVariables}
-        self._unzipped = extract(self.path, unzipdir=tempfile.mkdtemp(prefix="fmu-"))
         self.slave = FMU2Slave(
             guid=self.description.guid,
             unzipDirectory=self._unzipped,
@@ -128,6 +176,32 @@ class Fmu:
     def get_many(self, names):
         return {n: self.get(n) for n in names}
 
+    # -- by value reference, for loops ---------------------------------------------------
+    def has(self, name):
+        return name in self.variables
+
+    def value_references(self, names):
+        """A ctypes array of the value references of ``names`` (for ``c_function``)."""
+        return (c_uint * len(names))(*(self._vr(n).valueReference for n in names))
+
+    def c_function(self, name):
+        """The FMU's own ``fmi2GetReal``, ``fmi2SetBoolean``, ``fmi2DoStep``... as a
+        ctypes function: call it with ``self.slave.component`` first; it returns the
+        fmi2Status (pass it to ``check``). Arrays go as addresses, see C_ARGUMENTS. No
+        FMPy wrapper in between, so a call costs one ctypes call."""
+        dll = self.slave.dll
+        function = dll._FuncPtr((name, dll))   # a function object of our own: FMPy's keeps its argtypes
+        function.argtypes, function.restype = C_ARGUMENTS[name], c_int
+        return function
+
+    def check(self, status, function):
+        """Raise FmuError, as the name-based calls do, when an fmi2* call returned
+        Discard, Error or Fatal (FMPy's rule: anything above Warning)."""
+        if status > 1:
+            errors = [l.message for l in self.log if l.status in ("Error", "Fatal")]
+            raise FmuError(f"{function} returned fmi2{STATUS.get(status, status)}; "
+                           f"the FMU logged: {errors[-3:]}")
+
     def _call(self, function):
         try:
             return function()
@@ -158,7 +232,8 @@ class Fmu:
             pass
         self.slave.freeInstance()
         _LOGS.pop(self._environment, None)
-        shutil.rmtree(self._unzipped, ignore_errors=True)
+        if not self.extract_once:
+            shutil.rmtree(self._unzipped, ignore_errors=True)
 
     def __enter__(self):
         return self
