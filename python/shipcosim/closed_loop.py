@@ -44,15 +44,17 @@ AUTOPILOT_TO_SHIP = "rudderCommand"
 
 class _Block:
     """Variables of one FMI type of one FMU, read with one fmi2Get* call straight into
-    row k of a preallocated (rows x n) numpy array."""
+    row k of a preallocated (rows x n) numpy array. The function is untyped
+    (Fmu.c_function(typed=False)): every argument goes as a ctypes object."""
 
     def __init__(self, fmu, kind, names, rows):
         ctype, suffix = C_TYPES[kind]
         self.function_name = f"fmi2Get{suffix}"
-        self.function = fmu.c_function(self.function_name)
+        self.function = fmu.c_function(self.function_name, typed=False)
         self.names = names
         self.vrs = fmu.value_references(names)
         self.width = len(names)
+        self.count = ctypes.c_size_t(self.width)
         self.array = np.zeros((rows, self.width), dtype=np.float64 if ctype is ctypes.c_double else np.int32)
         self.address, self.row_bytes = self.array.ctypes.data, self.array.strides[0]
 
@@ -64,7 +66,7 @@ class _Recorder:
 
     def __init__(self, fmu, names, rows, first=()):
         self.fmu = fmu
-        self.component = fmu.slave.component
+        self.component = ctypes.c_void_p(fmu.slave.component)
         self.names = list(names)
         by_kind = {"Real": []}
         for name in dict.fromkeys(list(first) + self.names):   # in order, once each
@@ -74,24 +76,25 @@ class _Recorder:
                                 f"Real, Integer, Enumeration and Boolean variables")
             by_kind.setdefault("Integer" if kind == "Enumeration" else kind, []).append(name)
         self.blocks = [_Block(fmu, kind, block, rows) for kind, block in by_kind.items() if block]
-        reals = self.blocks[0]
-        self.get_reals, self.real_vrs, self.real_width = reals.function, reals.vrs, reals.width
-        self.real_address, self.real_row_bytes = reals.address, reals.row_bytes
+        self.reals = self.blocks[0]
         # A ctypes view of the Real rows: indexing it gives a Python float, cheaply.
-        self.real_values = (ctypes.c_double * reals.array.size).from_buffer(reals.array)
+        self.real_values = (ctypes.c_double * self.reals.array.size).from_buffer(self.reals.array)
         self.others = self.blocks[1:]
 
     def sample(self, k):
         """Row k of every block (the loop inlines the Real block and calls
         ``sample_others``)."""
-        status = self.get_reals(self.component, self.real_vrs, self.real_width, self.real_address + k * self.real_row_bytes)
+        reals = self.reals
+        status = reals.function(self.component, reals.vrs, reals.count,
+                                ctypes.c_void_p(reals.address + k * reals.row_bytes))
         if status > 1:
-            self.fmu.check(status, "fmi2GetReal")
+            self.fmu.check(status, reals.function_name)
         self.sample_others(k)
 
     def sample_others(self, k):
         for block in self.others:
-            status = block.function(self.component, block.vrs, block.width, block.address + k * block.row_bytes)
+            status = block.function(self.component, block.vrs, block.count,
+                                    ctypes.c_void_p(block.address + k * block.row_bytes))
             if status > 1:
                 self.fmu.check(status, block.function_name)
 
@@ -155,21 +158,28 @@ def closed_loop(
         autopilot_record = _Recorder(autopilot, autopilot_outputs, steps + 1, first=(AUTOPILOT_TO_SHIP,))
         setpoints = np.empty(steps + 1)
 
-        sc, ac = ship.slave.component, autopilot.slave.component
-        ship_set, ship_do_step = ship.c_function("fmi2SetReal"), ship.c_function("fmi2DoStep")
-        autopilot_set, autopilot_do_step = autopilot.c_function("fmi2SetReal"), autopilot.c_function("fmi2DoStep")
+        # The FMUs' own functions, untyped: every argument a ctypes object made here,
+        # except the row addresses and communication points, made per call.
+        address, real = ctypes.c_void_p, ctypes.c_double
+        sc, ac = ship_record.component, autopilot_record.component
+        ship_set = ship.c_function("fmi2SetReal", typed=False)
+        ship_do_step = ship.c_function("fmi2DoStep", typed=False)
+        autopilot_set = autopilot.c_function("fmi2SetReal", typed=False)
+        autopilot_do_step = autopilot.c_function("fmi2DoStep", typed=False)
+        h, no_rollback, one, three = real(step), ctypes.c_int(1), ctypes.c_size_t(1), ctypes.c_size_t(3)
         ship_command_vr = ship.value_references([AUTOPILOT_TO_SHIP])
         ship_command = (ctypes.c_double * 1)()
         autopilot_input_vrs = autopilot.value_references(AUTOPILOT_INPUTS)
         autopilot_inputs = (ctypes.c_double * 3)()
         # Row k of the Real records: heading and rudderAngle first in the ship's,
         # rudderCommand first in the autopilot's.
-        ship_values, ship_width = ship_record.real_values, ship_record.real_width
-        autopilot_values, autopilot_width = autopilot_record.real_values, autopilot_record.real_width
-        ship_get, ship_vrs = ship_record.get_reals, ship_record.real_vrs
-        ship_address, ship_row_bytes = ship_record.real_address, ship_record.real_row_bytes
-        autopilot_get, autopilot_vrs = autopilot_record.get_reals, autopilot_record.real_vrs
-        autopilot_address, autopilot_row_bytes = autopilot_record.real_address, autopilot_record.real_row_bytes
+        ship_values, ship_width = ship_record.real_values, ship_record.reals.width
+        autopilot_values, autopilot_width = autopilot_record.real_values, autopilot_record.reals.width
+        ship_get, ship_vrs, ship_count = ship_record.reals.function, ship_record.reals.vrs, ship_record.reals.count
+        ship_address, ship_row_bytes = ship_record.reals.address, ship_record.reals.row_bytes
+        autopilot_get, autopilot_vrs = autopilot_record.reals.function, autopilot_record.reals.vrs
+        autopilot_count = autopilot_record.reals.count
+        autopilot_address, autopilot_row_bytes = autopilot_record.reals.address, autopilot_record.reals.row_bytes
         ship_others = ship_record.sample_others if ship_record.others else None
         autopilot_others = autopilot_record.sample_others if autopilot_record.others else None
 
@@ -190,14 +200,15 @@ def closed_loop(
             row = k * ship_width
             autopilot_inputs[1] = ship_values[row]
             autopilot_inputs[2] = ship_values[row + 1]
-            status = autopilot_set(ac, autopilot_input_vrs, 3, autopilot_inputs)
+            status = autopilot_set(ac, autopilot_input_vrs, three, autopilot_inputs)
             if status > 1:
                 autopilot.check(status, "fmi2SetReal")
-            status = autopilot_do_step(ac, t_autopilot, step, 1)
+            status = autopilot_do_step(ac, real(t_autopilot), h, no_rollback)
             if status > 1:
                 autopilot.check(status, "fmi2DoStep")
             t_autopilot += step
-            status = autopilot_get(ac, autopilot_vrs, autopilot_width, autopilot_address + (k + 1) * autopilot_row_bytes)
+            status = autopilot_get(ac, autopilot_vrs, autopilot_count,
+                                   address(autopilot_address + (k + 1) * autopilot_row_bytes))
             if status > 1:
                 autopilot.check(status, "fmi2GetReal")
             if autopilot_others is not None:
@@ -208,14 +219,14 @@ def closed_loop(
                 if override is not None:
                     command = override
             ship_command[0] = command
-            status = ship_set(sc, ship_command_vr, 1, ship_command)
+            status = ship_set(sc, ship_command_vr, one, ship_command)
             if status > 1:
                 ship.check(status, "fmi2SetReal")
-            status = ship_do_step(sc, t_ship, step, 1)
+            status = ship_do_step(sc, real(t_ship), h, no_rollback)
             if status > 1:
                 ship.check(status, "fmi2DoStep")
             t_ship += step
-            status = ship_get(sc, ship_vrs, ship_width, ship_address + (k + 1) * ship_row_bytes)
+            status = ship_get(sc, ship_vrs, ship_count, address(ship_address + (k + 1) * ship_row_bytes))
             if status > 1:
                 ship.check(status, "fmi2GetReal")
             if ship_others is not None:

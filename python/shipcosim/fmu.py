@@ -184,14 +184,22 @@ class Fmu:
         """A ctypes array of the value references of ``names`` (for ``c_function``)."""
         return (c_uint * len(names))(*(self._vr(n).valueReference for n in names))
 
-    def c_function(self, name):
+    def c_function(self, name, typed=True):
         """The FMU's own ``fmi2GetReal``, ``fmi2SetBoolean``, ``fmi2DoStep``... as a
         ctypes function: call it with ``self.slave.component`` first; it returns the
-        fmi2Status (pass it to ``check``). Arrays go as addresses, see C_ARGUMENTS. No
-        FMPy wrapper in between, so a call costs one ctypes call."""
+        fmi2Status (pass it to ``check``). No FMPy wrapper in between, so a call costs
+        one ctypes call.
+
+        ``typed``: ctypes converts the arguments as C_ARGUMENTS says (arrays as
+        addresses: a ctypes array or an int). ``typed=False``: no conversion, which
+        saves about a third of the cost of a call, but then every argument must be a
+        ctypes object of the right C type (c_void_p for the component and addresses,
+        c_size_t for counts, c_double for times); a plain Python int would go as a
+        C int."""
         dll = self.slave.dll
         function = dll._FuncPtr((name, dll))   # a function object of our own: FMPy's keeps its argtypes
-        function.argtypes, function.restype = C_ARGUMENTS[name], c_int
+        function.argtypes = C_ARGUMENTS[name] if typed else None
+        function.restype = c_int
         return function
 
     def check(self, status, function):
