@@ -12,7 +12,8 @@ loop: the ship's fmi2GetReal of every recorded Real (and the two it passes on) w
 straight into a row of a preallocated numpy array, likewise the autopilot's after its
 step, plus one fmi2GetBoolean (fmi2GetInteger) per FMU only when Booleans (Integers or
 Enumerations) are recorded; the three autopilot inputs go in one fmi2SetReal. So a step
-is 6 ctypes calls (7 or 8 with Booleans) and no name lookup.
+is 6 ctypes calls (7 with the default outputs, whose two Booleans are the autopilot's)
+and no name lookup.
 """
 
 from __future__ import annotations
