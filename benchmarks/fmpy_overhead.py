@@ -1,6 +1,8 @@
 """Time per closed-loop co-simulation step in FMPy with our two FMUs, beside FMPy's own
 call overhead measured in the same run: the same number of ctypes calls (6 per step)
-into our FMUs that do no work (fmi2GetReal of one variable). Figures only.
+into our FMUs that do no work (fmi2GetReal of one variable); then the helper
+shipcosim.closed_loop per step (default outputs, and the Dask sweep's three) as a
+multiple of that call floor (issue 9: target <= 1.5x). Figures only.
 
     .venv/bin/python benchmarks/fmpy_overhead.py [steps]
 
