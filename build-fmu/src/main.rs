@@ -3,8 +3,10 @@
 //! GUID, tool and date filled in, binary under the FMI platform folder, HTML
 //! documentation), then loads the binary from the archive and runs it once; any
 //! failure exits non-zero with a message that says what went wrong. Then it writes
-//! the system files of the paper's closed loop beside them: `HeadingControl.ssp`
-//! (SSP 1.0) and the OSP folder `HeadingControl/` (see `ssp` and `osp`).
+//! the system files of the paper's closed loop (NomotoShip and LadrcAutopilot; the
+//! PidAutopilot FMU is packaged beside them but is not part of that system) beside them:
+//! `HeadingControl.ssp` (SSP 1.0) and the OSP folder `HeadingControl/` (see `ssp` and
+//! `osp`).
 
 mod check;
 mod compile;
@@ -19,7 +21,11 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// The FMU crates of the workspace and the model each one exports.
-pub const FMUS: [(&str, &str); 2] = [("fmu-ship", "NomotoShip"), ("fmu-autopilot", "LadrcAutopilot")];
+pub const FMUS: [(&str, &str); 3] = [
+    ("fmu-ship", "NomotoShip"),
+    ("fmu-autopilot", "LadrcAutopilot"),
+    ("fmu-pid-autopilot", "PidAutopilot"),
+];
 
 fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()

@@ -21,8 +21,9 @@ mod interface {
 pub use interface::vr;
 pub use interface::{GUID, MODEL_IDENTIFIER};
 
-pub mod alarm;
-pub mod angles;
+// Shared with PidAutopilot (crate heading-control); re-exported under their old paths.
+pub use heading_control::{alarm, angles, reference, zoh};
+
 pub mod auto_tune;
 pub mod autopilot;
 pub mod configuration;
@@ -34,10 +35,8 @@ pub mod loop_analysis;
 pub mod observer;
 pub mod parameters;
 pub mod polynomial;
-pub mod reference;
 pub mod signals;
 pub mod tuning_parameters;
-pub mod zoh;
 
 #[cfg(test)]
 mod analysis_tests;

@@ -1,0 +1,186 @@
+//! The sampled-data PID autopilot: parameters, inputs, held outputs and the sample clock
+//! (`heading_control::clock`: samples at startTime + k samplePeriod, an integer counter;
+//! `step(time, h)` takes every sample due in [time, time + h), so with h = samplePeriod
+//! exactly one, at the start of the step, with the inputs as set).
+//!
+//! `initialize` takes no sample: it computes the outputs the first sample would give
+//! with the inputs and parameters as they are then (a preview); the first sample proper
+//! is taken by the first `step`, with the inputs as set at that time.
+//!
+//! After `initialize` only the tunable parameters (`parameters::TUNABLE`: the rudder
+//! limit and the alarm's) may change; a change takes effect at the next sample.
+
+use serde::{Deserialize, Serialize};
+
+use heading_control::clock::SampleClock;
+
+use crate::controller::{sample, ControllerState, Design};
+use crate::gains::Gains;
+use crate::parameters::{Parameters, TUNABLE};
+use crate::signals::{Inputs, Outputs};
+
+/// Fossen's PID heading autopilot with reference feed-forward and wave filter.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PidAutopilot {
+    parameters: Parameters,
+    /// The inputs, read at each sample; set them freely between steps.
+    pub inputs: Inputs,
+    outputs: Outputs,
+    run: Option<Run>,
+}
+
+/// The sample clock and controller state, from `initialize` on.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Run {
+    clock: SampleClock,
+    /// The design of the last sample taken (or of the preview, before the first).
+    design: Design,
+    /// None until the first sample.
+    state: Option<ControllerState>,
+}
+
+impl Default for PidAutopilot {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl PidAutopilot {
+    /// An autopilot with the default parameters (`Parameters::default()`), inputs 0.
+    pub fn new() -> Self {
+        Self {
+            parameters: Parameters::default(),
+            inputs: Inputs::default(),
+            outputs: Outputs::default(),
+            run: None,
+        }
+    }
+
+    /// An autopilot with `parameters`, or the first rule they break.
+    pub fn with_parameters(parameters: Parameters) -> Result<Self, String> {
+        let mut autopilot = Self::new();
+        autopilot.set_parameters(parameters)?;
+        Ok(autopilot)
+    }
+
+    pub fn parameters(&self) -> &Parameters {
+        &self.parameters
+    }
+
+    /// Replaces all parameters; they take effect at the next sample. `Err` (and nothing
+    /// changed) if one breaks its rule, or if one that is not tunable changes after
+    /// `initialize`.
+    pub fn set_parameters(&mut self, parameters: Parameters) -> Result<(), String> {
+        parameters.validate()?;
+        if self.run.is_some() {
+            if let Some(name) = self.parameters.changed(&parameters).into_iter().find(|n| !TUNABLE.contains(n)) {
+                return Err(format!("{name}: is fixed after initialization"));
+            }
+        }
+        self.parameters = parameters;
+        Ok(())
+    }
+
+    /// For the FMI mapping: the export layer has already checked the variable's
+    /// variability, range and rule.
+    pub(crate) fn parameters_mut(&mut self) -> &mut Parameters {
+        &mut self.parameters
+    }
+
+    /// Kp, Kd, Ki in use: of the design at initialization, or of the parameters now
+    /// before it.
+    pub fn gains(&self) -> Gains {
+        match &self.run {
+            Some(run) => run.design.gains,
+            None => Design::new(&self.parameters).gains,
+        }
+    }
+
+    /// The outputs of the last sample (of the preview after `initialize`; all zero and
+    /// false before).
+    pub fn outputs(&self) -> &Outputs {
+        &self.outputs
+    }
+
+    pub fn is_initialized(&self) -> bool {
+        self.run.is_some()
+    }
+
+    /// How many samples have been taken.
+    pub fn samples_taken(&self) -> u64 {
+        self.run.as_ref().map_or(0, |run| run.clock.next_sample())
+    }
+
+    /// The time of the next sample (None before `initialize`).
+    pub fn next_sample_time(&self) -> Option<f64> {
+        self.run.as_ref().map(|run| run.clock.next_sample_time())
+    }
+
+    /// Starts the sample clock at `start_time` and computes the outputs the first
+    /// sample would give now. Resets the controller state if called again.
+    pub fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        self.parameters.validate()?;
+        let clock = SampleClock::new(start_time, self.parameters.sample_period)?;
+        self.check_inputs()?;
+        let design = Design::new(&self.parameters);
+        let (_, preview) = sample(&design, None, &self.inputs, 0);
+        if !preview.all_finite() {
+            return Err("the initial outputs are not finite".into());
+        }
+        self.outputs = preview;
+        self.run = Some(Run {
+            clock,
+            design,
+            state: None,
+        });
+        Ok(())
+    }
+
+    /// Takes every sample due in [time, time + step_size) (see the module comment).
+    pub fn step(&mut self, time: f64, step_size: f64) -> Result<(), String> {
+        let Some(run) = self.run.as_ref() else {
+            return Err("step before initialize".into());
+        };
+        let due = run.clock.samples_due(time, step_size)?;
+        if due > 0 {
+            self.check_inputs()?;
+        }
+        for _ in 0..due {
+            self.take_sample()?;
+        }
+        Ok(())
+    }
+
+    /// Whether [`PidAutopilot::step`] takes this step (bounded work per call).
+    pub fn check_step(&self, time: f64, step_size: f64) -> Result<(), String> {
+        match self.run.as_ref() {
+            Some(run) => run.clock.samples_due(time, step_size).map(|_| ()),
+            None => Ok(()),
+        }
+    }
+
+    fn check_inputs(&self) -> Result<(), String> {
+        let i = &self.inputs;
+        if [i.heading_setpoint, i.heading, i.rudder_angle].iter().all(|x| x.is_finite()) {
+            Ok(())
+        } else {
+            Err(format!("inputs must be finite, got {i:?}"))
+        }
+    }
+
+    fn take_sample(&mut self) -> Result<(), String> {
+        let run = self.run.as_mut().expect("initialized");
+        if run.design.parameters != self.parameters {
+            run.design = Design::new(&self.parameters);
+        }
+        let index = run.clock.next_sample();
+        let (state, outputs) = sample(&run.design, run.state.as_ref(), &self.inputs, index);
+        if !outputs.all_finite() {
+            return Err(format!("sample {index}: the outputs are not finite"));
+        }
+        run.state = Some(state);
+        run.clock.advance();
+        self.outputs = outputs;
+        Ok(())
+    }
+}

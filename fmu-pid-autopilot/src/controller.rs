@@ -1,0 +1,201 @@
+//! One sample of the PID autopilot, as a function of the previous sample's state, the
+//! parameters and the inputs.
+//!
+//! 1. Headings: the measured heading is unwrapped against the previous sample's
+//!    (continuous) heading; a new setpoint is reached the short way from the present
+//!    psi_d; the reference model (eq. 45) gives psi_d, r_d and r_d'.
+//! 2. The heading error e = psi - psi_d goes through the wave filter (`wave_filter`),
+//!    giving e_f and e_f'. Filtering the error rather than the heading delays psi_d as
+//!    much as psi, so a turn that the feed-forward makes the ship follow shows no
+//!    apparent error from the filter's lag (about 15 s at low frequency).
+//!    With `waveFilter` false, e_f = e and e_f' is the backward difference of e.
+//! 3. delta = delta_ff - Kp e_f - Kd e_f' + I, delta_ff = (T r_d' + r_d) / K (`gains`),
+//!    limited to +-rudderLimit. The integral term I (rudder, rad) grows by -Ki h e_f per
+//!    sample, except while the demand is clipped and the growth would push it further
+//!    into the limit (conditional integration); it is kept within +-rudderLimit, so a
+//!    lowered limit also bounds it at once.
+//! 4. Off-heading alarm on heading - psi_d.
+//!
+//! Bumpless start: at the first sample psi_d starts at the measured heading with
+//! r_d = 0, the filter at rest at e = 0, and I at the measured rudder angle (limited):
+//! an autopilot switched on while the ship is steered by hand with some rudder against
+//! a steady yaw moment keeps that rudder and takes over smoothly.
+//!
+//! The controller works in turning rudder u = rudderDirection delta, so K > 0 for
+//! either hull.
+
+use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
+
+use heading_control::alarm::OffHeadingAlarm;
+use heading_control::angles::{smallest_signed_angle, unwrap_towards, wrap_to_two_pi};
+use heading_control::reference::{ReferenceModel, ReferenceState};
+
+use crate::gains::Gains;
+use crate::parameters::Parameters;
+use crate::signals::{Inputs, Outputs};
+use crate::wave_filter::{WaveFilter, WaveFilterDesign};
+
+/// The parameters of one sample and everything derived from them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Design {
+    pub parameters: Parameters,
+    pub gains: Gains,
+    reference: ReferenceModel,
+    /// None when waveFilter is false.
+    filter: Option<WaveFilter>,
+}
+
+impl Design {
+    pub fn new(parameters: &Parameters) -> Self {
+        let p = parameters;
+        let filter = p.wave_filter.then(|| {
+            WaveFilter::new(
+                WaveFilterDesign {
+                    notch_frequency: p.wave_frequency,
+                    notch_damping: p.notch_damping,
+                    low_pass_frequency: p.low_pass_frequency,
+                    low_pass_damping: p.low_pass_damping,
+                },
+                p.sample_period,
+            )
+        });
+        Self {
+            parameters: p.clone(),
+            gains: Gains::pole_placement(p.ship_gain, p.ship_time_constant, p.design_natural_frequency, p.design_damping),
+            reference: ReferenceModel::new(p.reference_damping, p.reference_natural_frequency, p.sample_period),
+            filter,
+        }
+    }
+}
+
+/// What one sample hands to the next.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ControllerState {
+    /// The measured heading, continuous (unwrapped).
+    pub heading: f64,
+    /// psi_d (continuous) and r_d for the next sample.
+    pub reference: ReferenceState,
+    /// The setpoint, unwrapped against psi_d when the input last changed.
+    pub setpoint: f64,
+    /// The setpoint input as last seen, to detect a change.
+    pub setpoint_input: f64,
+    /// The heading error e of this sample (the filter's input, linear to the next).
+    pub error: f64,
+    /// Wave-filter state (unused when waveFilter is false).
+    pub filter: [f64; 4],
+    /// The integral term for the next sample [rad of turning rudder].
+    pub integral: f64,
+    pub alarm: OffHeadingAlarm,
+}
+
+/// `value` clipped to +-limit, and whether it was clipped.
+pub fn limit_rudder(value: f64, limit: f64) -> (f64, bool) {
+    if value > limit {
+        (limit, true)
+    } else if value < -limit {
+        (-limit, true)
+    } else {
+        (value, false)
+    }
+}
+
+/// Sample number `index` with `design`; `previous` is the state the previous sample
+/// left (None at the first).
+pub fn sample(design: &Design, previous: Option<&ControllerState>, inputs: &Inputs, index: u64) -> (ControllerState, Outputs) {
+    let p = &design.parameters;
+    let g = &design.gains;
+    let h = p.sample_period;
+    let (heading, reference, setpoint) = match previous {
+        None => {
+            // Bumpless start at the measured heading (taken in [0, 2 pi)).
+            let heading = wrap_to_two_pi(inputs.heading);
+            (heading, ReferenceState::at_rest(heading), unwrap_towards(heading, inputs.heading_setpoint))
+        }
+        Some(state) => {
+            let heading = unwrap_towards(state.heading, inputs.heading);
+            let setpoint = if inputs.heading_setpoint == state.setpoint_input {
+                state.setpoint
+            } else {
+                unwrap_towards(state.reference.heading, inputs.heading_setpoint)
+            };
+            (heading, state.reference, setpoint)
+        }
+    };
+    let desired = design.reference.desired(&reference, setpoint);
+    let error = heading - desired.heading;
+    let (filter, filtered, filtered_rate) = match (&design.filter, previous) {
+        (Some(f), None) => {
+            let x = f.design().at_rest(error);
+            (x, error, 0.0)
+        }
+        (Some(f), Some(state)) => {
+            let x = f.advance(&state.filter, state.error, error);
+            let (e_f, e_f_dot) = WaveFilter::output(&x);
+            (x, e_f, e_f_dot)
+        }
+        (None, None) => ([0.0; 4], error, 0.0),
+        (None, Some(state)) => ([0.0; 4], error, (error - state.error) / h),
+    };
+
+    let limit = p.rudder_limit;
+    let integral = match previous {
+        None => limit_rudder(p.direction() * inputs.rudder_angle, limit).0,
+        Some(state) => state.integral.clamp(-limit, limit),
+    };
+    let feed_forward = g.feed_forward(desired.rate, desired.acceleration);
+    let unlimited = feed_forward - g.proportional * filtered - g.derivative * filtered_rate + integral;
+    let (turning_command, limit_reached) = limit_rudder(unlimited, limit);
+    // Conditional integration: no growth deeper into the limit.
+    let growth = -g.integral * h * filtered;
+    let growth = if limit_reached && growth * unlimited > 0.0 { 0.0 } else { growth };
+    let next_integral = (integral + growth).clamp(-limit, limit);
+
+    let mut alarm = previous.map(|s| s.alarm.clone()).unwrap_or_default();
+    let deviation = smallest_signed_angle(inputs.heading - desired.heading);
+    let alarm_raised = alarm.update(index, h, deviation, p.off_heading_limit, p.off_heading_delay);
+
+    let direction = p.direction();
+    let outputs = Outputs {
+        rudder_command: direction * turning_command,
+        rudder_demand: direction * unlimited,
+        heading_reference: wrap_to_two_pi(desired.heading),
+        heading_reference_rate: desired.rate,
+        filtered_heading: wrap_to_two_pi(desired.heading + filtered),
+        filtered_yaw_rate: desired.rate + filtered_rate,
+        heading_error: smallest_signed_angle(inputs.heading - inputs.heading_setpoint),
+        integral_rudder: direction * integral,
+        feed_forward_rudder: direction * feed_forward,
+        rudder_limit_reached: limit_reached,
+        off_heading_alarm: alarm_raised,
+    };
+    let state = ControllerState {
+        heading,
+        reference: design.reference.advance(&reference, setpoint),
+        setpoint,
+        setpoint_input: inputs.heading_setpoint,
+        error,
+        filter,
+        integral: next_integral,
+        alarm,
+    };
+    (rebased_near_zero(state), outputs)
+}
+
+/// Turns past which the continuous headings are moved back by whole turns.
+const REBASE_TURNS: f64 = 4.0;
+
+/// The continuous headings (psi, psi_d, the unwrapped setpoint) moved together by whole
+/// turns once the ship has turned round more than [`REBASE_TURNS`] times, so that a ship
+/// circling for days keeps full precision. The error, the filter and the integral depend
+/// only on their differences.
+fn rebased_near_zero(mut state: ControllerState) -> ControllerState {
+    let turns = (state.heading / TAU).round();
+    if turns.abs() >= REBASE_TURNS {
+        let shift = turns * TAU;
+        state.heading -= shift;
+        state.reference.heading -= shift;
+        state.setpoint -= shift;
+    }
+    state
+}

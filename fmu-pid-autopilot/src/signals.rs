@@ -1,0 +1,60 @@
+//! The autopilot's inputs and outputs, in SI units (angles in rad).
+
+use serde::{Deserialize, Serialize};
+
+/// What the autopilot reads at each sample (LadrcAutopilot's connection contract).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Inputs {
+    /// Wanted heading psi_r, any range; a change is reached the short way round.
+    pub heading_setpoint: f64,
+    /// Measured heading, any range (e.g. a gyrocompass in [0, 2 pi)).
+    pub heading: f64,
+    /// Measured actual rudder angle (read at the first sample: bumpless engagement).
+    pub rudder_angle: f64,
+}
+
+/// What the autopilot computes at each sample; held until the next sample.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Outputs {
+    /// Command to the steering gear: the demand limited to +-rudderLimit.
+    pub rudder_command: f64,
+    /// The unlimited demand of the PID law.
+    pub rudder_demand: f64,
+    /// psi_d wrapped to [0, 2 pi)
+    pub heading_reference: f64,
+    /// r_d
+    pub heading_reference_rate: f64,
+    /// psi_d + e_f wrapped to [0, 2 pi)
+    pub filtered_heading: f64,
+    /// r_d + e_f'
+    pub filtered_yaw_rate: f64,
+    /// Smallest signed angle heading - headingSetpoint
+    pub heading_error: f64,
+    /// The integral term of the demand at this sample
+    pub integral_rudder: f64,
+    /// The reference feed-forward (T r_d' + r_d) / K
+    pub feed_forward_rudder: f64,
+    /// The demand is clipped at the rudder limit
+    pub rudder_limit_reached: bool,
+    /// Off-heading alarm
+    pub off_heading_alarm: bool,
+}
+
+impl Outputs {
+    /// Whether every Real output is finite.
+    pub fn all_finite(&self) -> bool {
+        [
+            self.rudder_command,
+            self.rudder_demand,
+            self.heading_reference,
+            self.heading_reference_rate,
+            self.filtered_heading,
+            self.filtered_yaw_rate,
+            self.heading_error,
+            self.integral_rudder,
+            self.feed_forward_rudder,
+        ]
+        .iter()
+        .all(|x| x.is_finite())
+    }
+}

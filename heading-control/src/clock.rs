@@ -1,0 +1,151 @@
+//! The sample clock of a sampled-data controller stepped by an FMI master.
+//!
+//! Samples fall at t_k = startTime + k samplePeriod (k = 0, 1, ...; an integer counter,
+//! so no time drift accumulates). A step from `time` by `step_size` is due every sample
+//! not yet taken with t_k < time + step_size - [`TOLERANCE`] samplePeriod: with
+//! step_size = samplePeriod that is exactly one sample, at the start of the step.
+//! Trajectories are therefore the same for any communication step sizes that see the
+//! same inputs at the sample instants.
+//!
+//! The tolerance absorbs the drift of a master that accumulates its communication
+//! points (t += h, as FMPy-based loops do): with h = 0.1 s that drift passes 1e-9 h
+//! after 741 s and reaches 6.7e-7 s in 24 hours; a smaller tolerance would then take
+//! two samples in one step and none in the next. (LadrcAutopilot's `Autopilot` keeps
+//! its own copy of this rule, with a tolerance of 1e-9 periods.)
+
+use serde::{Deserialize, Serialize};
+
+/// The most samples one doStep takes: 1e8 samples of 0.1 s are 116 days. A longer step
+/// is refused as a bad argument, so one call never takes unbounded work.
+pub const MAX_SAMPLES_PER_STEP: u64 = 100_000_000;
+
+/// How early, in sample periods, a communication point may fall and still count as
+/// reaching a sample instant (1e-4: 10 us at 0.1 s).
+pub const TOLERANCE: f64 = 1e-4;
+
+/// Start time, sample period and the index of the next sample to take.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SampleClock {
+    start_time: f64,
+    sample_period: f64,
+    next_sample: u64,
+}
+
+impl SampleClock {
+    /// A clock whose first sample (k = 0) is at `start_time`. `Err` unless the start time
+    /// is finite and the period finite and > 0.
+    pub fn new(start_time: f64, sample_period: f64) -> Result<Self, String> {
+        if !start_time.is_finite() {
+            return Err(format!("start time must be finite, got {start_time}"));
+        }
+        if !(sample_period.is_finite() && sample_period > 0.0) {
+            return Err(format!("sample period must be > 0 and finite, got {sample_period}"));
+        }
+        Ok(Self {
+            start_time,
+            sample_period,
+            next_sample: 0,
+        })
+    }
+
+    pub fn sample_period(&self) -> f64 {
+        self.sample_period
+    }
+
+    /// Index k of the next sample to take (= the number of samples taken).
+    pub fn next_sample(&self) -> u64 {
+        self.next_sample
+    }
+
+    /// t_k.
+    pub fn sample_time(&self, k: u64) -> f64 {
+        self.start_time + k as f64 * self.sample_period
+    }
+
+    /// The time of the next sample.
+    pub fn next_sample_time(&self) -> f64 {
+        self.sample_time(self.next_sample)
+    }
+
+    /// How many samples fall in [time, time + step_size): counted in closed form (and
+    /// corrected for rounding); `Err` for a non-finite or negative step and beyond
+    /// [`MAX_SAMPLES_PER_STEP`].
+    pub fn samples_due(&self, time: f64, step_size: f64) -> Result<u64, String> {
+        if !(time.is_finite() && step_size.is_finite() && step_size >= 0.0) {
+            return Err(format!("invalid step from {time} by {step_size}"));
+        }
+        let end = time + step_size - TOLERANCE * self.sample_period;
+        let first = self.next_sample;
+        let estimate = ((end - self.start_time) / self.sample_period).ceil();
+        if !estimate.is_finite() || estimate - first as f64 > MAX_SAMPLES_PER_STEP as f64 {
+            return Err(format!(
+                "more than {MAX_SAMPLES_PER_STEP} samples of {} s in one call: use shorter communication steps",
+                self.sample_period
+            ));
+        }
+        let mut next = (estimate.max(0.0) as u64).max(first);
+        while next > first && self.sample_time(next - 1) >= end {
+            next -= 1;
+        }
+        while self.sample_time(next) < end {
+            next += 1;
+        }
+        Ok(next - first)
+    }
+
+    /// Counts one sample as taken.
+    pub fn advance(&mut self) {
+        self.next_sample += 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_step_of_one_period_takes_one_sample_at_its_start() {
+        let mut clock = SampleClock::new(0.0, 0.1).unwrap();
+        let mut t = 0.0;
+        // 864,000 steps: 24 hours of a master that accumulates its time.
+        for k in 0..864_000u64 {
+            assert_eq!(clock.samples_due(t, 0.1).unwrap(), 1, "k = {k}");
+            assert_eq!(clock.next_sample(), k);
+            clock.advance();
+            // Communication points that drift by accumulation, as a master's do.
+            t += 0.1;
+        }
+    }
+
+    #[test]
+    fn steps_of_any_size_take_the_same_samples() {
+        for &(start, h, step) in &[(0.0, 0.1, 0.05), (3.0, 0.1, 0.5), (-2.0, 0.25, 1.0 / 3.0), (0.0, 0.1, 7.0)] {
+            let mut clock = SampleClock::new(start, h).unwrap();
+            let mut t = start;
+            let mut taken = Vec::new();
+            while t < start + 20.0 - 1e-9 {
+                for _ in 0..clock.samples_due(t, step).unwrap() {
+                    taken.push(clock.next_sample_time());
+                    clock.advance();
+                }
+                t += step;
+            }
+            let due = ((t - start) / h - TOLERANCE).ceil() as u64;
+            assert_eq!(taken.len() as u64, due, "{start} {h} {step}");
+            for (k, time) in taken.iter().enumerate() {
+                assert!((time - (start + k as f64 * h)).abs() < 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn a_zero_step_takes_nothing_and_bad_steps_are_refused() {
+        let clock = SampleClock::new(0.0, 0.1).unwrap();
+        assert_eq!(clock.samples_due(0.0, 0.0).unwrap(), 0);
+        assert!(clock.samples_due(0.0, -1.0).is_err());
+        assert!(clock.samples_due(f64::NAN, 0.1).is_err());
+        assert!(clock.samples_due(0.0, 1e12).unwrap_err().contains("more than"));
+        assert!(SampleClock::new(0.0, 0.0).is_err());
+        assert!(SampleClock::new(f64::INFINITY, 0.1).is_err());
+    }
+}

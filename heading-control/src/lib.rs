@@ -1,0 +1,17 @@
+//! What the heading autopilots of this workspace share (LadrcAutopilot in
+//! `fmu-autopilot`, PidAutopilot in `fmu-pid-autopilot`), as plain Rust with no FFI:
+//! each FMU crate is a cdylib exporting the fmi2 C symbols, so neither may depend on the
+//! other, and both depend on this one.
+//!
+//! - `angles`: heading arithmetic on the circle (wrap, smallest signed angle, unwrap);
+//! - `reference`: the setpoint reference model of Li, Cao, Li 2018 eq. 45 (phi_d, phi_d',
+//!   phi_d''), discretized exactly;
+//! - `zoh`: the exact zero-order-hold discretization and a small matrix exponential;
+//! - `alarm`: the off-heading alarm of IMO A.342(IX);
+//! - `clock`: the integer sample clock of a sampled-data controller inside doStep.
+
+pub mod alarm;
+pub mod angles;
+pub mod clock;
+pub mod reference;
+pub mod zoh;
