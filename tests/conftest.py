@@ -26,3 +26,8 @@ def ship_fmu():
 @pytest.fixture(scope="session")
 def autopilot_fmu():
     return _fmu("LadrcAutopilot")
+
+
+@pytest.fixture(scope="session")
+def pid_autopilot_fmu():
+    return _fmu("PidAutopilot")

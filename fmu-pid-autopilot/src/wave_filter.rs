@@ -194,7 +194,10 @@ mod tests {
             // |h(jw)| = zeta_n |h_lp(jw)|: -20 dB of the notch on top of the low-pass.
             let lp = 0.12 * 0.12 / ((0.12f64 * 0.12 - w * w).hypot(2.0 * d.low_pass_damping * 0.12 * w));
             assert!((continuous - 0.1 * lp).abs() < 1e-12);
-            assert!((gain / continuous - 1.0).abs() < 2e-3, "w {w}: {gain} vs {continuous}");
+            // What the linear interpolation of a sampled sinusoid loses, (w h)^2 / 12,
+            // and nothing more.
+            let interpolation = (w * 0.1) * (w * 0.1) / 12.0;
+            assert!((gain / continuous - 1.0).abs() < 1.1 * interpolation + 1e-6, "w {w}: {gain} vs {continuous}");
             // The wave motion is cut to 1.2 % (-38 dB) or less at the peak.
             assert!(gain < 0.012, "w {w}: {gain}");
         }
