@@ -2,12 +2,17 @@
 //! description, so the Rust code cannot drift from the XML.
 
 fn main() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../model-descriptions/PidAutopilot.xml");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../model-descriptions/PidAutopilot.xml"
+    );
     println!("cargo:rerun-if-changed={path}");
     let template = std::fs::read_to_string(path).expect("read the model description");
-    let description = fmi2_description::parse(&template)
-        .unwrap_or_else(|e| panic!("{path}: {e}"));
-    assert_eq!(description.model_identifier, "PidAutopilot", "modelIdentifier in {path}");
+    let description = fmi2_description::parse(&template).unwrap_or_else(|e| panic!("{path}: {e}"));
+    assert_eq!(
+        description.model_identifier, "PidAutopilot",
+        "modelIdentifier in {path}"
+    );
     let guid = fmi2_description::guid_of_template(&template);
     let code = fmi2_description::rust_constants(&description, &guid);
     let out = std::path::Path::new(&std::env::var("OUT_DIR").unwrap()).join("interface.rs");

@@ -73,7 +73,12 @@ impl PidAutopilot {
     pub fn set_parameters(&mut self, parameters: Parameters) -> Result<(), String> {
         parameters.validate()?;
         if self.run.is_some() {
-            if let Some(name) = self.parameters.changed(&parameters).into_iter().find(|n| !TUNABLE.contains(n)) {
+            if let Some(name) = self
+                .parameters
+                .changed(&parameters)
+                .into_iter()
+                .find(|n| !TUNABLE.contains(n))
+            {
                 return Err(format!("{name}: is fixed after initialization"));
             }
         }
@@ -161,7 +166,10 @@ impl PidAutopilot {
 
     fn check_inputs(&self) -> Result<(), String> {
         let i = &self.inputs;
-        if [i.heading_setpoint, i.heading, i.rudder_angle].iter().all(|x| x.is_finite()) {
+        if [i.heading_setpoint, i.heading, i.rudder_angle]
+            .iter()
+            .all(|x| x.is_finite())
+        {
             Ok(())
         } else {
             Err(format!("inputs must be finite, got {i:?}"))

@@ -11,8 +11,15 @@ const DEG: f64 = std::f64::consts::PI / 180.0;
 fn turn_figures(records: &[Record], start: f64, setpoint: f64) -> (f64, f64) {
     let change = setpoint - start;
     let progress = |r: &Record| (r.heading - start) / change;
-    let reached = records.iter().find(|r| progress(r) >= 0.98).map_or(f64::NAN, |r| r.time);
-    let overshoot = records.iter().map(|r| progress(r) - 1.0).fold(0.0, f64::max) * change.abs();
+    let reached = records
+        .iter()
+        .find(|r| progress(r) >= 0.98)
+        .map_or(f64::NAN, |r| r.time);
+    let overshoot = records
+        .iter()
+        .map(|r| progress(r) - 1.0)
+        .fold(0.0, f64::max)
+        * change.abs();
     (reached, overshoot)
 }
 
@@ -35,7 +42,10 @@ fn calm_water_turns_of_20_deg_follow_the_reference_model() {
     assert!((last.heading - 20.0 * DEG).abs() < 0.05 * DEG);
     // The feed-forward asks for T wn^2 20 deg / K = 36 deg at the first sample: the
     // rudder limit is reached at the start of the turn only.
-    let limited = records.iter().filter(|r| r.outputs.rudder_limit_reached).count();
+    let limited = records
+        .iter()
+        .filter(|r| r.outputs.rudder_limit_reached)
+        .count();
     assert!(limited < 100, "{limited} samples at the limit");
 }
 
@@ -48,8 +58,16 @@ fn in_ballast_the_same_setting_turns_without_overshoot_but_less_damped() {
     let mut autopilot = started_autopilot(&ship, 20.0 * DEG, Parameters::default());
     let records = closed_loop(&mut autopilot, &mut ship, |_| 20.0 * DEG, 900.0, 0.1);
     let (t98, overshoot) = turn_figures(&records, 0.0, 20.0 * DEG);
-    assert!(t98 < 260.0 && overshoot < 0.1 * DEG, "{t98} {}", overshoot / DEG);
-    let late = records.iter().filter(|r| r.time > 300.0).map(|r| (r.heading - 20.0 * DEG).abs()).fold(0.0, f64::max);
+    assert!(
+        t98 < 260.0 && overshoot < 0.1 * DEG,
+        "{t98} {}",
+        overshoot / DEG
+    );
+    let late = records
+        .iter()
+        .filter(|r| r.time > 300.0)
+        .map(|r| (r.heading - 20.0 * DEG).abs())
+        .fold(0.0, f64::max);
     assert!(late < 0.5 * DEG, "{}", late / DEG);
     assert!((records.last().unwrap().heading - 20.0 * DEG).abs() < 0.05 * DEG);
 }
@@ -60,14 +78,21 @@ fn a_turn_across_north_takes_the_short_way() {
     let mut autopilot = started_autopilot(&ship, 10.0 * DEG, Parameters::default());
     let records = closed_loop(&mut autopilot, &mut ship, |_| 10.0 * DEG, 600.0, 0.1);
     // 350 -> 10 deg is 20 deg to starboard: the continuous heading goes 350 -> 370.
-    assert!(records.iter().all(|r| r.heading > 349.0 * DEG && r.heading < 371.0 * DEG));
+    assert!(records
+        .iter()
+        .all(|r| r.heading > 349.0 * DEG && r.heading < 371.0 * DEG));
     assert!((records.last().unwrap().heading - 370.0 * DEG).abs() < 0.05 * DEG);
     // The gyro reading jumps from 359.9 to 0 deg: no jump in the rudder.
-    let largest_step = records.windows(2).map(|w| (w[1].outputs.rudder_command - w[0].outputs.rudder_command).abs()).fold(0.0, f64::max);
+    let largest_step = records
+        .windows(2)
+        .map(|w| (w[1].outputs.rudder_command - w[0].outputs.rudder_command).abs())
+        .fold(0.0, f64::max);
     assert!(largest_step < 0.2 * DEG, "{}", largest_step / DEG);
     // headingError is the smallest angle: about 0 at 370 deg = 10 deg, not 360 deg.
     assert!(records.last().unwrap().outputs.heading_error.abs() < 0.05 * DEG);
-    assert!(records.iter().all(|r| r.outputs.heading_error.abs() <= 20.0 * DEG + 1e-9));
+    assert!(records
+        .iter()
+        .all(|r| r.outputs.heading_error.abs() <= 20.0 * DEG + 1e-9));
 }
 
 #[test]
@@ -77,21 +102,41 @@ fn the_wave_filter_keeps_wave_motion_off_the_rudder() {
     for filter in [true, false] {
         let mut ship = TestShip::full_load(0.0);
         ship.wave = (1.0 * DEG, 0.5);
-        let parameters = Parameters { wave_filter: filter, ..Parameters::default() };
+        let parameters = Parameters {
+            wave_filter: filter,
+            ..Parameters::default()
+        };
         let mut autopilot = started_autopilot(&ship, 0.0, parameters);
         let records = closed_loop(&mut autopilot, &mut ship, |_| 0.0, 1200.0, 0.1);
         let settled = &records[3000..];
         let rudder = rms(settled.iter().map(|r| r.rudder));
         let heading = rms(settled.iter().map(|r| r.heading));
-        let travel: f64 = settled.windows(2).map(|w| (w[1].rudder - w[0].rudder).abs()).sum::<f64>() / (settled.len() as f64 * 0.1 / 3600.0);
-        eprintln!("filter {filter}: rudder RMS {:.3} deg, LF heading RMS {:.4} deg, travel {:.0} deg/h", rudder / DEG, heading / DEG, travel / DEG);
+        let travel: f64 = settled
+            .windows(2)
+            .map(|w| (w[1].rudder - w[0].rudder).abs())
+            .sum::<f64>()
+            / (settled.len() as f64 * 0.1 / 3600.0);
+        eprintln!(
+            "filter {filter}: rudder RMS {:.3} deg, LF heading RMS {:.4} deg, travel {:.0} deg/h",
+            rudder / DEG,
+            heading / DEG,
+            travel / DEG
+        );
         figures.push((rudder, heading, travel));
     }
     let (on, off) = (figures[0], figures[1]);
-    assert!(on.0 < 0.2 * DEG, "rudder RMS with the filter {} deg", on.0 / DEG);
+    assert!(
+        on.0 < 0.2 * DEG,
+        "rudder RMS with the filter {} deg",
+        on.0 / DEG
+    );
     // Without it the derivative gain (66 s) puts the wave rate into the rudder, which
     // then runs at the steering gear's rate limit.
-    assert!(off.0 > 5.0 * DEG, "rudder RMS without the filter {} deg", off.0 / DEG);
+    assert!(
+        off.0 > 5.0 * DEG,
+        "rudder RMS without the filter {} deg",
+        off.0 / DEG
+    );
     assert!(on.2 < 0.05 * off.2);
 }
 
@@ -102,16 +147,29 @@ fn anti_windup_holds_the_integral_while_the_rudder_is_at_its_limit() {
     let mut ship = TestShip::full_load(0.0);
     let needed = 8.0 * DEG;
     ship.disturbance = -ship.nomoto_gain * needed / ship.nomoto_time_constant;
-    let parameters = Parameters { rudder_limit: 5.0 * DEG, ..Parameters::default() };
+    let parameters = Parameters {
+        rudder_limit: 5.0 * DEG,
+        ..Parameters::default()
+    };
     let mut autopilot = started_autopilot(&ship, 0.0, parameters);
     let pushed = closed_loop(&mut autopilot, &mut ship, |_| 0.0, 400.0, 0.1);
-    let saturated = pushed.iter().filter(|r| r.outputs.rudder_limit_reached).count();
+    let saturated = pushed
+        .iter()
+        .filter(|r| r.outputs.rudder_limit_reached)
+        .count();
     assert!(saturated > 2000, "{saturated}");
     // Without the anti-windup the integral would reach the 5 deg limit in 150 s.
-    let largest_integral = pushed.iter().map(|r| r.outputs.integral_rudder.abs()).fold(0.0, f64::max);
+    let largest_integral = pushed
+        .iter()
+        .map(|r| r.outputs.integral_rudder.abs())
+        .fold(0.0, f64::max);
     assert!(largest_integral <= 0.5 * DEG, "{}", largest_integral / DEG);
     let off = ship.heading;
-    eprintln!("driven {:.1} deg off, largest integral {:.2} deg", off / DEG, largest_integral / DEG);
+    eprintln!(
+        "driven {:.1} deg off, largest integral {:.2} deg",
+        off / DEG,
+        largest_integral / DEG
+    );
     assert!(off < -10.0 * DEG, "{}", off / DEG);
     // The moment goes: back to the setpoint without a wound-up overshoot.
     ship.disturbance = 0.0;
@@ -130,19 +188,34 @@ fn conditional_integration_stops_only_the_growth_into_the_limit() {
     let limit = design.parameters.rudder_limit;
     // Far to port of a fixed reference: e < 0, the demand positive and clipped; the
     // integral would grow positive, deeper into the limit: held.
-    let inputs = Inputs { heading_setpoint: 0.0, heading: 0.0, rudder_angle: 0.0 };
+    let inputs = Inputs {
+        heading_setpoint: 0.0,
+        heading: 0.0,
+        rudder_angle: 0.0,
+    };
     let (mut state, _) = sample(&design, None, &inputs, 0);
     state.heading = -1.0;
     state.error = -1.0;
     state.filter = [-4.0, 0.0, -1.0, 0.0];
-    let port = Inputs { heading: -1.0, ..inputs };
+    let port = Inputs {
+        heading: -1.0,
+        ..inputs
+    };
     let (next, outputs) = sample(&design, Some(&state), &port, 1);
     assert!(outputs.rudder_limit_reached && outputs.rudder_command == limit);
     assert_eq!(next.integral, state.integral);
     // Clipped the other way by a large negative integral (a lowered limit): the growth
     // towards zero goes on.
     state.integral = -limit;
-    let (next, outputs) = sample(&design, Some(&state), &Inputs { heading: -0.01, ..inputs }, 1);
+    let (next, outputs) = sample(
+        &design,
+        Some(&state),
+        &Inputs {
+            heading: -0.01,
+            ..inputs
+        },
+        1,
+    );
     let _ = outputs;
     assert!(next.integral > -limit, "{}", next.integral);
     // Within the limit the integral grows by -Ki h e_f.
@@ -151,10 +224,22 @@ fn conditional_integration_stops_only_the_growth_into_the_limit() {
     calm.heading = -0.001;
     calm.error = -0.001;
     calm.filter = design_at_rest(-0.001);
-    let (next, outputs) = sample(&design, Some(&calm), &Inputs { heading: -0.001, ..inputs }, 1);
+    let (next, outputs) = sample(
+        &design,
+        Some(&calm),
+        &Inputs {
+            heading: -0.001,
+            ..inputs
+        },
+        1,
+    );
     assert!(!outputs.rudder_limit_reached);
     let expected = design.gains.integral * 0.1 * 0.001;
-    assert!((next.integral - expected).abs() < 1e-12, "{} vs {expected}", next.integral);
+    assert!(
+        (next.integral - expected).abs() < 1e-12,
+        "{} vs {expected}",
+        next.integral
+    );
 }
 
 fn design_at_rest(error: f64) -> [f64; 4] {
@@ -176,7 +261,11 @@ fn the_integral_holds_the_ship_against_a_steady_moment() {
     let records = closed_loop(&mut autopilot, &mut ship, |_| 0.0, 3000.0, 0.1);
     let last = records.last().unwrap();
     assert!(last.heading.abs() < 0.02 * DEG, "{}", last.heading / DEG);
-    assert!((last.outputs.integral_rudder - needed).abs() < 0.05 * DEG, "{}", last.outputs.integral_rudder / DEG);
+    assert!(
+        (last.outputs.integral_rudder - needed).abs() < 0.05 * DEG,
+        "{}",
+        last.outputs.integral_rudder / DEG
+    );
 }
 
 #[test]
@@ -186,7 +275,10 @@ fn rudder_direction_minus_one_steers_a_mirrored_hull_alike() {
     let normal = closed_loop(&mut autopilot, &mut ship, |_| 20.0 * DEG, 400.0, 0.1);
     let mut mirrored = TestShip::full_load(0.0);
     mirrored.nomoto_gain = -mirrored.nomoto_gain;
-    let parameters = Parameters { rudder_direction: -1, ..Parameters::default() };
+    let parameters = Parameters {
+        rudder_direction: -1,
+        ..Parameters::default()
+    };
     let mut autopilot = started_autopilot(&mirrored, 20.0 * DEG, parameters);
     let flipped = closed_loop(&mut autopilot, &mut mirrored, |_| 20.0 * DEG, 400.0, 0.1);
     for (a, b) in normal.iter().zip(&flipped) {
@@ -210,39 +302,47 @@ fn bumpless_engagement_keeps_the_rudder_found() {
 
 #[test]
 fn any_communication_step_takes_the_same_samples() {
-    // The same input at each sample instant, communication steps 0.1, 0.05 and 0.5 s.
-    let input = |k: usize| Inputs {
+    // The same input at each sample instant; communication steps of 0.1, 0.05 and
+    // 0.025 s (times accumulated like a master's), and 0.5 s steps, which take five
+    // samples each with the inputs as set at the step's start.
+    let input = |k: u64| Inputs {
         heading_setpoint: if k < 100 { 0.0 } else { 0.4 },
-        heading: 0.01 * (0.05 * k as f64).sin() + 0.002 * k as f64 * 0.1,
+        heading: 0.01 * (0.05 * k as f64).sin() + 0.0002 * k as f64,
         rudder_angle: 0.0,
     };
-    let run = |step: f64| {
+    let run = |step: f64, samples: u64| {
         let mut autopilot = PidAutopilot::new();
         autopilot.inputs = input(0);
         autopilot.initialize(0.0).unwrap();
         let mut outputs = Vec::new();
-        let per_sample = (0.1 / step).round().max(1.0) as usize;
         let mut t = 0.0;
-        while autopilot.samples_taken() < 1000 {
-            let k = autopilot.samples_taken() as usize;
-            autopilot.inputs = input(k);
+        while autopilot.samples_taken() < samples {
             let before = autopilot.samples_taken();
+            autopilot.inputs = input(before);
             autopilot.step(t, step).unwrap();
             t += step;
             if autopilot.samples_taken() > before {
                 outputs.push(*autopilot.outputs());
             }
-            let _ = per_sample;
         }
         outputs
     };
-    let reference = run(0.1);
-    assert_eq!(run(0.05), reference);
-    // A 0.5 s step takes 5 samples with the inputs as set: compare at every fifth.
+    let reference = run(0.1, 2000);
+    assert_eq!(run(0.05, 2000), reference);
+    assert_eq!(run(0.025, 2000), reference);
+    // With 0.5 s steps the input is held for five samples: the same as 0.1 s steps fed
+    // with that held input.
+    let coarse = run(0.5, 2000);
     let mut autopilot = PidAutopilot::new();
+    autopilot.inputs = input(0);
     autopilot.initialize(0.0).unwrap();
-    autopilot.step(0.0, 0.5).unwrap();
-    assert_eq!(autopilot.samples_taken(), 5);
+    for k in 0..2000u64 {
+        autopilot.inputs = input(k - k % 5);
+        autopilot.step(k as f64 * 0.1, 0.1).unwrap();
+        if k % 5 == 4 {
+            assert_eq!(autopilot.outputs(), &coarse[(k / 5) as usize], "k = {k}");
+        }
+    }
 }
 
 #[test]
@@ -271,7 +371,11 @@ fn headings_of_any_range_and_endless_circling_keep_precision() {
     for k in 0..(30 * 86_400 * 10u64) / 1000 {
         // Every 1000th sample of the run, as if sampled sparsely: heading advances 100 deg.
         let heading = (k as f64 * 100.0 * DEG).rem_euclid(std::f64::consts::TAU);
-        let inputs = Inputs { heading_setpoint: heading + 10.0 * DEG, heading, rudder_angle: 0.0 };
+        let inputs = Inputs {
+            heading_setpoint: heading + 10.0 * DEG,
+            heading,
+            rudder_angle: 0.0,
+        };
         let (next, outputs) = sample(&design, state.as_ref(), &inputs, k);
         assert!(outputs.all_finite());
         largest = largest.max(next.heading.abs());
@@ -279,9 +383,12 @@ fn headings_of_any_range_and_endless_circling_keep_precision() {
     }
     assert!(largest < 5.0 * std::f64::consts::TAU, "{largest}");
     for heading in [1e9, -1e12, 1e300] {
-        let inputs = Inputs { heading_setpoint: 0.0, heading, rudder_angle: 0.0 };
+        let inputs = Inputs {
+            heading_setpoint: 0.0,
+            heading,
+            rudder_angle: 0.0,
+        };
         let (_, outputs) = sample(&design, None, &inputs, 0);
         assert!(outputs.all_finite(), "{heading}");
     }
 }
-

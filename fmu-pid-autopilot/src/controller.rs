@@ -62,8 +62,17 @@ impl Design {
         });
         Self {
             parameters: p.clone(),
-            gains: Gains::pole_placement(p.ship_gain, p.ship_time_constant, p.design_natural_frequency, p.design_damping),
-            reference: ReferenceModel::new(p.reference_damping, p.reference_natural_frequency, p.sample_period),
+            gains: Gains::pole_placement(
+                p.ship_gain,
+                p.ship_time_constant,
+                p.design_natural_frequency,
+                p.design_damping,
+            ),
+            reference: ReferenceModel::new(
+                p.reference_damping,
+                p.reference_natural_frequency,
+                p.sample_period,
+            ),
             filter,
         }
     }
@@ -102,7 +111,12 @@ pub fn limit_rudder(value: f64, limit: f64) -> (f64, bool) {
 
 /// Sample number `index` with `design`; `previous` is the state the previous sample
 /// left (None at the first).
-pub fn sample(design: &Design, previous: Option<&ControllerState>, inputs: &Inputs, index: u64) -> (ControllerState, Outputs) {
+pub fn sample(
+    design: &Design,
+    previous: Option<&ControllerState>,
+    inputs: &Inputs,
+    index: u64,
+) -> (ControllerState, Outputs) {
     let p = &design.parameters;
     let g = &design.gains;
     let h = p.sample_period;
@@ -110,7 +124,11 @@ pub fn sample(design: &Design, previous: Option<&ControllerState>, inputs: &Inpu
         None => {
             // Bumpless start at the measured heading (taken in [0, 2 pi)).
             let heading = wrap_to_two_pi(inputs.heading);
-            (heading, ReferenceState::at_rest(heading), unwrap_towards(heading, inputs.heading_setpoint))
+            (
+                heading,
+                ReferenceState::at_rest(heading),
+                unwrap_towards(heading, inputs.heading_setpoint),
+            )
         }
         Some(state) => {
             let heading = unwrap_towards(state.heading, inputs.heading);
@@ -144,16 +162,27 @@ pub fn sample(design: &Design, previous: Option<&ControllerState>, inputs: &Inpu
         Some(state) => state.integral.clamp(-limit, limit),
     };
     let feed_forward = g.feed_forward(desired.rate, desired.acceleration);
-    let unlimited = feed_forward - g.proportional * filtered - g.derivative * filtered_rate + integral;
+    let unlimited =
+        feed_forward - g.proportional * filtered - g.derivative * filtered_rate + integral;
     let (turning_command, limit_reached) = limit_rudder(unlimited, limit);
     // Conditional integration: no growth deeper into the limit.
     let growth = -g.integral * h * filtered;
-    let growth = if limit_reached && growth * unlimited > 0.0 { 0.0 } else { growth };
+    let growth = if limit_reached && growth * unlimited > 0.0 {
+        0.0
+    } else {
+        growth
+    };
     let next_integral = (integral + growth).clamp(-limit, limit);
 
     let mut alarm = previous.map(|s| s.alarm.clone()).unwrap_or_default();
     let deviation = smallest_signed_angle(inputs.heading - desired.heading);
-    let alarm_raised = alarm.update(index, h, deviation, p.off_heading_limit, p.off_heading_delay);
+    let alarm_raised = alarm.update(
+        index,
+        h,
+        deviation,
+        p.off_heading_limit,
+        p.off_heading_delay,
+    );
 
     let direction = p.direction();
     let outputs = Outputs {

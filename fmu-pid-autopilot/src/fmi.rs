@@ -32,7 +32,8 @@ fn parameter_field(p: &mut Parameters, value_reference: u32) -> Option<(&mut f64
 }
 
 impl Model for PidAutopilot {
-    const MODEL_DESCRIPTION: &'static str = include_str!("../../model-descriptions/PidAutopilot.xml");
+    const MODEL_DESCRIPTION: &'static str =
+        include_str!("../../model-descriptions/PidAutopilot.xml");
 
     fn new() -> Self {
         PidAutopilot::new()
@@ -72,7 +73,9 @@ impl Model for PidAutopilot {
 
     fn set_integer(&mut self, value_reference: u32, value: i32) -> Result<(), String> {
         if value_reference != vr::RUDDER_DIRECTION {
-            return Err(format!("value reference {value_reference} is not a settable Integer"));
+            return Err(format!(
+                "value reference {value_reference} is not a settable Integer"
+            ));
         }
         check_rudder_direction(value)?;
         self.parameters_mut().rudder_direction = value;
@@ -91,7 +94,9 @@ impl Model for PidAutopilot {
 
     fn set_boolean(&mut self, value_reference: u32, value: bool) -> Result<(), String> {
         if value_reference != vr::WAVE_FILTER {
-            return Err(format!("value reference {value_reference} is not a settable Boolean"));
+            return Err(format!(
+                "value reference {value_reference} is not a settable Boolean"
+            ));
         }
         self.parameters_mut().wave_filter = value;
         Ok(())

@@ -43,36 +43,67 @@ fn every_variable_of_the_model_description_is_answered() {
         assert!(answered, "{}", v.name);
     }
     let count = |base| d.variables.iter().filter(|v| v.base_type == base).count() as u32;
-    let (reals, booleans, integers) = (count(BaseType::Real), count(BaseType::Boolean), count(BaseType::Integer));
+    let (reals, booleans, integers) = (
+        count(BaseType::Real),
+        count(BaseType::Boolean),
+        count(BaseType::Integer),
+    );
     assert_eq!((reals, booleans, integers), (29, 3, 1));
     assert!(model.get_real(reals).is_none() && model.get_boolean(booleans).is_none());
     assert!(model.get_integer(integers).is_none());
     for base in [BaseType::Real, BaseType::Boolean, BaseType::Integer] {
-        let mut refs: Vec<u32> = d.variables.iter().filter(|v| v.base_type == base).map(|v| v.value_reference).collect();
+        let mut refs: Vec<u32> = d
+            .variables
+            .iter()
+            .filter(|v| v.base_type == base)
+            .map(|v| v.value_reference)
+            .collect();
         refs.sort();
-        assert!(refs.iter().enumerate().all(|(i, r)| *r == i as u32), "{base:?}: {refs:?}");
+        assert!(
+            refs.iter().enumerate().all(|(i, r)| *r == i as u32),
+            "{base:?}: {refs:?}"
+        );
     }
 }
 
 #[test]
 fn the_connection_contract_is_ladrc_autopilots() {
     let d = description();
-    let find = |name: &str| d.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{name}"));
+    let find = |name: &str| {
+        d.variables
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("{name}"))
+    };
     for name in ["headingSetpoint", "heading", "rudderAngle"] {
         let v = find(name);
-        assert_eq!((v.causality, v.base_type), (Causality::Input, BaseType::Real), "{name}");
+        assert_eq!(
+            (v.causality, v.base_type),
+            (Causality::Input, BaseType::Real),
+            "{name}"
+        );
     }
     let v = find("rudderCommand");
-    assert_eq!((v.causality, v.base_type), (Causality::Output, BaseType::Real));
+    assert_eq!(
+        (v.causality, v.base_type),
+        (Causality::Output, BaseType::Real)
+    );
     let v = find("waveFilter");
-    assert_eq!((v.base_type, v.start.clone()), (BaseType::Boolean, Some(StartValue::Boolean(true))));
+    assert_eq!(
+        (v.base_type, v.start.clone()),
+        (BaseType::Boolean, Some(StartValue::Boolean(true)))
+    );
 }
 
 #[test]
 fn start_values_are_the_rust_defaults_and_obey_the_rules() {
     let model = with_start_values();
     assert_eq!(model.parameters(), &Parameters::default());
-    for v in description().variables.iter().filter(|v| v.causality == Causality::Parameter) {
+    for v in description()
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter)
+    {
         let start = match v.start {
             Some(StartValue::Real(x)) => x,
             Some(StartValue::Integer(i)) => f64::from(i),
@@ -82,11 +113,23 @@ fn start_values_are_the_rust_defaults_and_obey_the_rules() {
             }
             _ => panic!("{} has no start", v.name),
         };
-        assert!(v.min.is_some_and(|min| min <= start) && v.max.is_some_and(|max| start <= max), "{}", v.name);
-        let expected = if TUNABLE.contains(&v.name.as_str()) { Variability::Tunable } else { Variability::Fixed };
+        assert!(
+            v.min.is_some_and(|min| min <= start) && v.max.is_some_and(|max| start <= max),
+            "{}",
+            v.name
+        );
+        let expected = if TUNABLE.contains(&v.name.as_str()) {
+            Variability::Tunable
+        } else {
+            Variability::Fixed
+        };
         assert_eq!(v.variability, expected, "{}", v.name);
     }
-    for v in description().variables.iter().filter(|v| v.causality == Causality::CalculatedParameter) {
+    for v in description()
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::CalculatedParameter)
+    {
         assert_eq!(v.variability, Variability::Fixed, "{}", v.name);
         assert!(v.start.is_none(), "{}", v.name);
     }
@@ -95,7 +138,11 @@ fn start_values_are_the_rust_defaults_and_obey_the_rules() {
 #[test]
 fn invalid_parameter_values_are_rejected_and_change_nothing() {
     let d = description();
-    for v in d.variables.iter().filter(|v| v.causality == Causality::Parameter && v.base_type == BaseType::Real) {
+    for v in d
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter && v.base_type == BaseType::Real)
+    {
         let mut model = with_start_values();
         let before = model.get_real(v.value_reference).unwrap();
         // Within the variable's own min and max where there is room, but against its rule.
@@ -106,14 +153,35 @@ fn invalid_parameter_values_are_rejected_and_change_nothing() {
         };
         let error = model.set_real(v.value_reference, bad).unwrap_err();
         assert!(error.contains("must be"), "{}: {error}", v.name);
-        assert_eq!(model.get_real(v.value_reference), Some(before), "{}", v.name);
-        assert!(model.set_real(v.value_reference, f64::INFINITY).is_err(), "{}", v.name);
+        assert_eq!(
+            model.get_real(v.value_reference),
+            Some(before),
+            "{}",
+            v.name
+        );
+        assert!(
+            model.set_real(v.value_reference, f64::INFINITY).is_err(),
+            "{}",
+            v.name
+        );
     }
     let mut model = with_start_values();
-    assert!(model.set_real(vr::RUDDER_COMMAND, 0.1).is_err(), "outputs are not settable");
-    assert!(model.set_real(vr::PROPORTIONAL_GAIN, 3.0).is_err(), "calculated parameters are not settable");
-    assert!(model.set_real(vr::NOTCH_DAMPING, 0.0).is_ok(), "an infinitely deep notch");
-    assert!(model.set_integer(vr::RUDDER_DIRECTION, 0).unwrap_err().contains("+1 or -1"));
+    assert!(
+        model.set_real(vr::RUDDER_COMMAND, 0.1).is_err(),
+        "outputs are not settable"
+    );
+    assert!(
+        model.set_real(vr::PROPORTIONAL_GAIN, 3.0).is_err(),
+        "calculated parameters are not settable"
+    );
+    assert!(
+        model.set_real(vr::NOTCH_DAMPING, 0.0).is_ok(),
+        "an infinitely deep notch"
+    );
+    assert!(model
+        .set_integer(vr::RUDDER_DIRECTION, 0)
+        .unwrap_err()
+        .contains("+1 or -1"));
     model.set_integer(vr::RUDDER_DIRECTION, -1).unwrap();
     assert_eq!(model.get_integer(vr::RUDDER_DIRECTION), Some(-1));
     assert!(model.set_boolean(vr::RUDDER_LIMIT_REACHED, true).is_err());
@@ -130,16 +198,22 @@ fn runs_through_the_model_trait() {
     // At the first sample psi_d = psi: only the feed-forward T r_d' / K acts,
     // r_d' = wn^2 (psi_r - psi), a turn to starboard across north.
     let first = model.get_real(vr::RUDDER_DEMAND).unwrap();
-    let turn = crate::controller::limit_rudder(0.0, 1.0).0 + heading_control::angles::smallest_signed_angle(0.5 - 6.2);
+    let turn = heading_control::angles::smallest_signed_angle(0.5 - 6.2);
     let expected = 141.6738 * 0.03 * 0.03 * turn / 0.0702;
     assert!((first - expected).abs() < 1e-12, "{first} vs {expected}");
     assert_eq!(model.get_real(vr::FEED_FORWARD_RUDDER), Some(first));
-    assert_eq!(model.get_real(vr::HEADING_ERROR), Some(heading_control::angles::smallest_signed_angle(6.2 - 0.5)));
+    assert_eq!(
+        model.get_real(vr::HEADING_ERROR),
+        Some(heading_control::angles::smallest_signed_angle(6.2 - 0.5))
+    );
     Model::step(&mut model, 0.0, 0.1).unwrap();
     assert_eq!(model.get_real(vr::RUDDER_DEMAND), Some(first));
     // 1.0 rad: beyond the 35 deg limit.
     assert_eq!(model.get_boolean(vr::RUDDER_LIMIT_REACHED), Some(true));
-    assert_eq!(model.get_real(vr::RUDDER_COMMAND), model.get_real(vr::RUDDER_LIMIT));
+    assert_eq!(
+        model.get_real(vr::RUDDER_COMMAND),
+        model.get_real(vr::RUDDER_LIMIT)
+    );
     model.set_real(vr::RUDDER_LIMIT, 0.2).unwrap();
     Model::step(&mut model, 0.1, 0.1).unwrap();
     assert_eq!(model.get_real(vr::RUDDER_COMMAND), Some(0.2));
@@ -152,8 +226,14 @@ fn the_gains_are_the_pole_placement_of_the_parameters() {
     model.set_real(vr::SHIP_TIME_CONSTANT, 202.6424).unwrap();
     let expected = crate::Gains::pole_placement(0.1663, 202.6424, 0.025, 0.8);
     Model::initialize(&mut model, 0.0).unwrap();
-    assert_eq!(model.get_real(vr::PROPORTIONAL_GAIN), Some(expected.proportional));
-    assert_eq!(model.get_real(vr::DERIVATIVE_GAIN), Some(expected.derivative));
+    assert_eq!(
+        model.get_real(vr::PROPORTIONAL_GAIN),
+        Some(expected.proportional)
+    );
+    assert_eq!(
+        model.get_real(vr::DERIVATIVE_GAIN),
+        Some(expected.derivative)
+    );
     assert_eq!(model.get_real(vr::INTEGRAL_GAIN), Some(expected.integral));
 }
 
@@ -161,11 +241,27 @@ fn the_gains_are_the_pole_placement_of_the_parameters() {
 fn fixed_parameters_stay_fixed_through_the_rust_api() {
     let mut autopilot = PidAutopilot::new();
     autopilot.initialize(0.0).unwrap();
-    let p = Parameters { wave_frequency: 0.7, ..autopilot.parameters().clone() };
-    assert_eq!(autopilot.set_parameters(p).unwrap_err(), "waveFrequency: is fixed after initialization");
-    let p = Parameters { wave_filter: false, ..autopilot.parameters().clone() };
-    assert!(autopilot.set_parameters(p).unwrap_err().starts_with("waveFilter: "));
-    let p = Parameters { rudder_limit: 0.3, off_heading_delay: 5.0, ..autopilot.parameters().clone() };
+    let p = Parameters {
+        wave_frequency: 0.7,
+        ..autopilot.parameters().clone()
+    };
+    assert_eq!(
+        autopilot.set_parameters(p).unwrap_err(),
+        "waveFrequency: is fixed after initialization"
+    );
+    let p = Parameters {
+        wave_filter: false,
+        ..autopilot.parameters().clone()
+    };
+    assert!(autopilot
+        .set_parameters(p)
+        .unwrap_err()
+        .starts_with("waveFilter: "));
+    let p = Parameters {
+        rudder_limit: 0.3,
+        off_heading_delay: 5.0,
+        ..autopilot.parameters().clone()
+    };
     autopilot.set_parameters(p).unwrap();
     assert_eq!(autopilot.parameters().rudder_limit, 0.3);
 }

@@ -61,7 +61,11 @@ mod tests {
     #[test]
     fn the_pd_loop_on_the_nomoto_model_has_the_wanted_poles() {
         // T s^2 + (1 + K Kd) s + K Kp = T (s^2 + 2 zeta wn s + wn^2).
-        for &(k, t, wn, zeta) in &[(0.0702, 141.6738, 0.025, 0.8), (0.4359, 616.5128, 0.05, 1.0), (2.0, 30.0, 0.2, 0.7)] {
+        for &(k, t, wn, zeta) in &[
+            (0.0702, 141.6738, 0.025, 0.8),
+            (0.4359, 616.5128, 0.05, 1.0),
+            (2.0, 30.0, 0.2, 0.7),
+        ] {
             let g = Gains::pole_placement(k, t, wn, zeta);
             assert!(((1.0 + k * g.derivative) / t - 2.0 * zeta * wn).abs() < 1e-12);
             assert!((k * g.proportional / t - wn * wn).abs() < 1e-12);

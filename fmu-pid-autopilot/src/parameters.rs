@@ -108,12 +108,20 @@ impl Parameters {
     pub fn table(&self) -> [(&'static str, f64, Rule); 14] {
         use Rule::*;
         [
-            ("designNaturalFrequency", self.design_natural_frequency, Positive),
+            (
+                "designNaturalFrequency",
+                self.design_natural_frequency,
+                Positive,
+            ),
             ("designDamping", self.design_damping, Positive),
             ("shipGain", self.ship_gain, Positive),
             ("shipTimeConstant", self.ship_time_constant, Positive),
             ("referenceDamping", self.reference_damping, Positive),
-            ("referenceNaturalFrequency", self.reference_natural_frequency, Positive),
+            (
+                "referenceNaturalFrequency",
+                self.reference_natural_frequency,
+                Positive,
+            ),
             ("waveFrequency", self.wave_frequency, Positive),
             ("notchDamping", self.notch_damping, UnitInterval),
             ("lowPassFrequency", self.low_pass_frequency, Positive),
@@ -162,7 +170,9 @@ pub fn check_rudder_direction(direction: i32) -> Result<(), String> {
     if direction == 1 || direction == -1 {
         Ok(())
     } else {
-        Err(format!("rudderDirection: must be +1 or -1, got {direction}"))
+        Err(format!(
+            "rudderDirection: must be +1 or -1, got {direction}"
+        ))
     }
 }
 
@@ -179,13 +189,21 @@ mod tests {
     fn every_rule_is_enforced() {
         type Breaks = fn(&mut Parameters);
         let breaking: [(&str, Breaks, &str); 15] = [
-            ("designNaturalFrequency", |p| p.design_natural_frequency = 0.0, "> 0"),
+            (
+                "designNaturalFrequency",
+                |p| p.design_natural_frequency = 0.0,
+                "> 0",
+            ),
             ("designDamping", |p| p.design_damping = -0.8, "> 0"),
             ("shipGain", |p| p.ship_gain = 0.0, "> 0"),
             ("shipGain", |p| p.ship_gain = -0.07, "> 0"),
             ("shipTimeConstant", |p| p.ship_time_constant = 0.0, "> 0"),
             ("referenceDamping", |p| p.reference_damping = 0.0, "> 0"),
-            ("referenceNaturalFrequency", |p| p.reference_natural_frequency = 0.0, "> 0"),
+            (
+                "referenceNaturalFrequency",
+                |p| p.reference_natural_frequency = 0.0,
+                "> 0",
+            ),
             ("waveFrequency", |p| p.wave_frequency = 0.0, "> 0"),
             ("notchDamping", |p| p.notch_damping = 1.5, "[0, 1]"),
             ("lowPassFrequency", |p| p.low_pass_frequency = 0.0, "> 0"),
@@ -199,21 +217,42 @@ mod tests {
             let mut p = Parameters::default();
             breaks(&mut p);
             let error = p.validate().unwrap_err();
-            assert!(error.starts_with(&format!("{name}: ")) && error.contains(rule), "{error}");
+            assert!(
+                error.starts_with(&format!("{name}: ")) && error.contains(rule),
+                "{error}"
+            );
         }
-        let p = Parameters { notch_damping: 0.0, off_heading_delay: 0.0, ..Parameters::default() };
+        let p = Parameters {
+            notch_damping: 0.0,
+            off_heading_delay: 0.0,
+            ..Parameters::default()
+        };
         p.validate().unwrap();
-        let p = Parameters { wave_frequency: f64::NAN, ..Parameters::default() };
+        let p = Parameters {
+            wave_frequency: f64::NAN,
+            ..Parameters::default()
+        };
         assert!(p.validate().is_err());
-        let p = Parameters { rudder_direction: 0, ..Parameters::default() };
+        let p = Parameters {
+            rudder_direction: 0,
+            ..Parameters::default()
+        };
         assert!(p.validate().unwrap_err().starts_with("rudderDirection: "));
     }
 
     #[test]
     fn changed_names_the_parameters_that_differ() {
         let a = Parameters::default();
-        let b = Parameters { rudder_limit: 0.3, wave_filter: false, rudder_direction: -1, ..a.clone() };
-        assert_eq!(a.changed(&b), vec!["rudderLimit", "rudderDirection", "waveFilter"]);
+        let b = Parameters {
+            rudder_limit: 0.3,
+            wave_filter: false,
+            rudder_direction: -1,
+            ..a.clone()
+        };
+        assert_eq!(
+            a.changed(&b),
+            vec!["rudderLimit", "rudderDirection", "waveFilter"]
+        );
         assert!(a.changed(&a.clone()).is_empty());
     }
 }

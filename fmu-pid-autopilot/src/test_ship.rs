@@ -64,11 +64,13 @@ impl TestShip {
         let steps = (duration / 1e-3).round().max(1.0) as usize;
         let dt = duration / steps as f64;
         for _ in 0..steps {
-            let wanted = (command.clamp(-self.rudder_limit, self.rudder_limit) - self.rudder) / self.steering_time_constant;
+            let wanted = (command.clamp(-self.rudder_limit, self.rudder_limit) - self.rudder)
+                / self.steering_time_constant;
             let rate = wanted.clamp(-self.rudder_rate_limit, self.rudder_rate_limit);
             let rudder = (self.rudder + dt * rate).clamp(-self.rudder_limit, self.rudder_limit);
-            let yaw_acceleration =
-                (self.nomoto_gain * self.rudder - self.yaw_rate) / self.nomoto_time_constant + self.disturbance;
+            let yaw_acceleration = (self.nomoto_gain * self.rudder - self.yaw_rate)
+                / self.nomoto_time_constant
+                + self.disturbance;
             self.heading += dt * self.yaw_rate;
             self.yaw_rate += dt * yaw_acceleration;
             self.rudder = rudder;
@@ -92,7 +94,13 @@ pub struct Record {
 /// Runs autopilot and ship in closed loop for `duration` with communication step `h`,
 /// the setpoint a function of time: at each step the autopilot reads the ship, then the
 /// ship runs with the autopilot's command.
-pub fn closed_loop(autopilot: &mut PidAutopilot, ship: &mut TestShip, setpoint: impl Fn(f64) -> f64, duration: f64, h: f64) -> Vec<Record> {
+pub fn closed_loop(
+    autopilot: &mut PidAutopilot,
+    ship: &mut TestShip,
+    setpoint: impl Fn(f64) -> f64,
+    duration: f64,
+    h: f64,
+) -> Vec<Record> {
     let steps = (duration / h).round() as usize;
     let start = ship.time;
     let mut records = Vec::with_capacity(steps);
@@ -115,7 +123,11 @@ pub fn closed_loop(autopilot: &mut PidAutopilot, ship: &mut TestShip, setpoint: 
 }
 
 /// An initialized autopilot with `parameters`, reading `ship`.
-pub fn started_autopilot(ship: &TestShip, setpoint: f64, parameters: crate::Parameters) -> PidAutopilot {
+pub fn started_autopilot(
+    ship: &TestShip,
+    setpoint: f64,
+    parameters: crate::Parameters,
+) -> PidAutopilot {
     let mut autopilot = PidAutopilot::with_parameters(parameters).unwrap();
     autopilot.inputs.heading_setpoint = setpoint;
     autopilot.inputs.heading = ship.measured_heading();

@@ -49,7 +49,12 @@ impl WaveFilterDesign {
             [0.0, 1.0, 0.0, 0.0],
             [-w * w, -2.0 * w, 0.0, 0.0],
             [0.0, 0.0, 0.0, 1.0],
-            [0.0, 2.0 * (zn - 1.0) * w * wf * wf, -wf * wf, -2.0 * zf * wf],
+            [
+                0.0,
+                2.0 * (zn - 1.0) * w * wf * wf,
+                -wf * wf,
+                -2.0 * zf * wf,
+            ],
         ];
         (a, [0.0, 1.0, 0.0, wf * wf])
     }
@@ -75,19 +80,19 @@ impl WaveFilter {
         let (a, b) = design.continuous();
         let h = sample_period;
         let mut augmented = SquareMatrix::zeros(6);
-        for i in 0..4 {
-            for j in 0..4 {
-                augmented.set(i, j, a[i][j] * h);
+        for (i, (row, b_i)) in a.iter().zip(&b).enumerate() {
+            for (j, a_ij) in row.iter().enumerate() {
+                augmented.set(i, j, a_ij * h);
             }
-            augmented.set(i, 4, b[i] * h);
+            augmented.set(i, 4, b_i * h);
         }
         augmented.set(4, 5, 1.0);
         let e = augmented.exponential();
         let mut phi = [[0.0; 4]; 4];
         let (mut gamma0, mut gamma1) = ([0.0; 4], [0.0; 4]);
-        for i in 0..4 {
-            for j in 0..4 {
-                phi[i][j] = e.get(i, j);
+        for (i, row) in phi.iter_mut().enumerate() {
+            for (j, phi_ij) in row.iter_mut().enumerate() {
+                *phi_ij = e.get(i, j);
             }
             gamma0[i] = e.get(i, 4);
             gamma1[i] = e.get(i, 5);
@@ -138,7 +143,12 @@ mod tests {
 
     /// |h(j w)| and arg h(j w) of the continuous filter, from its transfer function.
     fn continuous_response(d: &WaveFilterDesign, w: f64) -> (f64, f64) {
-        let (wn, zn, wf, zf) = (d.notch_frequency, d.notch_damping, d.low_pass_frequency, d.low_pass_damping);
+        let (wn, zn, wf, zf) = (
+            d.notch_frequency,
+            d.notch_damping,
+            d.low_pass_frequency,
+            d.low_pass_damping,
+        );
         // (re, im) of a second-order polynomial s^2 + 2 z c s + c^2 at s = j w.
         let poly = |z: f64, c: f64| (c * c - w * w, 2.0 * z * c * w);
         let (nr, ni) = poly(zn, wn);
@@ -187,23 +197,33 @@ mod tests {
     fn the_notch_attenuates_the_wave_peak_by_zeta_n() {
         let d = default_design();
         for &w in &[0.35, 0.5, 0.8] {
-            let design = WaveFilterDesign { notch_frequency: w, ..d };
+            let design = WaveFilterDesign {
+                notch_frequency: w,
+                ..d
+            };
             let filter = WaveFilter::new(design, 0.1);
             let (gain, _) = measured_response(&filter, 0.1, w);
             let (continuous, _) = continuous_response(&design, w);
             // |h(jw)| = zeta_n |h_lp(jw)|: -20 dB of the notch on top of the low-pass.
-            let lp = 0.12 * 0.12 / ((0.12f64 * 0.12 - w * w).hypot(2.0 * d.low_pass_damping * 0.12 * w));
+            let lp =
+                0.12 * 0.12 / ((0.12f64 * 0.12 - w * w).hypot(2.0 * d.low_pass_damping * 0.12 * w));
             assert!((continuous - 0.1 * lp).abs() < 1e-12);
             // What the linear interpolation of a sampled sinusoid loses, (w h)^2 / 12,
             // and nothing more.
             let interpolation = (w * 0.1) * (w * 0.1) / 12.0;
-            assert!((gain / continuous - 1.0).abs() < 1.1 * interpolation + 1e-6, "w {w}: {gain} vs {continuous}");
+            assert!(
+                (gain / continuous - 1.0).abs() < 1.1 * interpolation + 1e-6,
+                "w {w}: {gain} vs {continuous}"
+            );
             // The wave motion is cut to 1.2 % (-38 dB) or less at the peak.
             assert!(gain < 0.012, "w {w}: {gain}");
         }
         // The notch alone, without the low-pass' help: with a very fast low-pass the
         // gain at w is zeta_n.
-        let notch_only = WaveFilterDesign { low_pass_frequency: 50.0, ..d };
+        let notch_only = WaveFilterDesign {
+            low_pass_frequency: 50.0,
+            ..d
+        };
         let (gain, _) = measured_response(&WaveFilter::new(notch_only, 0.01), 0.01, 0.5);
         assert!((gain - 0.1).abs() < 2e-3, "{gain}");
     }
@@ -216,18 +236,35 @@ mod tests {
             let (gain, phase) = measured_response(&filter, 0.1, w);
             let (continuous, continuous_phase) = continuous_response(&d, w);
             assert!(gain > 0.99 && gain < 1.001, "w {w}: gain {gain}");
-            assert!((gain - continuous).abs() < 1e-3, "w {w}: {gain} vs {continuous}");
+            assert!(
+                (gain - continuous).abs() < 1e-3,
+                "w {w}: {gain} vs {continuous}"
+            );
             // The price: phase lag, 27 deg at 0.03 rad/s (21 deg of it the low-pass'),
             // which the PID's phase margin pays.
-            assert!((phase - continuous_phase).abs() < 0.2_f64.to_radians(), "w {w}");
+            assert!(
+                (phase - continuous_phase).abs() < 0.2_f64.to_radians(),
+                "w {w}"
+            );
         }
         let (_, lag) = continuous_response(&d, 0.03);
-        assert!((-lag.to_degrees() - 26.84).abs() < 0.01, "{}", lag.to_degrees());
+        assert!(
+            (-lag.to_degrees() - 26.84).abs() < 0.01,
+            "{}",
+            lag.to_degrees()
+        );
     }
 
     /// Classical RK4 of the continuous filter over one sample period, the input linear
     /// from `u0` to `u1`.
-    fn rk4_linear_input(d: &WaveFilterDesign, x: [f64; 4], u0: f64, u1: f64, h: f64, steps: usize) -> [f64; 4] {
+    fn rk4_linear_input(
+        d: &WaveFilterDesign,
+        x: [f64; 4],
+        u0: f64,
+        u1: f64,
+        h: f64,
+        steps: usize,
+    ) -> [f64; 4] {
         let (a, b) = d.continuous();
         let f = |x: &[f64; 4], u: f64| {
             let mut dx = [0.0; 4];
@@ -266,12 +303,22 @@ mod tests {
         for &(h, d) in &[
             (0.1, default_design()),
             (1.0, default_design()),
-            (5.0, WaveFilterDesign { notch_frequency: 0.8, notch_damping: 0.0, low_pass_frequency: 0.3, low_pass_damping: 1.0 }),
+            (
+                5.0,
+                WaveFilterDesign {
+                    notch_frequency: 0.8,
+                    notch_damping: 0.0,
+                    low_pass_frequency: 0.3,
+                    low_pass_damping: 1.0,
+                },
+            ),
         ] {
             let filter = WaveFilter::new(d, h);
             let mut seed = 12345u64;
             let mut random = || {
-                seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                seed = seed
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
                 (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
             };
             let (mut discrete, mut continuous) = ([0.0; 4], [0.0; 4]);
@@ -282,7 +329,10 @@ mod tests {
                 continuous = rk4_linear_input(&d, continuous, previous, input, h, 400);
                 previous = input;
                 for i in 0..4 {
-                    assert!((discrete[i] - continuous[i]).abs() < 1e-11, "h {h}, k {k}, x[{i}]");
+                    assert!(
+                        (discrete[i] - continuous[i]).abs() < 1e-11,
+                        "h {h}, k {k}, x[{i}]"
+                    );
                 }
             }
         }

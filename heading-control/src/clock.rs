@@ -39,7 +39,9 @@ impl SampleClock {
             return Err(format!("start time must be finite, got {start_time}"));
         }
         if !(sample_period.is_finite() && sample_period > 0.0) {
-            return Err(format!("sample period must be > 0 and finite, got {sample_period}"));
+            return Err(format!(
+                "sample period must be > 0 and finite, got {sample_period}"
+            ));
         }
         Ok(Self {
             start_time,
@@ -119,7 +121,12 @@ mod tests {
 
     #[test]
     fn steps_of_any_size_take_the_same_samples() {
-        for &(start, h, step) in &[(0.0, 0.1, 0.05), (3.0, 0.1, 0.5), (-2.0, 0.25, 1.0 / 3.0), (0.0, 0.1, 7.0)] {
+        for &(start, h, step) in &[
+            (0.0, 0.1, 0.05),
+            (3.0, 0.1, 0.5),
+            (-2.0, 0.25, 1.0 / 3.0),
+            (0.0, 0.1, 7.0),
+        ] {
             let mut clock = SampleClock::new(start, h).unwrap();
             let mut t = start;
             let mut taken = Vec::new();
@@ -144,7 +151,10 @@ mod tests {
         assert_eq!(clock.samples_due(0.0, 0.0).unwrap(), 0);
         assert!(clock.samples_due(0.0, -1.0).is_err());
         assert!(clock.samples_due(f64::NAN, 0.1).is_err());
-        assert!(clock.samples_due(0.0, 1e12).unwrap_err().contains("more than"));
+        assert!(clock
+            .samples_due(0.0, 1e12)
+            .unwrap_err()
+            .contains("more than"));
         assert!(SampleClock::new(0.0, 0.0).is_err());
         assert!(SampleClock::new(f64::INFINITY, 0.1).is_err());
     }
