@@ -1,8 +1,11 @@
-//! The check of a packaged FMU: unpack it, load the binary from the archive with
-//! libloading, instantiate with the packaged GUID, read every start value back in
-//! initialization mode, initialize, step, read every variable, terminate, free. Any
-//! deviation, and any error line the FMU logs, fails the build.
+//! The check of a packaged FMU: unpack it, load the binary of the machine we build on
+//! from the archive with libloading, instantiate with the packaged GUID, read every
+//! start value back in initialization mode, initialize, step, read every variable,
+//! terminate, free. Any deviation, and any error line the FMU logs, fails the build.
+//! A cross-compiled Windows binary cannot be loaded here: it is checked to be an x86-64
+//! DLL that exports every FMI 2.0 Co-Simulation function (tests/run.sh runs it under Wine).
 
+use crate::compile::Platform;
 use fmi2_description::{BaseType, ModelDescription, StartValue};
 use fmi2_export::ffi::*;
 use fmi2_export::host::LogRecorder;
@@ -11,20 +14,22 @@ use std::ffi::{CStr, CString};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-/// Unpacks the binary of the archive into `target/fmu/.check/<id>/`.
-fn unpack_binary(fmu_path: &Path, model_identifier: &str) -> Result<PathBuf, String> {
+/// The bytes of `entry_name` in the archive.
+fn read_entry(fmu_path: &Path, entry_name: &str) -> Result<Vec<u8>, String> {
     let file = std::fs::File::open(fmu_path).map_err(|e| format!("cannot open {}: {e}", fmu_path.display()))?;
     let mut archive = zip::ZipArchive::new(file).map_err(|e| format!("{} is not a zip archive: {e}", fmu_path.display()))?;
-    let entry_name = format!(
-        "binaries/{}/{model_identifier}.{}",
-        crate::package::platform_folder()?,
-        crate::package::library_extension()
-    );
     let mut entry = archive
-        .by_name(&entry_name)
+        .by_name(entry_name)
         .map_err(|_| format!("{} has no {entry_name}", fmu_path.display()))?;
     let mut bytes = Vec::new();
     entry.read_to_end(&mut bytes).map_err(|e| format!("cannot unpack {entry_name}: {e}"))?;
+    Ok(bytes)
+}
+
+/// Unpacks the binary of the machine we build on into `target/fmu/.check/<id>/`.
+fn unpack_binary(fmu_path: &Path, model_identifier: &str) -> Result<PathBuf, String> {
+    let entry_name = crate::compile::host_platform()?.archive_entry(model_identifier);
+    let bytes = read_entry(fmu_path, &entry_name)?;
     let folder = fmu_path.parent().unwrap().join(".check").join(model_identifier);
     std::fs::create_dir_all(&folder).map_err(|e| format!("cannot create {}: {e}", folder.display()))?;
     let path = folder.join(Path::new(&entry_name).file_name().unwrap());
@@ -57,7 +62,20 @@ const SYMBOLS: [&str; 34] = [
     "fmi2GetBooleanStatus", "fmi2GetStringStatus",
 ];
 
-pub fn check_fmu(fmu_path: &Path, xml: &str, model_identifier: &str) -> Result<(), String> {
+/// Checks the archive's binary of every platform in `platforms`: the one of this
+/// machine by running it, a Windows one by its export table.
+pub fn check_fmu(fmu_path: &Path, xml: &str, model_identifier: &str, platforms: &[Platform]) -> Result<(), String> {
+    let host = crate::compile::host_platform()?;
+    for platform in platforms.iter().filter(|p| **p != host) {
+        let entry_name = platform.archive_entry(model_identifier);
+        let bytes = read_entry(fmu_path, &entry_name)?;
+        if platform.os == "windows" {
+            let exports = crate::pe::dll_exports_x86_64(&bytes).map_err(|e| format!("{entry_name}: {e}"))?;
+            if let Some(missing) = SYMBOLS.iter().find(|s| !exports.iter().any(|e| e == *s)) {
+                return Err(format!("{entry_name} does not export {missing}"));
+            }
+        }
+    }
     let description = fmi2_description::parse(xml).map_err(|e| e.to_string())?;
     let binary = unpack_binary(fmu_path, model_identifier)?;
     let logged = LogRecorder::default();

@@ -17,9 +17,20 @@ fn start(value: &Option<StartValue>) -> String {
     }
 }
 
+/// What a platform folder of the archive holds, for the reader of the documentation.
+fn platform_text(folder: &str) -> String {
+    match folder {
+        "linux64" => "<code>linux64</code> (Linux on x86-64)".into(),
+        "win64" => "<code>win64</code> (Windows 10 or later on x86-64)".into(),
+        "darwin64" => "<code>darwin64</code> (macOS)".into(),
+        other => format!("<code>{}</code>", escape(other)),
+    }
+}
+
 /// `notes` is an HTML fragment from `docs/fmu/<modelIdentifier>.html`: what the model
-/// computes and how to connect it.
-pub fn index_html(description: &ModelDescription, notes: &str) -> String {
+/// computes and how to connect it. `platforms` are the binary folders of the archive.
+pub fn index_html(description: &ModelDescription, notes: &str, platforms: &[&str]) -> String {
+    let platforms: Vec<String> = platforms.iter().map(|p| platform_text(p)).collect();
     let mut rows = String::new();
     for v in &description.variables {
         let bounds = match (v.min, v.max) {
@@ -63,6 +74,7 @@ pub fn index_html(description: &ModelDescription, notes: &str) -> String {
 <h1>{name}</h1>
 <p>{description}</p>
 <p>FMI 2.0 Co-Simulation, model identifier <code>{id}</code>, GUID <code>{guid}</code>, version {version}. All values in SI units. License: MIT.</p>
+<p>Binaries in this FMU: {platforms}. The model description and the GUID are the same for every platform, and an FMU state serialized on one platform is restored on another. Platforms not listed were not built for this archive (see the project's README, "Two commands").</p>
 {notes}
 <h2>Variables</h2>
 <table>
@@ -76,5 +88,6 @@ pub fn index_html(description: &ModelDescription, notes: &str) -> String {
         id = escape(&description.model_identifier),
         guid = escape(&description.guid),
         version = env!("CARGO_PKG_VERSION"),
+        platforms = platforms.join(", "),
     )
 }

@@ -1,31 +1,11 @@
-//! Writing the `.fmu` archive: the filled-in model description, the binary under its
-//! FMI platform folder, and the documentation.
+//! Writing the `.fmu` archive: the filled-in model description, one binary under the
+//! FMI platform folder of each platform built, and the documentation.
 
+use crate::compile::Platform;
 use crate::{documentation, timestamp};
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
-
-/// The FMI 2.0 platform folder of the machine we build on.
-pub fn platform_folder() -> Result<&'static str, String> {
-    match (std::env::consts::OS, std::env::consts::ARCH) {
-        ("linux", "x86_64") => Ok("linux64"),
-        ("linux", "x86") => Ok("linux32"),
-        ("windows", "x86_64") => Ok("win64"),
-        ("windows", "x86") => Ok("win32"),
-        ("macos", "x86_64") | ("macos", "aarch64") => Ok("darwin64"),
-        (os, arch) => Err(format!("FMI 2.0 defines no platform folder for {os} on {arch}")),
-    }
-}
-
-/// The shared-library extension FMI 2.0 expects on this platform.
-pub fn library_extension() -> &'static str {
-    match std::env::consts::OS {
-        "windows" => "dll",
-        "macos" => "dylib",
-        _ => "so",
-    }
-}
 
 /// The packaged model description: the template with GUID, tool and date filled in.
 pub fn fill_template(template: &str) -> Result<String, String> {
@@ -42,12 +22,13 @@ pub fn fill_template(template: &str) -> Result<String, String> {
         .replace("@GENERATION_DATE@", &timestamp::generation_date()))
 }
 
-/// Writes the archive; returns the packaged model description.
+/// Writes the archive with the binary of every platform in `libraries`; returns the
+/// packaged model description, which is the same whatever the platforms.
 pub fn write_fmu(
     template: &str,
     notes: &str,
     model_identifier: &str,
-    library: &Path,
+    libraries: &[(Platform, PathBuf)],
     fmu_path: &Path,
 ) -> Result<String, String> {
     let xml = fill_template(template)?;
@@ -58,21 +39,21 @@ pub fn write_fmu(
             description.model_identifier
         ));
     }
-    let binary = std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
-    let html = documentation::index_html(&description, notes);
-    let binary_entry = format!("binaries/{}/{model_identifier}.{}", platform_folder()?, library_extension());
+    let mut entries: Vec<(String, Vec<u8>)> = vec![("modelDescription.xml".into(), xml.clone().into_bytes())];
+    for (platform, library) in libraries {
+        let binary = std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
+        entries.push((platform.archive_entry(model_identifier), binary));
+    }
+    let folders: Vec<&str> = libraries.iter().map(|(p, _)| p.folder).collect();
+    let html = documentation::index_html(&description, notes, &folders);
+    entries.push(("documentation/index.html".into(), html.into_bytes()));
 
     let file = std::fs::File::create(fmu_path).map_err(|e| format!("cannot create {}: {e}", fmu_path.display()))?;
     let mut archive = zip::ZipWriter::new(file);
     let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let entries: [(&str, &[u8]); 3] = [
-        ("modelDescription.xml", xml.as_bytes()),
-        (&binary_entry, &binary),
-        ("documentation/index.html", html.as_bytes()),
-    ];
-    for (name, bytes) in entries {
+    for (name, bytes) in &entries {
         archive
-            .start_file(name, options)
+            .start_file(name.as_str(), options)
             .and_then(|_| archive.write_all(bytes).map_err(zip::result::ZipError::Io))
             .map_err(|e| format!("cannot write {name} into {}: {e}", fmu_path.display()))?;
     }
