@@ -9,6 +9,7 @@ pub mod api;
 pub mod closed_loop;
 pub mod fmu_file;
 pub mod host;
+pub mod platform_checks;
 pub mod rng;
 pub mod statistics;
 
