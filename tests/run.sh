@@ -4,7 +4,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-cargo run --release -p build-fmu
+# win64 binaries in every FMU, checked under Wine below: install the Rust target, the
+# mingw-w64 linker and Wine when missing (exit status 2: cannot, outside CI; skipped).
+win64_status=0
+bash tests/win64.sh install || win64_status=$?
+case $win64_status in
+    0) cargo run --release -p build-fmu -- --platform win64 ;;
+    2) cargo run --release -p build-fmu ;;
+    *) exit "$win64_status" ;;
+esac
 
 # importer-check (a test-only crate) builds the Rust `fmi` crate, whose fmi-sys build
 # runs bindgen and needs libclang. The build above does not; install it only here, and
@@ -26,6 +34,10 @@ if ! have_libclang; then
 fi
 # Also writes target/importer-check/rust-fmi-*.csv, read by tests/test_importers.py.
 cargo test --workspace --release
+
+if [ "$win64_status" = 0 ]; then
+    bash tests/win64.sh check
+fi
 
 if [ ! -x .venv/bin/python ]; then
     python3 -m venv .venv

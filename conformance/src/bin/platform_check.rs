@@ -254,3 +254,31 @@ fn main() -> ExitCode {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn trajectory(start: usize, heading: impl Fn(usize) -> f64) -> Trajectory {
+        let samples = start..10;
+        Trajectory {
+            platform: "test".into(),
+            time: samples.clone().map(|k| k as f64 * STEP).collect(),
+            heading: samples.clone().map(&heading).collect(),
+            low_frequency_heading: samples.clone().map(|_| 1.0).collect(),
+            rudder_angle: samples.clone().map(|_| 0.0).collect(),
+            rudder_command: samples.map(|_| 0.0).collect(),
+        }
+    }
+
+    #[test]
+    fn headings_either_side_of_north_are_close_and_a_perturbation_is_found() {
+        let a = trajectory(0, |k| if k % 2 == 0 { 1e-12 } else { 0.5 });
+        let b = trajectory(0, |k| if k % 2 == 0 { std::f64::consts::TAU - 1e-12 } else { 0.5 });
+        assert!(largest_difference(&a, &b).unwrap() < 3e-12);
+        let resumed = trajectory(4, |k| if k == 7 { 0.5 + 1e-6 } else if k % 2 == 0 { 1e-12 } else { 0.5 });
+        assert!((largest_difference(&a, &resumed).unwrap() - 1e-6).abs() < 1e-12);
+        let shifted = Trajectory { time: resumed.time.iter().map(|t| t + STEP).collect(), ..trajectory(4, |_| 0.0) };
+        assert!(largest_difference(&a, &shifted).unwrap_err().contains("times differ"));
+    }
+}
