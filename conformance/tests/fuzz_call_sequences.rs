@@ -107,8 +107,8 @@ unsafe fn random_call(rng: &mut Rng, s: &mut Slave, o: &mut Oracle, pool: &mut P
             // Long legal steps cost their internal steps: keep them rare and short.
             let h = if h > 100.0 && h < 1e12 && rng.chance(0.99) { h % 100.0 } else { h };
             let r = (api.fmi2DoStep)(c, t, h, 1);
-            let fits = o.stop.is_none_or(|stop| t + h <= stop + 1e-9 * stop.abs().max(1.0));
-            let valid = h.is_finite() && h > 0.0 && (t - o.time).abs() <= 1e-9 * o.time.abs().max(1.0) && fits;
+            let fits = o.stop.is_none_or(|stop| t + h <= stop + fmi2_export::instance::time_tolerance(stop));
+            let valid = h.is_finite() && h > 0.0 && (t - o.time).abs() <= fmi2_export::instance::time_tolerance(o.time) && fits;
             if r == fmi2OK {
                 o.time = t + h;
             }

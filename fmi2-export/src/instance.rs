@@ -237,9 +237,18 @@ impl<M: Model> Instance<M> {
 }
 
 /// How far a communication point may be from the FMU's time and still count as the
-/// same: rounding drift of a master that adds step sizes up, nothing more.
+/// same: the rounding of a master that computes its time another way than the FMU
+/// (t0 + k h against the FMU's previous point + h differ by at most one ulp of t,
+/// measured for t0 up to 1e12 s), with a margin: four ulp of `time`, and nothing more
+/// at any magnitude (at t = 1.7e9 s that is 1 microsecond; at t = 0 it is exact).
 pub fn time_tolerance(time: f64) -> f64 {
-    1e-9 * time.abs().max(1.0)
+    4.0 * ulp(time)
+}
+
+/// The distance from |x| to the next larger f64.
+fn ulp(x: f64) -> f64 {
+    let x = x.abs();
+    x.next_up() - x
 }
 
 /// A new model with the start values of the model description applied.

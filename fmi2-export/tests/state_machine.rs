@@ -84,24 +84,33 @@ fn state_of(c: fmi2Component) -> State {
     unsafe { abi::component::<C>(c).expect("a live component").instance.state() }
 }
 
-/// A new instance brought into `state` through the C functions; the log is cleared.
-fn in_state(state: State, f: &fmi2CallbackFunctions, log: &Log) -> fmi2Component {
+/// The start times every state-machine and step-chain check runs at: 0, an ordinary
+/// one, an epoch-style one (seconds since 1970) and one where an ulp is 0.1 ms.
+const START_TIMES: [f64; 4] = [0.0, 1e3, 1.7e9, 1e12];
+
+/// A new instance brought into `state` through the C functions, with the experiment
+/// starting at `start` (except in the instantiated state, where fmi2SetupExperiment is
+/// one of the calls under test); the log is cleared.
+fn in_state(state: State, f: &fmi2CallbackFunctions, log: &Log, start: f64) -> fmi2Component {
     let c = instantiate(f);
     unsafe {
         match state {
             State::Instantiated => {}
-            State::InitializationMode => ok(abi::enter_initialization_mode::<C>(c)),
+            State::InitializationMode => {
+                ok(abi::setup_experiment::<C>(c, 0, 0.0, start, 1, start + 100.0));
+                ok(abi::enter_initialization_mode::<C>(c));
+            }
             State::StepComplete | State::Terminated | State::Error => {
-                ok(abi::setup_experiment::<C>(c, 0, 0.0, 0.0, 1, 100.0));
+                ok(abi::setup_experiment::<C>(c, 0, 0.0, start, 1, start + 100.0));
                 ok(abi::enter_initialization_mode::<C>(c));
                 ok(abi::exit_initialization_mode::<C>(c));
-                ok(abi::do_step::<C>(c, 0.0, 0.5, 1));
+                ok(abi::do_step::<C>(c, start, 0.5, 1));
                 if state == State::Terminated {
                     ok(abi::terminate::<C>(c));
                 }
                 if state == State::Error {
                     ok(abi::set_boolean::<C>(c, &0, 1, &fmi2True));
-                    assert_eq!(abi::do_step::<C>(c, 0.5, 0.5, 1), fmi2Status::fmi2Error);
+                    assert_eq!(abi::do_step::<C>(c, start + 0.5, 0.5, 1), fmi2Status::fmi2Error);
                 }
             }
             other => panic!("{other:?} is not reachable"),
@@ -126,15 +135,15 @@ fn serialized(c: fmi2Component) -> Vec<u8> {
     }
 }
 
-/// Calls `f` with valid arguments.
-unsafe fn call(f: F, c: fmi2Component) -> fmi2Status {
+/// Calls `f` with valid arguments for an experiment that starts at `start`.
+unsafe fn call(f: F, c: fmi2Component, start: f64) -> fmi2Status {
     let (mut x, mut i, mut b) = (0.0, 0, 0);
     let mut s: fmi2String = std::ptr::null();
     let mut status = fmi2Status::fmi2OK;
     let calls = CString::new("logCalls").unwrap();
     match f {
         SetDebugLogging => abi::set_debug_logging::<C>(c, 0, 1, &calls.as_ptr()),
-        SetupExperiment => abi::setup_experiment::<C>(c, 0, 0.0, 0.0, 1, 100.0),
+        SetupExperiment => abi::setup_experiment::<C>(c, 0, 0.0, start, 1, start + 100.0),
         EnterInitializationMode => abi::enter_initialization_mode::<C>(c),
         ExitInitializationMode => abi::exit_initialization_mode::<C>(c),
         Terminate => abi::terminate::<C>(c),
@@ -181,7 +190,7 @@ unsafe fn call(f: F, c: fmi2Component) -> fmi2Status {
         GetDirectionalDerivative => abi::get_directional_derivative::<C>(c, &1, 1, &0, 1, &1.0, &mut x),
         SetRealInputDerivatives => abi::set_real_input_derivatives::<C>(c, &0, 1, &1, &1.0),
         GetRealOutputDerivatives => abi::get_real_output_derivatives::<C>(c, &1, 1, &1, &mut x),
-        DoStep => abi::do_step::<C>(c, 0.5, 0.5, 1),
+        DoStep => abi::do_step::<C>(c, start + 0.5, 0.5, 1),
         CancelStep => abi::cancel_step::<C>(c),
         GetStatus => abi::get_status::<C>(c, fmi2DoStepStatus, &mut status),
         GetRealStatus => abi::get_real_status::<C>(c, fmi2LastSuccessfulTime, &mut x),
@@ -199,11 +208,11 @@ unsafe fn call(f: F, c: fmi2Component) -> fmi2Status {
 }
 
 /// A call that must work in `state`, proving the instance is still usable.
-unsafe fn still_works(c: fmi2Component, state: State) {
+unsafe fn still_works(c: fmi2Component, state: State, start: f64) {
     match state {
         State::Instantiated => ok(abi::enter_initialization_mode::<C>(c)),
         State::InitializationMode => ok(abi::exit_initialization_mode::<C>(c)),
-        State::StepComplete => ok(abi::do_step::<C>(c, 0.5, 0.5, 1)),
+        State::StepComplete => ok(abi::do_step::<C>(c, start + 0.5, 0.5, 1)),
         State::Terminated => assert_eq!(get_real(c, 1), 0.5 + 2.0 * 1.0 * 0.5),
         _ => ok(abi::reset::<C>(c)),
     }
@@ -212,15 +221,16 @@ unsafe fn still_works(c: fmi2Component, state: State) {
 #[test]
 fn every_function_in_every_state_follows_the_standard() {
     let mut checked = 0;
+    for start in START_TIMES {
     for state in STATES {
         for f in FUNCTIONS {
             let log = Log::default();
             let callbacks = callbacks(&log);
-            let c = in_state(state, &callbacks, &log);
+            let c = in_state(state, &callbacks, &log, start);
             let before = serialized(c);
-            let status = unsafe { call(f, c) };
+            let status = unsafe { call(f, c, start) };
             let lines = log.lines();
-            let context = format!("{f:?} in {state:?}: {status:?}, log {lines:?}");
+            let context = format!("{f:?} in {state:?} at start time {start}: {status:?}, log {lines:?}");
             if legal(f, state) {
                 let (expected, next) = outcome(f, state);
                 assert_eq!(status, expected, "{context}");
@@ -243,13 +253,14 @@ fn every_function_in_every_state_follows_the_standard() {
                 assert!(why.iter().any(|w| lines[0].3.contains(w)), "{context}: the line must say why");
                 assert_eq!(state_of(c), state, "{context}");
                 assert_eq!(serialized(c), before, "{context}: a refused call changed the instance");
-                unsafe { still_works(c, state) };
+                unsafe { still_works(c, state, start) };
             }
             unsafe { abi::free_instance::<C>(c) };
             checked += 1;
         }
     }
-    assert_eq!(checked, 150);
+    }
+    assert_eq!(checked, 150 * START_TIMES.len());
 }
 
 #[test]
@@ -261,7 +272,7 @@ fn a_null_or_foreign_component_is_refused_by_every_function() {
             if matches!(f, SetFMUstate | FreeFMUstate | SerializedFMUstateSize | SerializeFMUstate | DeSerializeFMUstate) {
                 continue;
             }
-            assert_eq!(unsafe { call(f, component) }, fmi2Status::fmi2Error, "{f:?}");
+            assert_eq!(unsafe { call(f, component, 0.0) }, fmi2Status::fmi2Error, "{f:?}");
         }
         let bytes = [0 as fmi2Byte; 8];
         let mut state: fmi2FMUstate = std::ptr::null_mut();
@@ -328,7 +339,7 @@ fn reset_from_every_state_gives_a_fresh_instance() {
     let fresh = instantiate(&f);
     let fresh_bytes = serialized(fresh);
     for state in STATES {
-        let c = in_state(state, &f, &log);
+        let c = in_state(state, &f, &log, 0.0);
         if legal(SetReal, state) {
             ok(set_real(c, 2, 7.0));
         }
@@ -350,7 +361,7 @@ fn free_from_every_state_with_fmu_states_outstanding() {
     for state in STATES {
         let log = Log::default();
         let f = callbacks(&log);
-        let c = in_state(state, &f, &log);
+        let c = in_state(state, &f, &log, 0.0);
         let mut outstanding: fmi2FMUstate = std::ptr::null_mut();
         unsafe {
             ok(abi::get_fmu_state::<C>(c, &mut outstanding));
@@ -359,5 +370,48 @@ fn free_from_every_state_with_fmu_states_outstanding() {
             abi::free_instance::<C>(c);
         }
         assert!(log.errors().is_empty(), "{state:?}: {:?}", log.errors());
+    }
+}
+
+/// The communication points a master may pass: the FMU's time up to rounding, and
+/// nothing else. The issue was a tolerance of 1e-9 |t|: 1.7 s at an epoch-style start
+/// time, where a repeated or backward step was accepted and the time went backwards.
+#[test]
+fn the_step_chain_accepts_rounding_only_at_every_start_time() {
+    for start in START_TIMES {
+        let log = Log::default();
+        let f = callbacks(&log);
+        let c = in_state(State::StepComplete, &f, &log, start);
+        let last_successful_time = || {
+            let mut time = f64::NAN;
+            ok(unsafe { abi::get_real_status::<C>(c, fmi2LastSuccessfulTime, &mut time) });
+            time
+        };
+        let now = start + 0.5;
+        assert_eq!(last_successful_time(), now);
+        let before = serialized(c);
+        // Repeated, backward, and ahead by much more than rounding (a millionth of the
+        // step, or 8 ulp of t where that is more).
+        let ulp = |t: f64| f64::from_bits(t.abs().to_bits() + 1) - t.abs();
+        let ahead = (0.5e-6_f64).max(8.0 * ulp(now));
+        for t in [start, start - 0.5, start - 1.0, now - ahead, now + ahead] {
+            let status = unsafe { abi::do_step::<C>(c, t, 0.5, 1) };
+            assert_eq!(status, fmi2Status::fmi2Error, "start {start}: doStep({t}, 0.5) at time {now}");
+            let errors = log.errors();
+            assert!(errors.last().unwrap().contains("is not the current time"), "{errors:?}");
+            assert_eq!(last_successful_time(), now, "start {start}: the time moved");
+            assert_eq!(serialized(c), before, "start {start}: a refused step changed the instance");
+        }
+        // A master that computes t = base + k h instead of adding h up differs from the
+        // FMU's sum by rounding only: every such point is accepted.
+        log.clear();
+        for (h, steps) in [(0.1, 200), (1.0 / 3.0, 60), (0.01, 1000)] {
+            let base = last_successful_time();
+            for k in 0..steps {
+                ok(unsafe { abi::do_step::<C>(c, base + k as f64 * h, h, 1) });
+            }
+        }
+        assert!(log.lines().is_empty(), "start {start}: {:?}", log.lines());
+        unsafe { abi::free_instance::<C>(c) };
     }
 }
