@@ -43,8 +43,9 @@ pub struct Instance<M: Model> {
     /// The communication point the next fmi2DoStep starts from.
     pub(crate) time: f64,
     /// In initialization mode: the model as exit would make it, so that outputs and
-    /// calculated parameters read before exit are computed from the current knowns.
-    pub(crate) initialized_view: Option<M>,
+    /// calculated parameters read before exit are computed from the current knowns, or
+    /// the rule that keeps initialization from succeeding.
+    pub(crate) initialized_view: Option<Result<M, String>>,
     /// Value references of the Real outputs, checked for finiteness after every step.
     real_outputs: Arc<[u32]>,
     /// The FMU states handed out (freed with the instance at the latest).

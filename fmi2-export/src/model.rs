@@ -5,6 +5,7 @@
 //! FMU state and its serialization. A model only maps value references to its own
 //! fields, says which values its physics forbids, and steps.
 
+use fmi2_description::BaseType;
 use serde::{de::DeserializeOwned, Serialize};
 
 /// A model that the export layer can expose as an FMI 2.0 Co-Simulation FMU.
@@ -48,6 +49,16 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// Called by fmi2ExitInitializationMode: check rules that involve several
     /// parameters, compute calculated parameters and initial outputs, start the states.
     fn initialize(&mut self, start_time: f64) -> Result<(), String>;
+
+    /// Whether the value of the output or calculated parameter `value_reference` (of
+    /// type `access`) that the model holds before [`Model::initialize`] already is the
+    /// value initialization gives. Asked in initialization mode only while `initialize`
+    /// fails (the parameters break a rule across several of them): the layer then reads
+    /// such a variable from the model as it is, and refuses the others with the rule.
+    /// Parameters and inputs always read back as set. The default: none.
+    fn holds_initial_value(&self, _access: BaseType, _value_reference: u32) -> bool {
+        false
+    }
 
     /// Whether the model takes a step of `step_size` from `time` at all, asked before
     /// [`Model::step`]. An `Err` refuses the call as a bad argument (fmi2Error, the

@@ -158,7 +158,11 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2Get*: in initialization mode the values are those that fmi2ExitInitializationMode
-    /// would give, computed from the current parameters and inputs.
+    /// would give, computed from the current parameters and inputs. Parameters and
+    /// inputs read back as set, even while the parameters break a rule across several
+    /// of them (the host must be able to read them to fix that); then an output or
+    /// calculated parameter is refused, with the rule, unless the model already holds
+    /// its initial value ([`Model::holds_initial_value`]).
     pub fn get_values(
         &mut self,
         references: &[u32],
@@ -168,13 +172,23 @@ impl<M: Model> Instance<M> {
         self.require(Call::Get)?;
         if self.state == State::InitializationMode && self.initialized_view.is_none() {
             let mut view = self.model.clone();
-            view.initialize(self.experiment.start_time)
-                .map_err(|rule| CallError::Refused(format!("cannot compute initial values: {rule}")))?;
-            self.initialized_view = Some(view);
+            let outcome = view.initialize(self.experiment.start_time).map(|_| view);
+            self.initialized_view = Some(outcome);
         }
-        let model = self.initialized_view.as_ref().unwrap_or(&self.model);
         for (i, &vr) in references.iter().enumerate() {
             let variable = lookup(&self.description, vr, access)?;
+            let model = match &self.initialized_view {
+                Some(_) if is_known(variable) => &self.model,
+                Some(Ok(view)) => view,
+                Some(Err(_)) if self.model.holds_initial_value(access, vr) => &self.model,
+                Some(Err(rule)) => {
+                    return Err(CallError::Refused(format!(
+                        "'{}' cannot be computed before the parameters are consistent: {rule}",
+                        variable.name
+                    )))
+                }
+                None => &self.model,
+            };
             let value = get_one(model, vr, access).ok_or_else(|| {
                 CallError::Failed(format!("the model does not provide '{}'", variable.name))
             })?;
@@ -182,4 +196,11 @@ impl<M: Model> Instance<M> {
         }
         Ok(())
     }
+}
+
+/// A variable whose value the host gives (or the model description fixes), not one the
+/// model computes.
+fn is_known(variable: &Variable) -> bool {
+    matches!(variable.causality, Causality::Parameter | Causality::Input)
+        || variable.variability == Variability::Constant
 }

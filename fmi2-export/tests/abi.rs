@@ -342,3 +342,46 @@ fn a_freed_fmu_state_stays_refused_even_when_its_memory_is_reused() {
         abi::free_instance::<C>(c);
     }
 }
+
+/// In initialization mode with parameters that break a rule across them (offset >
+/// 10 gain), the host reads back everything it set and every value that does not need
+/// initialization; only what initialization computes is refused, saying why, and the
+/// instance stays as it was. Once the host fixes the rule, everything reads.
+#[test]
+fn inconsistent_parameters_in_initialization_mode_still_read_back() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = instantiate(&f);
+    unsafe {
+        ok(abi::enter_initialization_mode::<C>(c));
+        ok(set_real(c, 3, 50.0));
+        ok(set_real(c, 0, 4.0));
+        ok(abi::set_integer::<C>(c, &0, 1, &0));
+        assert_eq!(get_real(c, 3), 50.0, "offset, as set");
+        assert_eq!(get_real(c, 2), 2.0, "gain, its start value");
+        assert_eq!(get_real(c, 0), 4.0, "u, as set");
+        assert_eq!(get_real(c, 4), 4.0, "doubleGain does not need initialization");
+        let mut mode = -1;
+        ok(abi::get_integer::<C>(c, &0, 1, &mut mode));
+        assert_eq!(mode, 0);
+        let mut explode = 7;
+        ok(abi::get_boolean::<C>(c, &0, 1, &mut explode));
+        assert_eq!(explode, fmi2False);
+        assert!(log.lines().is_empty(), "{:?}", log.lines());
+
+        let mut y = f64::NAN;
+        assert_eq!(abi::get_real::<C>(c, &1, 1, &mut y), fmi2Status::fmi2Error);
+        let errors = log.errors();
+        assert_eq!(errors.len(), 1, "{errors:?}");
+        assert!(errors[0].contains("'y' cannot be computed"), "{errors:?}");
+        assert!(errors[0].contains("offset 50 must not exceed 10 gain = 20"), "{errors:?}");
+        let mut steps = -1;
+        assert_eq!(abi::get_integer::<C>(c, &1, 1, &mut steps), fmi2Status::fmi2Error, "steps is computed");
+        assert_eq!(abi::component::<C>(c).unwrap().instance.state(), fmi2_export::machine::State::InitializationMode);
+
+        ok(set_real(c, 2, 5.0));
+        assert_eq!(get_real(c, 1), 50.0, "y once the rule holds");
+        ok(abi::exit_initialization_mode::<C>(c));
+        abi::free_instance::<C>(c);
+    }
+}

@@ -361,3 +361,36 @@ fn implemented_loop_parameters_come_from_initialization() {
         }
     }
 }
+
+/// Issue 12, defect 4, through the export layer: with autoTune asked for a gain margin
+/// it cannot reach, initialization mode still reads back every parameter and input as
+/// set; what autoTune would compute is refused, saying why.
+#[test]
+fn an_impossible_auto_tune_reads_back_in_initialization_mode() {
+    use fmi2_export::{logger::Logger, CallError, Instance, Value};
+    let description = std::sync::Arc::new(fmi2_export::description_of::<Autopilot>().unwrap());
+    let logger = Logger::new(None, std::ptr::null_mut(), "autopilot", &description.log_categories, false);
+    let mut instance = Instance::<Autopilot>::new(description, logger).unwrap();
+    instance.enter_initialization_mode().unwrap();
+    instance.set_values(&[vr::AUTO_TUNE], |_| Value::Boolean(true)).unwrap();
+    instance
+        .set_values(&[vr::MINIMUM_GAIN_MARGIN, vr::HEADING_SETPOINT], |i| Value::Real([1000.0, 0.5][i]))
+        .unwrap();
+    let mut booleans = Vec::new();
+    instance.get_values(&[vr::AUTO_TUNE], BaseType::Boolean, |_, v| booleans.push(v)).unwrap();
+    assert_eq!(booleans, [Value::Boolean(true)]);
+    let mut reals = Vec::new();
+    let wanted = [vr::MINIMUM_GAIN_MARGIN, vr::HEADING_SETPOINT, vr::OBSERVER_BANDWIDTH, vr::SAMPLE_PERIOD];
+    instance.get_values(&wanted, BaseType::Real, |_, v| reals.push(v)).unwrap();
+    assert_eq!(reals, [Value::Real(1000.0), Value::Real(0.5), Value::Real(0.3), Value::Real(0.1)]);
+    let mut integers = Vec::new();
+    instance.get_values(&[vr::RUDDER_DIRECTION], BaseType::Integer, |_, v| integers.push(v)).unwrap();
+    assert_eq!(integers, [Value::Integer(1)]);
+    let Err(CallError::Refused(why)) =
+        instance.get_values(&[vr::TUNED_OBSERVER_BANDWIDTH], BaseType::Real, |_, _| {})
+    else {
+        panic!("tunedObserverBandwidth cannot be computed");
+    };
+    assert!(why.contains("'tunedObserverBandwidth' cannot be computed"), "{why}");
+    assert!(why.contains("minimumGainMargin"), "{why}");
+}

@@ -7,6 +7,7 @@ use crate::loading::check_loading_condition;
 use crate::parameters::{must_be_finite, must_be_non_negative, must_be_positive, ShipParameters};
 use crate::ship::Ship;
 use crate::vr;
+use fmi2_description::BaseType;
 use fmi2_export::model::Model;
 
 /// The single-parameter rule of a Real parameter.
@@ -106,6 +107,14 @@ impl Model for Ship {
         Ship::initialize(self, start_time)
     }
 
+    /// Before initialization the ship already holds its initial state and calculated
+    /// parameters (`set_parameters` restarts the state from the initial values;
+    /// `initialize` only adds the internal-step rule), so in initialization mode every
+    /// value reads while that rule is broken (a test checks that the values agree).
+    fn holds_initial_value(&self, _access: BaseType, _value_reference: u32) -> bool {
+        true
+    }
+
     /// `time` is not used: the ship keeps its own clock in whole noise cells (see
     /// ship.rs), which is what makes trajectories independent of the step size.
     fn check_step(&self, _time: f64, step_size: f64) -> Result<(), String> {
@@ -128,7 +137,7 @@ fn not_settable(value_reference: u32, known: bool) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi2_description::{BaseType, Causality, StartValue};
+    use fmi2_description::{Causality, StartValue};
 
     fn description() -> fmi2_description::ModelDescription {
         fmi2_description::parse(<Ship as Model>::MODEL_DESCRIPTION).unwrap()
@@ -265,5 +274,68 @@ mod tests {
             };
             assert_eq!(result.is_ok(), settable, "{}: {result:?}", v.name);
         }
+    }
+
+    /// What `holds_initial_value` claims: before initialization every variable already
+    /// has the value initialization gives it, for the defaults and for a ship with
+    /// other parameters.
+    #[test]
+    fn every_value_before_initialization_is_the_initial_value() {
+        let mut other = <Ship as Model>::new();
+        for (reference, value) in [
+            (vr::INITIAL_HEADING, 1.0),
+            (vr::INITIAL_YAW_RATE, -0.01),
+            (vr::SIGNIFICANT_WAVE_HEIGHT, 7.0),
+            (vr::RUDDER_COMMAND, 0.2),
+        ] {
+            other.set_real(reference, value).unwrap();
+        }
+        other.set_integer(vr::LOADING_CONDITION, 4).unwrap();
+        other.set_integer(vr::WAVE_SEED, 77).unwrap();
+        for before in [<Ship as Model>::new(), other] {
+            let mut after = before.clone();
+            Model::initialize(&mut after, 12.5).unwrap();
+            for v in &description().variables {
+                let r = v.value_reference;
+                assert!(before.holds_initial_value(v.access_type(), r));
+                match v.access_type() {
+                    BaseType::Real => assert_eq!(before.get_real(r), after.get_real(r), "{}", v.name),
+                    _ => assert_eq!(before.get_integer(r), after.get_integer(r), "{}", v.name),
+                }
+            }
+        }
+    }
+
+    /// Issue 12, defect 4, through the export layer: a steeringTimeConstant that breaks
+    /// the internal-step rule leaves every value readable in initialization mode, and
+    /// exit says why it cannot initialize.
+    #[test]
+    fn an_inconsistent_ship_reads_back_in_initialization_mode() {
+        use fmi2_export::{logger::Logger, Value};
+        let description = std::sync::Arc::new(fmi2_export::description_of::<Ship>().unwrap());
+        let logger = Logger::new(None, std::ptr::null_mut(), "ship", &description.log_categories, false);
+        let mut instance = fmi2_export::Instance::<Ship>::new(description, logger).unwrap();
+        instance.enter_initialization_mode().unwrap();
+        instance
+            .set_values(&[vr::STEERING_TIME_CONSTANT], |_| Value::Real(0.005))
+            .unwrap();
+        let mut reals = Vec::new();
+        let wanted = [vr::STEERING_TIME_CONSTANT, vr::INTERNAL_STEP_SIZE, vr::HEADING, vr::EFFECTIVE_NOMOTO_GAIN];
+        instance
+            .get_values(&wanted, BaseType::Real, |_, v| reals.push(v))
+            .unwrap();
+        assert_eq!(
+            reals,
+            [Value::Real(0.005), Value::Real(0.01), Value::Real(0.0), Value::Real(0.0702)]
+        );
+        let mut seed = Vec::new();
+        instance
+            .get_values(&[vr::WAVE_SEED], BaseType::Integer, |_, v| seed.push(v))
+            .unwrap();
+        assert_eq!(seed, [Value::Integer(1)]);
+        let Err(fmi2_export::CallError::Refused(why)) = instance.exit_initialization_mode() else {
+            panic!("exit must refuse the inconsistent parameters");
+        };
+        assert!(why.contains("internalStepSize 0.01 s is too large"), "{why}");
     }
 }

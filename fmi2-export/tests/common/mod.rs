@@ -32,6 +32,7 @@ pub const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 </fmiModelDescription>"#;
 
 /// y' = gain * u, y(0) = offset; `steps` counts doSteps; `explode` panics in step.
+/// A rule across parameters, checked at initialization: offset <= 10 gain.
 #[derive(Clone, Serialize, Deserialize, Debug, PartialEq)]
 pub struct Counter {
     pub u: f64,
@@ -93,8 +94,15 @@ impl Model for Counter {
         Ok(())
     }
     fn initialize(&mut self, _start_time: f64) -> Result<(), String> {
+        if self.offset > 10.0 * self.gain {
+            return Err(format!("offset {} must not exceed 10 gain = {}", self.offset, 10.0 * self.gain));
+        }
         self.y = self.offset;
         Ok(())
+    }
+    /// doubleGain is computed from gain whenever it is read; y only at initialization.
+    fn holds_initial_value(&self, access: fmi2_description::BaseType, vr: u32) -> bool {
+        access == fmi2_description::BaseType::Real && vr == 4
     }
     fn step(&mut self, _time: f64, step_size: f64) -> Result<(), String> {
         if self.explode {
