@@ -64,12 +64,12 @@
        only at its sample instants, and they are held in between. -->
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="headingSetpoint" valueReference="0" causality="input" variability="continuous" description="Wanted heading phi_r, any range (e.g. [0, 2 pi)); a new value is reached the short way round">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="headingSetpoint" valueReference="0" causality="input" variability="continuous" description="Wanted heading phi_r, any representation within 1000 turns (e.g. [0, 2 pi), or unwrapped); a new value is reached the short way round">
+      <Real unit="rad" displayUnit="deg" start="0" min="-6283.185307179586" max="6283.185307179586"/>
     </ScalarVariable>
     <!-- 2 -->
-    <ScalarVariable name="heading" valueReference="1" causality="input" variability="continuous" description="Measured heading (gyrocompass), any range; the observer unwraps it">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="heading" valueReference="1" causality="input" variability="continuous" description="Measured heading (gyrocompass), any representation within 1000 turns (wrapped or not); the observer unwraps it">
+      <Real unit="rad" displayUnit="deg" start="0" min="-6283.185307179586" max="6283.185307179586"/>
     </ScalarVariable>
     <!-- 3 -->
     <ScalarVariable name="rudderAngle" valueReference="2" causality="input" variability="continuous" description="Measured actual rudder angle delta (within +-90 deg); fed to the observer, so saturation and rate limits of the steering gear need no anti-windup">

@@ -150,8 +150,8 @@
       <Real unit="rad/(m.s2)" start="0.0003" min="-1" max="1"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="initialHeading" valueReference="29" causality="parameter" variability="fixed" description="Low-frequency heading at the start time">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="initialHeading" valueReference="29" causality="parameter" variability="fixed" description="Low-frequency heading at the start time (within 10 turns either way)">
+      <Real unit="rad" displayUnit="deg" start="0" min="-62.83185307179586" max="62.83185307179586"/>
     </ScalarVariable>
     <!-- 22 -->
     <ScalarVariable name="initialYawRate" valueReference="30" causality="parameter" variability="fixed" description="Low-frequency yaw rate at the start time">

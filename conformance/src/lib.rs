@@ -8,6 +8,7 @@
 pub mod api;
 pub mod closed_loop;
 pub mod fmu_file;
+pub mod fmu_state;
 pub mod host;
 pub mod rng;
 pub mod statistics;

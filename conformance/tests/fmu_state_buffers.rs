@@ -2,8 +2,9 @@
 //! line, leaving the instance as it was: every truncation, every single-bit corruption,
 //! an older format version, the same model from another build (other GUID), a state of
 //! another FMU (a second test model of this file, and LadrcAutopilot once it is built),
-//! and FMU-state pointers of another FMU. (Restoring in another process is in
-//! tests/test_ship_fmu.py.)
+//! and FMU-state pointers of another FMU; and states whose content was edited and
+//! re-sealed so that it breaks a rule of the ship (issue 12: some hung the next
+//! fmi2DoStep). (Restoring in another process is in tests/test_ship_fmu.py.)
 
 use fmi2_export::ffi::*;
 use fmi2_export::{abi, Model};
@@ -44,6 +45,9 @@ impl Model for Tank {
     }
     fn initialize(&mut self, _start_time: f64) -> Result<(), String> {
         Ok(())
+    }
+    fn check_restored(&self, _restored: fmi2_export::Restored) -> Result<(), String> {
+        if self.level > 0.0 { Ok(()) } else { Err("the level must be > 0".into()) }
     }
     fn step(&mut self, _time: f64, step_size: f64) -> Result<(), String> {
         self.level *= 1.0 - 0.01 * step_size;
@@ -194,4 +198,47 @@ fn states_of_the_autopilot_fmu_are_refused_by_the_ship_and_the_other_way() {
     let mut ship = stepped_ship();
     refused(&mut ship, &autopilot.serialize().unwrap(), "it belongs to the FMU with GUID");
     refused(&mut autopilot, &ship.serialize().unwrap(), "it belongs to the FMU with GUID");
+}
+
+/// Edited and re-sealed content that breaks a rule of the ship is refused, naming the
+/// rule; before issue 12 each was accepted, and the first three hung the next
+/// fmi2DoStep (an endless cell loop, an endless cell, a noise generator stuck at 0).
+#[test]
+fn resealed_states_with_edited_content_are_refused_by_their_rules() {
+    use fmu_conformance::fmu_state::edited;
+    use serde_json::json;
+    let mut s = stepped_ship();
+    let good = s.serialize().unwrap();
+    type Edit = fn(&mut serde_json::Value);
+    let forged: [(Edit, &str); 14] = [
+        (|j| j["model"]["parameters"]["internal_step_size"] = json!(-0.01), "'internalStepSize' must be >= 0.0001"),
+        (|j| j["model"]["cell_elapsed"] = json!(1e30), "the time spent in the current noise cell"),
+        (|j| j["model"]["noise"]["uniform"]["state"] = json!([0, 0, 0, 0]), "all zero"),
+        (|j| j["model"]["noise"]["spare"] = json!(-1e300), "the spare noise sample"),
+        (|j| j["model"]["noise_sample"] = json!(1e9), "the noise sample 1000000000"),
+        (|j| j["state"] = json!("Fatal"), "the FMI state 'fatal'"),
+        (|j| j["time"] = json!(3.0), "the ship's clock 10 s is not at the communication point 3 s"),
+        (|j| j["model"]["cell_index"] = json!(7), "is not at the communication point 10 s"),
+        (|j| j["model"]["initialized"] = json!(false), "the ship is not initialized"),
+        (|j| j["model"]["parameters"]["steering_time_constant"] = json!(0.005), "internalStepSize 0.01 s is too large"),
+        (|j| j["model"]["parameters"]["nomoto_gain"] = json!(-1.0), "'nomotoGain' must be >= 0"),
+        (|j| j["model"]["calculated"]["nomoto_gain"] = json!(5.0), "the calculated parameters are not those"),
+        (|j| j["model"]["state"]["rudder_angle"] = json!(2.0), "the rudder angle 2 rad is beyond rudderLimit"),
+        (|j| j["model"]["parameters"]["initial_heading"] = json!(1e300), "'initialHeading' must be <= 62.83"),
+    ];
+    for (edit, why) in forged {
+        refused(&mut s, &edited(&good, edit), why);
+    }
+    // Before initialization the ship must be what its parameters give.
+    let (api, description) = linked_ship();
+    let fresh = Slave::new(&api, &description, "fresh");
+    let before = fresh.serialize().unwrap();
+    let moved: Edit = |j| j["model"]["state"]["low_frequency_heading"] = json!(0.5);
+    let mut fresh = fresh;
+    refused(&mut fresh, &edited(&before, moved), "the initial state of its parameters");
+    // An edit that keeps every rule is a state the ship could be in, and it steps.
+    let turned: Edit = |j| j["model"]["state"]["low_frequency_heading"] = json!(0.5);
+    s.restore(&edited(&good, turned)).unwrap();
+    assert!((s.get("lowFrequencyHeading") - 0.5).abs() < 1e-12);
+    assert_eq!(s.step(0.5), fmi2Status::fmi2OK);
 }

@@ -118,16 +118,7 @@ impl<M: Model> Instance<M> {
 
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> CallResult {
         self.require(Call::SetupExperiment)?;
-        if !start_time.is_finite() {
-            return Err(CallError::Refused(format!("startTime must be finite, got {start_time}")));
-        }
-        if let Some(stop) = stop_time {
-            if !stop.is_finite() || stop < start_time {
-                return Err(CallError::Refused(format!(
-                    "stopTime must be finite and >= startTime ({start_time}), got {stop}"
-                )));
-            }
-        }
+        check_experiment(start_time, stop_time).map_err(CallError::Refused)?;
         self.experiment = Experiment { start_time, stop_time };
         self.time = start_time;
         Ok(())
@@ -250,6 +241,19 @@ pub fn time_tolerance(time: f64) -> f64 {
 fn ulp(x: f64) -> f64 {
     let x = x.abs();
     x.next_up() - x
+}
+
+/// The rules of fmi2SetupExperiment's times.
+pub(crate) fn check_experiment(start_time: f64, stop_time: Option<f64>) -> Result<(), String> {
+    if !start_time.is_finite() {
+        return Err(format!("startTime must be finite, got {start_time}"));
+    }
+    if let Some(stop) = stop_time {
+        if !stop.is_finite() || stop < start_time {
+            return Err(format!("stopTime must be finite and >= startTime ({start_time}), got {stop}"));
+        }
+    }
+    Ok(())
 }
 
 /// A new model with the start values of the model description applied.

@@ -19,7 +19,7 @@ pub mod snapshot;
 pub mod values;
 
 pub use instance::{CallError, CallResult, Instance};
-pub use model::Model;
+pub use model::{Model, Restored};
 pub use values::Value;
 
 trait ModelTag {

@@ -5,8 +5,20 @@
 //! FMU state and its serialization. A model only maps value references to its own
 //! fields, says which values its physics forbids, and steps.
 
-use fmi2_description::BaseType;
+pub use fmi2_description::BaseType;
 use serde::{de::DeserializeOwned, Serialize};
+
+/// Where the FMI state of a deserialized FMU state puts its model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Restored {
+    /// Instantiated or initialization mode: the model is not initialized.
+    BeforeInitialization,
+    /// Step complete or terminated: initialized at `start_time`, now at communication
+    /// point `time`.
+    Initialized { start_time: f64, time: f64 },
+    /// The error state, which a failure can reach from any state.
+    InError,
+}
 
 /// A model that the export layer can expose as an FMI 2.0 Co-Simulation FMU.
 ///
@@ -59,6 +71,16 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     fn holds_initial_value(&self, _access: BaseType, _value_reference: u32) -> bool {
         false
     }
+
+    /// Whether a model read from a serialized FMU state is one that the normal path
+    /// can produce: the rules its setters, `initialize` and `step` keep, run again
+    /// (the checksum of a serialized state is no secret, so its content may have been
+    /// edited and re-sealed). `restored` says where the FMI state of that FMU state
+    /// puts the model. The layer has already checked the FMI state, the experiment,
+    /// the time, the min/max of every parameter and input and that every Real is
+    /// finite. An `Err(rule)` refuses fmi2DeSerializeFMUstate (fmi2Error and a log
+    /// line with the rule; the instance is left as it was).
+    fn check_restored(&self, restored: Restored) -> Result<(), String>;
 
     /// Whether the model takes a step of `step_size` from `time` at all, asked before
     /// [`Model::step`]. An `Err` refuses the call as a bad argument (fmi2Error, the

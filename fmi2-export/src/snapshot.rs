@@ -1,10 +1,15 @@
 //! FMU state: fmi2GetFMUstate/SetFMUstate take a snapshot of the whole instance (model,
 //! FMI state, experiment, time); the serialized form is self-describing bytes without
 //! pointers, carrying a format version and the GUID, and protected by a checksum.
+//! The checksum only catches corruption: anyone can edit a state and recompute it, so
+//! a deserialized state is accepted only when its content passes every rule the
+//! normal path keeps (see `check_content`).
 
-use crate::instance::{CallError, CallResult, Experiment, Instance};
+use crate::instance::{check_experiment, time_tolerance, CallError, CallResult, Experiment, Instance};
 use crate::machine::{Call, State};
-use crate::model::Model;
+use crate::model::{Model, Restored};
+use crate::values::{check_value, get_one, Value};
+use fmi2_description::{BaseType, Causality};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::ffi::c_void;
@@ -161,7 +166,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2DeSerializeFMUstate: a new snapshot from bytes, refused unless they are an
-    /// intact state of this very FMU in this format version.
+    /// intact state of this very FMU in this format version whose content keeps every rule.
     fn deserialize_snapshot(&self, bytes: &[u8]) -> CallResult<Box<Snapshot<M>>> {
         self.require(Call::FmuState)?;
         let refuse = |why: &str| CallError::Refused(format!("serialized FMU state refused: {why}"));
@@ -195,8 +200,80 @@ impl<M: Model> Instance<M> {
         }
         let body: SnapshotBody<M> = serde_json::from_slice(payload)
             .map_err(|e| refuse(&format!("unreadable content ({e})")))?;
+        self.check_content(&body).map_err(|rule| refuse(&format!("its content breaks a rule: {rule}")))?;
         Ok(Box::new(Snapshot { body }))
     }
+
+    /// The rules that the normal path keeps, run again on a deserialized state: a
+    /// state of this layer's life cycle, the experiment of fmi2SetupExperiment, a time
+    /// in it, every parameter and input within the bounds of the model description,
+    /// every Real finite, and the model's own rules ([`Model::check_restored`]).
+    fn check_content(&self, body: &SnapshotBody<M>) -> Result<(), String> {
+        let restored = match body.state {
+            State::Instantiated | State::InitializationMode => Restored::BeforeInitialization,
+            State::StepComplete | State::Terminated => Restored::Initialized {
+                start_time: body.experiment.start_time,
+                time: body.time,
+            },
+            State::Error => Restored::InError,
+            // Fatal is never recorded (no call is allowed in it); StepFailed is never
+            // entered (no step ends in fmi2Discard).
+            other => return Err(format!("the FMI state '{}' is not one an FMU state can hold", other.name())),
+        };
+        let Experiment { start_time, stop_time } = body.experiment;
+        check_experiment(start_time, stop_time)?;
+        let time = body.time;
+        let in_experiment = match restored {
+            Restored::BeforeInitialization => time == start_time,
+            _ => time >= start_time && stop_time.is_none_or(|stop| time <= stop + time_tolerance(stop)),
+        };
+        if !in_experiment {
+            return Err(format!(
+                "time {time} is not a communication point of the experiment from {start_time} to {stop_time:?} in the {} state",
+                body.state.name()
+            ));
+        }
+        for variable in &self.description.variables {
+            let known = matches!(variable.causality, Causality::Parameter | Causality::Input);
+            let access = variable.access_type();
+            if !known && access != BaseType::Real {
+                continue;
+            }
+            let name = &variable.name;
+            let value = get_one(&body.model, variable.value_reference, access)
+                .ok_or_else(|| format!("'{name}' has no value"))?;
+            match value {
+                Value::Real(x) if !x.is_finite() => return Err(format!("'{name}' is not finite ({x})")),
+                _ if known => check_value(variable, value).map_err(|rule| format!("'{name}' {rule}"))?,
+                _ => {}
+            }
+        }
+        body.model.check_restored(restored)
+    }
+}
+
+/// The JSON payload of a serialized state, if its frame is whole (the checksum is not
+/// checked). For hosts and tests that examine a state, or edit one as a hostile host
+/// would: the checksum guards against corruption, not against editing.
+pub fn serialized_payload(bytes: &[u8]) -> Option<&[u8]> {
+    let mut reader = Reader { bytes, at: 12 };
+    let guid_length = reader.u32()? as usize;
+    reader.take(guid_length)?;
+    let payload_length = reader.u64()? as usize;
+    reader.take(payload_length)
+}
+
+/// `bytes` with `payload` in place of its own and sealed again with a valid checksum
+/// (see [`serialized_payload`]); `None` if the frame is not whole.
+pub fn with_serialized_payload(bytes: &[u8], payload: &[u8]) -> Option<Vec<u8>> {
+    let old = serialized_payload(bytes)?;
+    let at = old.as_ptr() as usize - bytes.as_ptr() as usize;
+    let mut sealed = bytes[..at - 8].to_vec();
+    sealed.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    sealed.extend_from_slice(payload);
+    let checksum = fnv1a64(&sealed);
+    sealed.extend_from_slice(&checksum.to_le_bytes());
+    Some(sealed)
 }
 
 struct Reader<'a> {

@@ -68,7 +68,7 @@ fn settable(variable: &Variable, state: State) -> Result<(), String> {
 }
 
 /// The bounds and finiteness of the model description.
-fn check_value(variable: &Variable, value: Value) -> Result<(), String> {
+pub(crate) fn check_value(variable: &Variable, value: Value) -> Result<(), String> {
     let number = match value {
         Value::Real(x) => {
             if !x.is_finite() {
@@ -110,7 +110,7 @@ fn set_one<M: Model>(model: &mut M, vr: u32, value: Value) -> Result<(), String>
     }
 }
 
-fn get_one<M: Model>(model: &M, vr: u32, access: BaseType) -> Option<Value> {
+pub(crate) fn get_one<M: Model>(model: &M, vr: u32, access: BaseType) -> Option<Value> {
     match access {
         BaseType::Real => model.get_real(vr).map(Value::Real),
         BaseType::Integer => model.get_integer(vr).map(Value::Integer),

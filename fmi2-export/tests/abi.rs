@@ -385,3 +385,68 @@ fn inconsistent_parameters_in_initialization_mode_still_read_back() {
         abi::free_instance::<C>(c);
     }
 }
+
+/// A serialized state edited and re-sealed (the checksum is no secret) is accepted
+/// only when its content passes every rule the normal path keeps; otherwise
+/// fmi2DeSerializeFMUstate refuses it with one log line saying which rule, and the
+/// instance is left exactly as it was.
+#[test]
+fn a_resealed_state_with_edited_content_must_keep_every_rule() {
+    use serde_json::json;
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = ready(&f);
+    unsafe {
+        ok(abi::do_step::<C>(c, 0.0, 1.0, 1));
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::get_fmu_state::<C>(c, &mut state));
+        let bytes = serialize(c, state);
+        let untouched = resealed(&bytes, |_| {});
+        let mut copy: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::de_serialize_fmu_state::<C>(c, untouched.as_ptr() as *const fmi2Byte, untouched.len(), &mut copy));
+        ok(abi::free_fmu_state::<C>(c, &mut copy));
+
+        type Edit = fn(&mut serde_json::Value);
+        let forged: [(Edit, &str); 12] = [
+            (|j| j["state"] = json!("Fatal"), "the FMI state 'fatal'"),
+            (|j| j["state"] = json!("StepFailed"), "the FMI state 'step failed'"),
+            (|j| j["time"] = json!(-1.0), "time -1 is not a communication point"),
+            (|j| j["time"] = json!(10.5), "time 10.5 is not a communication point"),
+            (|j| j["state"] = json!("InitializationMode"), "time 1 is not a communication point"),
+            (|j| j["experiment"]["stop_time"] = json!(-5.0), "stopTime must be finite and >= startTime"),
+            (|j| j["experiment"]["start_time"] = json!(2.0), "time 1 is not a communication point"),
+            (|j| j["model"]["gain"] = json!(11.0), "'gain' must be <= 10"),
+            (|j| j["model"]["gain"] = json!(-2.0), "'gain' must be >= 0"),
+            (|j| j["model"]["gain"] = json!(0.0), "gain must be > 0"),
+            (|j| j["model"]["mode"] = json!(1), "'mode' 1 is not one of the enumeration items"),
+            (|j| j["model"]["steps"] = json!(-3), "steps -3 cannot be reached"),
+        ];
+        let instance_before = serialize(c, state);
+        for (edit, rule) in forged {
+            log.clear();
+            let edited = resealed(&bytes, edit);
+            let mut restored: fmi2FMUstate = std::ptr::null_mut();
+            let status = abi::de_serialize_fmu_state::<C>(c, edited.as_ptr() as *const fmi2Byte, edited.len(), &mut restored);
+            let errors = log.errors();
+            assert_eq!(status, fmi2Status::fmi2Error, "{rule}: {errors:?}");
+            assert!(restored.is_null());
+            assert_eq!(errors.len(), 1, "{errors:?}");
+            assert!(errors[0].contains("its content breaks a rule") && errors[0].contains(rule), "{rule}: {errors:?}");
+        }
+        let mut now: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::get_fmu_state::<C>(c, &mut now));
+        assert_eq!(serialize(c, now), instance_before, "a refused state changed the instance");
+        ok(abi::do_step::<C>(c, 1.0, 1.0, 1));
+
+        // An edit that keeps every rule is a state the FMU could be in: accepted.
+        let edited = resealed(&bytes, |j| j["model"]["y"] = json!(-4.25));
+        let mut restored: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::de_serialize_fmu_state::<C>(c, edited.as_ptr() as *const fmi2Byte, edited.len(), &mut restored));
+        ok(abi::set_fmu_state::<C>(c, restored));
+        assert_eq!(get_real(c, 1), -4.25);
+        for mut s in [state, copy, now, restored] {
+            let _ = abi::free_fmu_state::<C>(c, &mut s);
+        }
+        abi::free_instance::<C>(c);
+    }
+}

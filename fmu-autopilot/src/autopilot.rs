@@ -26,6 +26,8 @@ use crate::parameters::Parameters;
 use crate::signals::{Inputs, Outputs};
 use crate::tuning_parameters::TuningParameters;
 
+mod restored;
+
 /// The most samples one doStep takes: 1e8 samples of 0.1 s are 116 days, about
 /// fifteen seconds of work. A longer step is refused as a bad argument.
 pub const MAX_SAMPLES_PER_STEP: u64 = 100_000_000;

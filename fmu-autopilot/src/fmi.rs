@@ -2,7 +2,7 @@
 //! the fields of `Autopilot`. The export layer does the FMI state machine and checks
 //! types, causality, variability, finiteness and min/max before calling these.
 
-use fmi2_export::model::Model;
+use fmi2_export::model::{Model, Restored};
 
 use crate::autopilot::Autopilot;
 use crate::configuration::Configuration;
@@ -207,6 +207,10 @@ impl Model for Autopilot {
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         Autopilot::initialize(self, start_time)
+    }
+
+    fn check_restored(&self, restored: Restored) -> Result<(), String> {
+        Autopilot::check_restored(self, restored)
     }
 
     fn check_step(&self, time: f64, step_size: f64) -> Result<(), String> {

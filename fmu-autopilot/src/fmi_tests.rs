@@ -394,3 +394,57 @@ fn an_impossible_auto_tune_reads_back_in_initialization_mode() {
     assert!(why.contains("'tunedObserverBandwidth' cannot be computed"), "{why}");
     assert!(why.contains("minimumGainMargin"), "{why}");
 }
+
+/// Issue 12, defect 2: edited and re-sealed content that breaks a rule of the
+/// autopilot is refused by fmi2DeSerializeFMUstate, naming the rule (a negative sample
+/// period of the clock hung the next step before), and an edit that keeps the rules
+/// is accepted.
+#[test]
+fn resealed_states_with_edited_content_are_refused_by_their_rules() {
+    use fmi2_export::snapshot::{serialized_payload, with_serialized_payload};
+    use fmi2_export::{logger::Logger, CallError, Instance};
+    use serde_json::json;
+    let description = std::sync::Arc::new(fmi2_export::description_of::<Autopilot>().unwrap());
+    let logger = Logger::new(None, std::ptr::null_mut(), "autopilot", &description.log_categories, false);
+    let mut instance = Instance::<Autopilot>::new(description, logger).unwrap();
+    instance.setup_experiment(5.0, None).unwrap();
+    instance.enter_initialization_mode().unwrap();
+    instance.exit_initialization_mode().unwrap();
+    let mut time = 5.0;
+    for _ in 0..25 {
+        instance.do_step(time, 0.25).unwrap();
+        time += 0.25;
+    }
+    let state = instance.get_fmu_state(std::ptr::null_mut()).unwrap();
+    let good = instance.serialize_fmu_state(state).unwrap();
+    let edited = |edit: fn(&mut serde_json::Value)| {
+        let mut json: serde_json::Value = serde_json::from_slice(serialized_payload(&good).unwrap()).unwrap();
+        edit(&mut json);
+        with_serialized_payload(&good, &serde_json::to_vec(&json).unwrap()).unwrap()
+    };
+    type Edit = fn(&mut serde_json::Value);
+    let forged: [(Edit, &str); 10] = [
+        (|j| j["model"]["run"]["sample_period"] = json!(-0.1), "the sample clock runs at -0.1 s"),
+        (|j| j["model"]["parameters"]["sample_period"] = json!(-0.1), "'samplePeriod' must be >= 0.001"),
+        (|j| j["model"]["run"]["next_sample"] = json!(1000000), "is not at the communication point 11.25 s"),
+        (|j| j["model"]["run"]["next_sample"] = json!(3), "is not at the communication point 11.25 s"),
+        (|j| j["model"]["run"]["start_time"] = json!(0.0), "the sample clock started at 0 s"),
+        (|j| j["model"]["run"]["design"]["parameters"]["control_gain"] = json!(0.5), "the design of the last sample is not"),
+        (|j| j["model"]["run"]["state"] = json!(null), "the controller state does not match"),
+        (|j| j["model"]["tuning"]["minimum_gain_margin"] = json!(0.5), "'minimumGainMargin' must be >= 1"),
+        (|j| j["model"]["run"] = json!(null), "the autopilot is not initialized"),
+        (|j| j["state"] = json!("Fatal"), "the FMI state 'fatal'"),
+    ];
+    for (edit, why) in forged {
+        match instance.deserialize_fmu_state(&edited(edit)) {
+            Err(CallError::Refused(message)) => assert!(message.contains(why), "expected '{why}' in {message}"),
+            Err(other) => panic!("{why}: {other:?}"),
+            Ok(_) => panic!("{why}: accepted"),
+        }
+    }
+    assert_eq!(instance.serialize_fmu_state(state).unwrap(), good);
+    let turned = instance.deserialize_fmu_state(&edited(|j| j["model"]["inputs"]["heading_setpoint"] = json!(0.2))).unwrap();
+    instance.set_fmu_state(turned).unwrap();
+    instance.do_step(time, 0.25).unwrap();
+    assert_eq!(instance.model().inputs.heading_setpoint, 0.2);
+}

@@ -7,8 +7,7 @@ use crate::loading::check_loading_condition;
 use crate::parameters::{must_be_finite, must_be_non_negative, must_be_positive, ShipParameters};
 use crate::ship::Ship;
 use crate::vr;
-use fmi2_description::BaseType;
-use fmi2_export::model::Model;
+use fmi2_export::model::{BaseType, Model, Restored};
 
 /// The single-parameter rule of a Real parameter.
 type Rule = fn(f64) -> Result<(), String>;
@@ -113,6 +112,10 @@ impl Model for Ship {
     /// value reads while that rule is broken (a test checks that the values agree).
     fn holds_initial_value(&self, _access: BaseType, _value_reference: u32) -> bool {
         true
+    }
+
+    fn check_restored(&self, restored: Restored) -> Result<(), String> {
+        Ship::check_restored(self, restored)
     }
 
     /// `time` is not used: the ship keeps its own clock in whole noise cells (see

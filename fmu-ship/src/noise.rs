@@ -54,8 +54,13 @@ impl Xoshiro256StarStar {
 
     /// A generator with an explicit state (must not be all zero).
     pub fn from_state(state: [u64; 4]) -> Self {
-        assert!(state != [0; 4], "xoshiro256** state must not be all zero");
+        assert!(Self::is_valid_state(&state), "xoshiro256** state must not be all zero");
         Self { state }
+    }
+
+    /// The all-zero state is a fixed point (the generator would give 0 forever).
+    fn is_valid_state(state: &[u64; 4]) -> bool {
+        *state != [0; 4]
     }
 
     pub fn next_u64(&mut self) -> u64 {
@@ -77,6 +82,11 @@ impl Xoshiro256StarStar {
     }
 }
 
+/// The largest |sample| the polar method can give: u sqrt(-2 ln s / s) with
+/// |u| <= sqrt(s) is at most sqrt(-2 ln s), and the smallest s > 0 that two uniforms of
+/// 53 bits give is 2^-104, so |sample| <= sqrt(208 ln 2) = 12.007.
+pub const LARGEST_STANDARD_NORMAL: f64 = 12.01;
+
 /// Standard normal samples N(0, 1), Marsaglia's polar method.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct NormalGenerator {
@@ -90,6 +100,21 @@ impl NormalGenerator {
         Self {
             uniform: Xoshiro256StarStar::from_seed(seed),
             spare: None,
+        }
+    }
+
+    /// `Err` unless this is a state the generator can be in: a uniform generator that
+    /// is not stuck at zero (the polar method would then never return) and a spare
+    /// sample the method can give.
+    pub fn check_state(&self) -> Result<(), String> {
+        if !Xoshiro256StarStar::is_valid_state(&self.uniform.state) {
+            return Err("the noise generator state is all zero (it would never give a sample)".into());
+        }
+        match self.spare {
+            Some(spare) if !(spare.abs() <= LARGEST_STANDARD_NORMAL) => Err(format!(
+                "the spare noise sample {spare} is not a standard normal sample of the polar method (|x| <= {LARGEST_STANDARD_NORMAL})"
+            )),
+            _ => Ok(()),
         }
     }
 

@@ -72,6 +72,7 @@ pub fn wrap_to_two_pi(angle: f64) -> f64 {
     }
 }
 
+mod restored;
 #[cfg(test)]
 mod tests;
 

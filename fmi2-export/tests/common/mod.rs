@@ -5,7 +5,7 @@
 
 use fmi2_export::ffi::*;
 use fmi2_export::host::LogRecorder;
-use fmi2_export::{abi, Model};
+use fmi2_export::{abi, Model, Restored};
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
 
@@ -100,6 +100,15 @@ impl Model for Counter {
         self.y = self.offset;
         Ok(())
     }
+    fn check_restored(&self, restored: Restored) -> Result<(), String> {
+        if self.gain == 0.0 {
+            return Err("gain must be > 0".into());
+        }
+        if self.steps < 0 || (restored == Restored::BeforeInitialization && self.steps != 0) {
+            return Err(format!("steps {} cannot be reached {restored:?}", self.steps));
+        }
+        Ok(())
+    }
     /// doubleGain is computed from gain whenever it is read; y only at initialization.
     fn holds_initial_value(&self, access: fmi2_description::BaseType, vr: u32) -> bool {
         access == fmi2_description::BaseType::Real && vr == 4
@@ -172,4 +181,22 @@ pub fn ready(functions: &fmi2CallbackFunctions) -> fmi2Component {
         ok(abi::exit_initialization_mode::<Counter>(c));
     }
     c
+}
+
+/// The serialized form of FMU state `state` of `c`.
+pub fn serialize(c: fmi2Component, state: fmi2FMUstate) -> Vec<u8> {
+    let mut size = 0;
+    ok(unsafe { abi::serialized_fmu_state_size::<Counter>(c, state, &mut size) });
+    let mut bytes = vec![0 as fmi2Byte; size];
+    ok(unsafe { abi::serialize_fmu_state::<Counter>(c, state, bytes.as_mut_ptr(), size) });
+    bytes.into_iter().map(|b| b as u8).collect()
+}
+
+/// A serialized state with its JSON payload edited by `edit` and the checksum
+/// recomputed, as anyone can.
+pub fn resealed(bytes: &[u8], edit: impl FnOnce(&mut serde_json::Value)) -> Vec<u8> {
+    let payload = fmi2_export::snapshot::serialized_payload(bytes).unwrap();
+    let mut json: serde_json::Value = serde_json::from_slice(payload).unwrap();
+    edit(&mut json);
+    fmi2_export::snapshot::with_serialized_payload(bytes, &serde_json::to_vec(&json).unwrap()).unwrap()
 }

@@ -1,0 +1,91 @@
+//! The rules an autopilot read from a serialized FMU state must keep (the export
+//! layer's `Model::check_restored`): those that `set_parameters`, `initialize` and
+//! `step` keep, run again on its fields, so that an edited and re-sealed state is
+//! refused instead of hanging a step (a negative sample period) or silently freezing
+//! the controller (a sample clock that is not at the communication point).
+
+use fmi2_export::instance::time_tolerance;
+use fmi2_export::Restored;
+
+use super::Autopilot;
+use crate::controller::Design;
+use crate::signals::Outputs;
+
+impl Autopilot {
+    /// `Err` with the broken rule unless this autopilot is one the normal path can
+    /// produce in the FMI state that `restored` describes.
+    pub(crate) fn check_restored(&self, restored: Restored) -> Result<(), String> {
+        self.parameters.validate()?;
+        self.tuning.validate()?;
+        let initialized = self.run.is_some();
+        match restored {
+            Restored::BeforeInitialization if initialized || self.configuration.is_some() => {
+                return Err("the autopilot is initialized, but its FMI state says it is not".into());
+            }
+            Restored::BeforeInitialization if self.outputs != Outputs::default() => {
+                return Err("before initialization the outputs must be 0 and false".into());
+            }
+            Restored::Initialized { .. } if !initialized => {
+                return Err("the autopilot is not initialized, but its FMI state says it is".into());
+            }
+            _ => {}
+        }
+        let Some(run) = self.run.as_ref() else {
+            return match self.configuration {
+                Some(_) => Err("a configuration without a sample clock".into()),
+                None => Ok(()),
+            };
+        };
+        let Some(configuration) = self.configuration.as_ref() else {
+            return Err("a sample clock without a configuration".into());
+        };
+        if run.sample_period != self.parameters.sample_period {
+            return Err(format!(
+                "the sample clock runs at {} s, samplePeriod is {} s (fixed after initialization)",
+                run.sample_period, self.parameters.sample_period
+            ));
+        }
+        if configuration.auto_tuned != self.tuning.auto_tune {
+            return Err("the configuration does not follow autoTune".into());
+        }
+        self.parameters_in_use()
+            .validate()
+            .map_err(|rule| format!("the gains in use: {rule}"))?;
+        self.check_rudder_limit_against_the_tuning()
+            .map_err(|rule| format!("rudderLimit: {rule}"))?;
+        run.design
+            .parameters
+            .validate()
+            .map_err(|rule| format!("the design of the last sample: {rule}"))?;
+        if run.design.parameters.sample_period != run.sample_period
+            || run.design != Design::new(&run.design.parameters)
+        {
+            return Err("the design of the last sample is not the one its parameters give".into());
+        }
+        if run.state.is_none() != (run.next_sample == 0) {
+            return Err("the controller state does not match the samples taken".into());
+        }
+        if let Restored::Initialized { start_time, time } = restored {
+            if run.start_time != start_time {
+                return Err(format!(
+                    "the sample clock started at {} s, the experiment at {start_time} s",
+                    run.start_time
+                ));
+            }
+            // `step` takes the samples before time - 1e-9 samplePeriod (the host's and
+            // the FMU's sums of step sizes differ by rounding only).
+            let due = time - 1e-9 * run.sample_period;
+            let rounding = 2.0 * time_tolerance(time);
+            let next = self.sample_time(run, run.next_sample);
+            let last_taken_before = run.next_sample == 0
+                || self.sample_time(run, run.next_sample - 1) < due + rounding;
+            if !(next >= due - rounding && last_taken_before) {
+                return Err(format!(
+                    "the sample clock ({} samples of {} s from {} s) is not at the communication point {time} s",
+                    run.next_sample, run.sample_period, run.start_time
+                ));
+            }
+        }
+        Ok(())
+    }
+}
