@@ -12,6 +12,7 @@ pub mod fmu_state;
 pub mod host;
 pub mod rng;
 pub mod statistics;
+pub mod watchdog;
 
 pub use api::Fmi2Api;
 pub use host::{Log, Slave};

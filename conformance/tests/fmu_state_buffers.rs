@@ -242,3 +242,16 @@ fn resealed_states_with_edited_content_are_refused_by_their_rules() {
     assert!((s.get("lowFrequencyHeading") - 0.5).abs() < 1e-12);
     assert_eq!(s.step(0.5), fmi2Status::fmi2OK);
 }
+
+/// Every field of a stepped ship's state negated, scaled by 1e-300, 1e30 or 1e300,
+/// zeroed, nulled, made a list of zeros or removed, and re-sealed: each is refused or,
+/// accepted, steps without hanging (before issue 12 a negated internal step size
+/// hung the step).
+#[test]
+fn every_alteration_of_every_field_is_refused_or_steps() {
+    let mut s = stepped_ship();
+    let good = s.serialize().unwrap();
+    let found = fmu_conformance::fmu_state::alter_every_field(&mut s, &good, 0.5);
+    println!("ship: {found:?}");
+    assert!(found.refused > 100 && found.accepted > 10, "{found:?}");
+}

@@ -100,3 +100,25 @@ fn random_calls_keep_the_autopilot_consistent() {
     eprintln!("fuzz_autopilot: {calls} calls, {refused} refused, in {:.1} s", started.elapsed().as_secs_f64());
     assert!(calls > 100 && refused > 0 && refused < calls);
 }
+
+/// Every field of a stepped autopilot's state negated, scaled, zeroed, nulled, made a
+/// list of zeros or removed, and re-sealed: each is refused or, accepted, steps without
+/// hanging (before issue 12 a negated sample period of the clock hung the step).
+#[test]
+fn every_alteration_of_every_field_is_refused_or_steps() {
+    let Some(loaded) = LoadedFmu::packaged("LadrcAutopilot") else {
+        eprintln!("SKIPPED: target/fmu/LadrcAutopilot.fmu is not built yet");
+        return;
+    };
+    let fmu = loaded.expect("load LadrcAutopilot.fmu");
+    let mut s = Slave::new(&fmu.api, &fmu.description, "autopilot");
+    s.initialize(None, &[]);
+    s.set("headingSetpoint", 0.3);
+    for _ in 0..30 {
+        assert_eq!(s.step(0.25), fmi2Status::fmi2OK);
+    }
+    let good = s.serialize().unwrap();
+    let found = fmu_conformance::fmu_state::alter_every_field(&mut s, &good, 0.25);
+    println!("autopilot: {found:?}");
+    assert!(found.refused > 100 && found.accepted > 10, "{found:?}");
+}

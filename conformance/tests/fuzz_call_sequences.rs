@@ -12,6 +12,8 @@
 use fmi2_export::ffi::*;
 use fmi2_export::machine::State;
 use fmu_conformance::fmu_file::linked_ship;
+use fmu_conformance::fmu_state;
+use fmu_conformance::watchdog::Watchdog;
 use fmu_conformance::rng::Rng;
 use fmu_conformance::Slave;
 use std::collections::BTreeMap;
@@ -205,12 +207,20 @@ unsafe fn random_call(rng: &mut Rng, s: &mut Slave, o: &mut Oracle, pool: &mut P
                     (b, Expect::Error, false)
                 }
                 _ => {
-                    // Sealed alteration of a digit of the payload: maybe readable, maybe not.
-                    let mut b = bytes;
-                    let digits: Vec<usize> = (60..b.len() - 8).filter(|&k| b[k].is_ascii_digit()).collect();
-                    let at = *rng.pick(&digits);
-                    b[at] = b'0' + rng.below(10) as u8;
-                    (reseal(b), Expect::Any, true)
+                    // Sealed alteration of the payload, as a hostile host would make it:
+                    // maybe readable, maybe not; if accepted, it keeps every rule.
+                    let altered = if rng.chance(0.25) {
+                        let mut b = bytes;
+                        let digits: Vec<usize> = (60..b.len() - 8).filter(|&k| b[k].is_ascii_digit()).collect();
+                        let at = *rng.pick(&digits);
+                        b[at] = b'0' + rng.below(10) as u8;
+                        reseal(b)
+                    } else {
+                        let mut json = fmu_state::payload(&bytes);
+                        fmu_state::alter_a_field(rng, &mut json);
+                        fmu_state::with_payload(&bytes, &json)
+                    };
+                    (altered, Expect::Any, true)
                 }
             };
             let mut state: fmi2FMUstate = std::ptr::null_mut();
@@ -260,6 +270,7 @@ fn random_call_sequences_keep_every_promise_of_the_c_api() {
     let mut tally: BTreeMap<(&str, i32), u64> = BTreeMap::new();
     let mut visited: BTreeMap<String, u64> = BTreeMap::new();
     let fresh = Slave::new(&api, &description, "fresh").serialize().unwrap();
+    let watchdog = Watchdog::new(Duration::from_secs(30));
     while Instant::now() < deadline {
         sequences += 1;
         let mut s = Slave::new(&api, &description, "fuzz");
@@ -268,7 +279,9 @@ fn random_call_sequences_keep_every_promise_of_the_c_api() {
         for _ in 0..1 + rng.below(300) {
             let before = s.serialize().unwrap();
             let state_before = o.state;
+            watchdog.calling(format!("seed {seed}, sequence {sequences}, a call in {state_before:?}"));
             let (name, status, expect) = unsafe { random_call(&mut rng, &mut s, &mut o, &mut pool, &fresh) };
+            watchdog.returned();
             // logCalls may be on (an empty category list switches every category).
             let lines: Vec<_> = s.log.take().into_iter().filter(|l| l.category != "logCalls").collect();
             let context = format!("seed {seed}, sequence {sequences}: {name} in {state_before:?} gave {status:?}; log {lines:?}");
