@@ -450,3 +450,26 @@ fn a_resealed_state_with_edited_content_must_keep_every_rule() {
         abi::free_instance::<C>(c);
     }
 }
+
+/// FMI 2.0 message syntax: '#' starts a variable reference, so a literal '#' from the
+/// importer's text (here a GUID and a log category) reaches the logger as '##'.
+#[test]
+fn a_literal_hash_in_a_log_message_is_written_twice() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let name = CString::new("x").unwrap();
+    let wrong = CString::new("{guid#r1#with#hashes}").unwrap();
+    let c = unsafe { abi::instantiate::<C>(name.as_ptr(), fmi2CoSimulation, wrong.as_ptr(), std::ptr::null(), &f, 0, 0) };
+    assert!(c.is_null());
+    let errors = log.errors();
+    assert!(errors[0].contains("fmuGUID {guid#r1#with##hashes} does not match"), "{errors:?}");
+    log.clear();
+    let c = ready(&f);
+    let category = CString::new("log#Calls").unwrap();
+    unsafe {
+        assert_eq!(abi::set_debug_logging::<C>(c, 1, 1, &category.as_ptr()), fmi2Status::fmi2Error);
+        abi::free_instance::<C>(c);
+    }
+    let errors = log.errors();
+    assert!(errors[0].contains("unknown log category 'log##Calls'"), "{errors:?}");
+}
