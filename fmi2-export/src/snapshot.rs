@@ -248,7 +248,12 @@ impl<M: Model> Instance<M> {
                 _ => {}
             }
         }
-        body.model.check_restored(restored)
+        // Content far outside every rule may make a model's own computation panic
+        // (e.g. a matrix exponential of an overflowing matrix): that, too, refuses it.
+        let check = std::panic::AssertUnwindSafe(|| body.model.check_restored(restored));
+        std::panic::catch_unwind(check).unwrap_or_else(|payload| {
+            Err(format!("the model cannot be rebuilt from it ({})", crate::abi::panic_message(payload.as_ref())))
+        })
     }
 }
 

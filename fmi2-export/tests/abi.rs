@@ -407,7 +407,8 @@ fn a_resealed_state_with_edited_content_must_keep_every_rule() {
         ok(abi::free_fmu_state::<C>(c, &mut copy));
 
         type Edit = fn(&mut serde_json::Value);
-        let forged: [(Edit, &str); 12] = [
+        let forged: [(Edit, &str); 13] = [
+            (|j| j["model"]["offset"] = json!(1234.5), "the model cannot be rebuilt from it (a model whose own computation panics"),
             (|j| j["state"] = json!("Fatal"), "the FMI state 'fatal'"),
             (|j| j["state"] = json!("StepFailed"), "the FMI state 'step failed'"),
             (|j| j["time"] = json!(-1.0), "time -1 is not a communication point"),

@@ -101,6 +101,7 @@ impl Model for Counter {
         Ok(())
     }
     fn check_restored(&self, restored: Restored) -> Result<(), String> {
+        assert!(self.offset != 1234.5, "a model whose own computation panics on absurd content");
         if self.gain == 0.0 {
             return Err("gain must be > 0".into());
         }
