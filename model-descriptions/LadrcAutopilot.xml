@@ -240,7 +240,7 @@
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="closedLoopStable" valueReference="4" causality="calculatedParameter" variability="fixed" initial="calculated" description="All poles of the paper's linear closed loop of section 4 (eq. 43; observer fed with u, T_E lag) lie in the open left half plane">
+    <ScalarVariable name="closedLoopStable" valueReference="4" causality="calculatedParameter" variability="fixed" initial="calculated" description="All poles of the paper's linear closed loop of section 4 (eq. 43; observer fed with u, T_E lag) lie in the open left half plane, and samplePeriod is short enough for that continuous analysis to hold (hold and one-sample delay, 1.5 samplePeriod, lag the phase at the gain crossover by less than the phase margin; false with a warning otherwise)">
       <Boolean/>
     </ScalarVariable>
     <!-- 46 -->
@@ -300,7 +300,7 @@
       <Real/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="implementedClosedLoopStable" valueReference="6" causality="calculatedParameter" variability="fixed" initial="calculated" description="All poles of the loop as implemented: observer fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, continuous-time, linearized lie in the open left half plane">
+    <ScalarVariable name="implementedClosedLoopStable" valueReference="6" causality="calculatedParameter" variability="fixed" initial="calculated" description="All poles of the loop as implemented: observer fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, continuous-time, linearized lie in the open left half plane, and samplePeriod is short enough for that continuous analysis to hold (as for closedLoopStable, at both break points)">
       <Boolean/>
     </ScalarVariable>
     <!-- 61 -->

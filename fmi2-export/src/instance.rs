@@ -142,6 +142,9 @@ impl<M: Model> Instance<M> {
         }) {
             return Err(CallError::Refused(format!("cannot initialize: '{}' would not be finite", v.name)));
         }
+        for warning in model.initialization_warnings() {
+            self.logger.warning(&format!("fmi2ExitInitializationMode: {warning}"));
+        }
         self.model = model;
         self.initialized_view = None;
         self.time = self.experiment.start_time;

@@ -72,6 +72,13 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
         false
     }
 
+    /// Warnings about the model as initialized (a figure that does not hold for the
+    /// parameters, say), each logged in category logStatusWarning by a successful
+    /// fmi2ExitInitializationMode. The default: none.
+    fn initialization_warnings(&self) -> Vec<String> {
+        Vec::new()
+    }
+
     /// Whether a model read from a serialized FMU state is one that the normal path
     /// can produce: the rules its setters, `initialize` and `step` keep, run again
     /// (the checksum of a serialized state is no secret, so its content may have been

@@ -474,3 +474,22 @@ fn a_literal_hash_in_a_log_message_is_written_twice() {
     let errors = log.errors();
     assert!(errors[0].contains("unknown log category 'log##Calls'"), "{errors:?}");
 }
+
+/// A model's initialization warnings are logged, one line each, by a successful
+/// fmi2ExitInitializationMode.
+#[test]
+fn initialization_warnings_are_logged_and_initialization_succeeds() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = instantiate(&f);
+    unsafe {
+        ok(abi::enter_initialization_mode::<C>(c));
+        ok(set_real(c, 0, 200.0));
+        ok(abi::exit_initialization_mode::<C>(c));
+        abi::free_instance::<C>(c);
+    }
+    let lines = log.lines();
+    assert_eq!(lines.len(), 1, "{lines:?}");
+    assert_eq!((lines[0].1, lines[0].2.as_str()), (fmi2Status::fmi2Warning as i32, "logStatusWarning"));
+    assert_eq!(lines[0].3, "fmi2ExitInitializationMode: u = 200 is more than 100");
+}

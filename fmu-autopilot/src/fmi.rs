@@ -7,6 +7,7 @@ use fmi2_export::model::{Model, Restored};
 use crate::autopilot::Autopilot;
 use crate::configuration::Configuration;
 use crate::parameters::{check_rudder_direction, Parameters, Rule};
+use crate::sampling_bound::{stable_when_sampled, warning};
 use crate::tuning_parameters::TuningParameters;
 use crate::vr;
 
@@ -150,19 +151,25 @@ impl Model for Autopilot {
 
     fn get_boolean(&self, value_reference: u32) -> Option<bool> {
         let o = self.outputs();
+        // The loop figures are continuous-time: "stable" only where they hold at this
+        // sample period (see sampling_bound).
+        let h = self.parameters().sample_period;
         match value_reference {
             vr::RUDDER_LIMIT_REACHED => Some(o.rudder_limit_reached),
             vr::OFF_HEADING_ALARM => Some(o.off_heading_alarm),
             vr::AUTO_TUNE => Some(self.tuning_parameters().auto_tune),
-            vr::CLOSED_LOOP_STABLE => Some(self.configuration().is_some_and(|c| c.analysis.margins.stable)),
+            vr::CLOSED_LOOP_STABLE => Some(
+                self.configuration()
+                    .is_some_and(|c| stable_when_sampled(&c.analysis.margins, h)),
+            ),
             vr::GAIN_MARGIN_EXISTS => Some(
                 self.configuration()
                     .is_some_and(|c| c.analysis.margins.gain_margin.is_some()),
             ),
-            vr::IMPLEMENTED_CLOSED_LOOP_STABLE => Some(
-                self.configuration()
-                    .is_some_and(|c| c.implemented.at_rudder_demand.stable),
-            ),
+            vr::IMPLEMENTED_CLOSED_LOOP_STABLE => Some(self.configuration().is_some_and(|c| {
+                let i = &c.implemented;
+                stable_when_sampled(&i.at_rudder_demand, h) && stable_when_sampled(&i.at_heading, h)
+            })),
             vr::IMPLEMENTED_GAIN_MARGIN_EXISTS => Some(
                 self.configuration()
                     .is_some_and(|c| c.implemented.at_rudder_demand.gain_margin.is_some()),
@@ -207,6 +214,20 @@ impl Model for Autopilot {
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         Autopilot::initialize(self, start_time)
+    }
+
+    /// A warning for each loop whose continuous figures do not hold at samplePeriod.
+    fn initialization_warnings(&self) -> Vec<String> {
+        let Some(c) = self.configuration() else { return Vec::new() };
+        let h = self.parameters().sample_period;
+        [
+            ("the paper's loop (closedLoopStable)", &c.analysis.margins),
+            ("the loop as implemented, broken at the rudder demand (implementedClosedLoopStable)", &c.implemented.at_rudder_demand),
+            ("the loop as implemented, broken at the heading (implementedClosedLoopStable)", &c.implemented.at_heading),
+        ]
+        .into_iter()
+        .filter_map(|(which, margins)| warning(which, margins, h))
+        .collect()
     }
 
     fn check_restored(&self, restored: Restored) -> Result<(), String> {

@@ -331,9 +331,12 @@ fn implemented_loop_parameters_come_from_initialization() {
     assert!(get(vr::IMPLEMENTED_SHIP_GAIN_MARGIN) > get(vr::GAIN_MARGIN));
 
     // 3.5 x K with b0 = K/T of the nominal ship: the paper's loop is unstable, the
-    // implemented one is not; at 4 x K neither is (implemented limit 3.67 x K).
+    // implemented one is not; at 4 x K neither is (implemented limit 3.67 x K). So
+    // close to the limit the phase margin is small: a 0.01 s sample period keeps the
+    // continuous figures valid (see sampling_bound).
     for (factor, implemented_stable) in [(3.5, true), (4.0, false)] {
         let mut m = with_start_values();
+        m.set_real(vr::SAMPLE_PERIOD, 0.01).unwrap();
         m.set_real(vr::SHIP_GAIN, factor * 0.0702).unwrap();
         m.set_real(vr::CONTROL_GAIN, 0.0702 / 141.6738).unwrap();
         Model::initialize(&mut m, 0.0).unwrap();
@@ -447,4 +450,25 @@ fn resealed_states_with_edited_content_are_refused_by_their_rules() {
     instance.set_fmu_state(turned).unwrap();
     instance.do_step(time, 0.25).unwrap();
     assert_eq!(instance.model().inputs.heading_setpoint, 0.2);
+}
+
+/// The "also" of issue 12: at a 30 or 60 s sample period the continuous loop figures
+/// do not describe the sampled autopilot; closedLoopStable and
+/// implementedClosedLoopStable say false and initialization warns, saying the bound.
+/// At the default 0.1 s they say true without a warning.
+#[test]
+fn stability_flags_account_for_the_sample_period() {
+    for (h, stable) in [(0.1, true), (3.0, true), (30.0, false), (60.0, false)] {
+        let mut model = with_start_values();
+        model.set_real(vr::SAMPLE_PERIOD, h).unwrap();
+        Model::initialize(&mut model, 0.0).unwrap();
+        let implemented_stable = h < 4.9;
+        assert_eq!(model.get_boolean(vr::CLOSED_LOOP_STABLE), Some(stable), "{h}");
+        assert_eq!(model.get_boolean(vr::IMPLEMENTED_CLOSED_LOOP_STABLE), Some(implemented_stable), "{h}");
+        let warnings = model.initialization_warnings();
+        assert_eq!(warnings.len(), [!stable, !implemented_stable, !implemented_stable].iter().filter(|w| **w).count(), "{h}: {warnings:?}");
+        for w in &warnings {
+            assert!(w.contains(&format!("samplePeriod {h} s is too long")) && w.contains("hold for samplePeriod <"), "{w}");
+        }
+    }
 }

@@ -35,6 +35,7 @@ pub mod observer;
 pub mod parameters;
 pub mod polynomial;
 pub mod reference;
+pub mod sampling_bound;
 pub mod signals;
 pub mod tuning_parameters;
 pub mod zoh;

@@ -110,6 +110,13 @@ impl Model for Counter {
         }
         Ok(())
     }
+    fn initialization_warnings(&self) -> Vec<String> {
+        if self.u > 100.0 {
+            vec![format!("u = {} is more than 100", self.u)]
+        } else {
+            Vec::new()
+        }
+    }
     /// doubleGain is computed from gain whenever it is read; y only at initialization.
     fn holds_initial_value(&self, access: fmi2_description::BaseType, vr: u32) -> bool {
         access == fmi2_description::BaseType::Real && vr == 4

@@ -1,0 +1,112 @@
+//! When the continuous-time loop figures (`loop_analysis`, `implemented_loop`) still
+//! describe the sampled autopilot, and when the sample period is too long for them.
+//!
+//! The sampled controller adds delay to the loop the analyses describe: the zero-order
+//! hold of the rudder command, h/2 on average, and one more sample h that a host's
+//! coupling may add (the command computed at t_k from the heading at t_k reaches the
+//! ship one communication step later when the ship is stepped first or in parallel):
+//! tau = 1.5 h, which lags the phase of the loop by w tau at frequency w and leaves the
+//! gain unchanged. The continuous figures hold while that lag, at the highest gain
+//! crossover, stays below the smallest phase margin: 1.5 h w_c < PM, i.e.
+//! h < PM / (1.5 w_c). It is conservative (the smallest margin against the highest
+//! crossover) and only a bound: past it the figures say nothing, which is what
+//! `closedLoopStable` then reports (false), with a warning.
+//!
+//! For the paper's gains (wc = 0.04, wo = 0.3 rad/s) around the full-load ship the
+//! bound is 3.5 s for the eq. 44 loop (PM 33 deg at 0.11 rad/s) and 5.0 s for the loop
+//! as implemented (PM 45 deg at 0.11 rad/s broken at the heading); the default sample
+//! period is 0.1 s.
+
+use crate::loop_analysis::LoopMargins;
+
+/// The delay the sampled controller adds to the continuous loop [s]: ZOH h/2 plus one
+/// sample h.
+pub fn sampling_delay(sample_period: f64) -> f64 {
+    1.5 * sample_period
+}
+
+/// The longest sample period for which the continuous figures of `margins` hold
+/// (infinite when the loop has no gain crossover to lag; 0 when it is not stable).
+pub fn largest_sample_period(margins: &LoopMargins) -> f64 {
+    if !margins.stable {
+        return 0.0;
+    }
+    let highest_crossover = margins
+        .gain_crossovers
+        .iter()
+        .copied()
+        .fold(margins.phase_margin.frequency, f64::max);
+    if highest_crossover > 0.0 {
+        margins.phase_margin.value.max(0.0) / (sampling_delay(1.0) * highest_crossover)
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// Whether the loop of `margins` is stable and its continuous figures hold at
+/// `sample_period`.
+pub fn stable_when_sampled(margins: &LoopMargins, sample_period: f64) -> bool {
+    margins.stable && sample_period < largest_sample_period(margins)
+}
+
+/// The warning for a stable continuous loop whose figures do not hold at
+/// `sample_period`, `None` otherwise. `which` names the loop.
+pub fn warning(which: &str, margins: &LoopMargins, sample_period: f64) -> Option<String> {
+    if !margins.stable || stable_when_sampled(margins, sample_period) {
+        return None;
+    }
+    let tau = sampling_delay(sample_period);
+    let w = margins.gain_crossovers.iter().copied().fold(margins.phase_margin.frequency, f64::max);
+    Some(format!(
+        "samplePeriod {sample_period} s is too long for the continuous analysis of {which}: the hold and one \
+         sample of delay (1.5 samplePeriod = {tau} s) lag the phase by {:.0} deg at the gain crossover \
+         {w:.4} rad/s, more than the phase margin of {:.0} deg, so it reports the loop as not stable \
+         (the figures hold for samplePeriod < {:.3} s)",
+        (w * tau).to_degrees(),
+        margins.phase_margin.value.to_degrees(),
+        largest_sample_period(margins)
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::configuration::Configuration;
+    use crate::{Parameters, TuningParameters};
+
+    fn configuration() -> Configuration {
+        Configuration::new(&Parameters::default(), &TuningParameters::default()).unwrap()
+    }
+
+    /// The bound for the paper's gains: PM / (1.5 w_c) of each loop.
+    #[test]
+    fn the_bound_is_the_phase_margin_over_the_delay_lag_at_crossover() {
+        let c = configuration();
+        let paper = &c.analysis.margins;
+        let expected = paper.phase_margin.value / (1.5 * paper.gain_crossovers.iter().copied().fold(0.0, f64::max));
+        assert_eq!(largest_sample_period(paper), expected);
+        assert!((3.0..4.0).contains(&expected), "{expected}");
+        for margins in [paper, &c.implemented.at_rudder_demand, &c.implemented.at_heading] {
+            assert!(stable_when_sampled(margins, 0.1));
+            assert!(warning("the loop", margins, 0.1).is_none());
+            for long in [30.0, 60.0] {
+                assert!(!stable_when_sampled(margins, long), "{long}");
+                let text = warning("the loop", margins, long).unwrap();
+                assert!(text.contains(&format!("samplePeriod {long} s is too long")), "{text}");
+            }
+        }
+        let implemented: Vec<f64> = [&c.implemented.at_rudder_demand, &c.implemented.at_heading].map(largest_sample_period).into();
+        println!("largest sample periods: paper {expected} s, implemented {implemented:?} s");
+        let bound = largest_sample_period(paper);
+        assert!(stable_when_sampled(paper, bound * 0.99) && !stable_when_sampled(paper, bound));
+    }
+
+    #[test]
+    fn an_unstable_loop_has_no_sample_period_and_no_warning() {
+        let mut margins = configuration().analysis.margins;
+        margins.stable = false;
+        assert_eq!(largest_sample_period(&margins), 0.0);
+        assert!(!stable_when_sampled(&margins, 1e-3));
+        assert!(warning("the loop", &margins, 30.0).is_none());
+    }
+}
