@@ -472,3 +472,20 @@ fn stability_flags_account_for_the_sample_period() {
         }
     }
 }
+
+/// Issue 12: the heading inputs had no bounds (1e300 has no digits left for a wrap);
+/// the model description bounds them to 1000 turns, and the layer refuses more.
+#[test]
+fn heading_inputs_are_bounded() {
+    use fmi2_export::{logger::Logger, CallError, Instance, Value};
+    let description = std::sync::Arc::new(fmi2_export::description_of::<Autopilot>().unwrap());
+    let logger = Logger::new(None, std::ptr::null_mut(), "autopilot", &description.log_categories, false);
+    let mut instance = Instance::<Autopilot>::new(description, logger).unwrap();
+    for (reference, name) in [(vr::HEADING, "heading"), (vr::HEADING_SETPOINT, "headingSetpoint")] {
+        let Err(CallError::Refused(why)) = instance.set_values(&[reference], |_| Value::Real(1e300)) else {
+            panic!("{name} 1e300 accepted");
+        };
+        assert!(why.starts_with(&format!("'{name}' must be <= 6283.18")), "{why}");
+        instance.set_values(&[reference], |_| Value::Real(-999.0 * std::f64::consts::TAU)).unwrap();
+    }
+}

@@ -341,4 +341,26 @@ mod tests {
         };
         assert!(why.contains("internalStepSize 0.01 s is too large"), "{why}");
     }
+
+    /// Issue 12: initialHeading = 1e300 was accepted and froze the heading output (its
+    /// wrap to [0, 2 pi) has no digits left); the model description bounds it to 10
+    /// turns, and the layer refuses more.
+    #[test]
+    fn initial_heading_is_bounded_to_a_few_turns() {
+        use fmi2_export::{logger::Logger, CallError, Value};
+        let description = std::sync::Arc::new(fmi2_export::description_of::<Ship>().unwrap());
+        let logger = Logger::new(None, std::ptr::null_mut(), "ship", &description.log_categories, false);
+        let mut instance = fmi2_export::Instance::<Ship>::new(description, logger).unwrap();
+        for heading in [1e300, -63.0, 63.0] {
+            let Err(CallError::Refused(why)) = instance.set_values(&[vr::INITIAL_HEADING], |_| Value::Real(heading)) else {
+                panic!("initialHeading {heading} accepted");
+            };
+            assert!(why.starts_with("'initialHeading' must be"), "{why}");
+        }
+        let four_turns = 4.0 * std::f64::consts::TAU + 0.5;
+        instance.set_values(&[vr::INITIAL_HEADING], |_| Value::Real(four_turns)).unwrap();
+        instance.enter_initialization_mode().unwrap();
+        instance.exit_initialization_mode().unwrap();
+        assert!((instance.model().heading() - 0.5).abs() < 1e-12);
+    }
 }
