@@ -85,6 +85,9 @@ def crossings(L, g):
     return found
 
 
+SAMPLE_PERIOD = 0.1
+
+
 def margins(L, pole):
     """Phase margin, gain margins both ways (None: none) of the loop L, by definition."""
     gc = crossings(L, lambda l: np.abs(l) - 1)
@@ -93,7 +96,11 @@ def margins(L, pole):
     factors = [(1 / abs(L(w)[0]), w) for w in pc]
     upper = min((f for f in factors if f[0] > 1), default=None)
     lower = max((f for f in factors if f[0] < 1), default=None)
-    return dict(stable=pole < 0, pole=pole, pm=pm, upper=upper, lower=lower)
+    # The flags also ask that the continuous figures hold when sampled: the hold and one
+    # sample of delay, 1.5 h, lag the phase at the highest gain crossover by less than
+    # the phase margin (h = SAMPLE_PERIOD, the default samplePeriod).
+    sampled = bool(pole < 0) and 1.5 * SAMPLE_PERIOD * max(gc) < pm[0]
+    return dict(stable=pole < 0, sampled=sampled, pole=pole, pm=pm, upper=upper, lower=lower)
 
 
 class ImplementedLoop:
@@ -172,7 +179,7 @@ def test_calculated_parameters_match_an_independent_frequency_response(autopilot
     ours = Loop(K, T, wc, wo, b0, TE).analyse()
     close = lambda a, b: a == pytest.approx(b, rel=1e-7, abs=1e-12)
     assert close(fmu["closedLoopBandwidth"], ours["bandwidth"])
-    assert bool(fmu["closedLoopStable"]) == ours["stable"]
+    assert bool(fmu["closedLoopStable"]) == ours["sampled"]
     assert close(fmu["largestClosedLoopPoleRealPart"], ours["pole"])
     assert close(fmu["phaseMargin"], ours["pm"][0]) and close(fmu["gainCrossoverFrequency"], ours["pm"][1])
     if ours["stable"]:
@@ -195,7 +202,7 @@ def test_implemented_loop_parameters_match_an_independent_state_space(autopilot_
     ours = ImplementedLoop(K, T, wc, wo, b0, k1, k2, TE).analyse()
     u, y = ours["u"], ours["y"]
     close = lambda a, b: a == pytest.approx(b, rel=1e-7, abs=1e-12)
-    assert bool(fmu["implementedClosedLoopStable"]) == u["stable"]
+    assert bool(fmu["implementedClosedLoopStable"]) == (u["sampled"] and y["sampled"])
     assert close(fmu["implementedLargestClosedLoopPoleRealPart"], u["pole"])
     assert close(fmu["implementedPhaseMargin"], u["pm"][0])
     assert close(fmu["implementedGainCrossoverFrequency"], u["pm"][1])
@@ -211,7 +218,7 @@ def test_implemented_loop_parameters_match_an_independent_state_space(autopilot_
             assert (max(scaled.poles().real) < 0) == stable
     # The paper's analysis is unchanged by all this.
     paper = Loop(K, T, wc, wo, b0, TE).analyse()
-    assert bool(fmu["closedLoopStable"]) == paper["stable"] and close(fmu["phaseMargin"], paper["pm"][0])
+    assert bool(fmu["closedLoopStable"]) == paper["sampled"] and close(fmu["phaseMargin"], paper["pm"][0])
 
 
 def small_step_error(ship_fmu, autopilot_fmu, factor):
@@ -297,3 +304,14 @@ def test_an_impossible_auto_tune_fails_initialization_with_the_constraint(autopi
         assert any("autoTune" in e and "minimumPhaseMargin" in e for e in errors), errors
     finally:
         fmu.close()
+
+
+@pytest.mark.parametrize("sample_period", [30.0, 60.0])
+def test_long_sample_periods_are_not_reported_stable(autopilot_fmu, sample_period):
+    """Issue 12: at 30 or 60 s the continuous figures do not describe the sampled loop
+    (which swings by up to 167 deg); the flags say so, the margins stay continuous."""
+    fmu = analysed_by_fmu(autopilot_fmu, samplePeriod=sample_period)
+    short = analysed_by_fmu(autopilot_fmu, samplePeriod=0.1)
+    assert short["closedLoopStable"] and short["implementedClosedLoopStable"]
+    assert not fmu["closedLoopStable"] and not fmu["implementedClosedLoopStable"]
+    assert fmu["phaseMargin"] == short["phaseMargin"]
