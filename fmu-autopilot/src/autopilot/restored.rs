@@ -57,6 +57,19 @@ impl Autopilot {
             .parameters
             .validate()
             .map_err(|rule| format!("the design of the last sample: {rule}"))?;
+        // Its parameters were in use, so they keep the min/max of the model
+        // description too (and a design far outside them cannot even be computed).
+        let description = fmi2_export::description_of::<Autopilot>()?;
+        for (name, value, _) in run.design.parameters.table() {
+            let variable = description
+                .by_name(name)
+                .ok_or_else(|| format!("the model description has no '{name}'"))?;
+            if variable.min.is_some_and(|min| value < min) || variable.max.is_some_and(|max| value > max) {
+                return Err(format!(
+                    "the design of the last sample: '{name}' {value} is outside the min/max of the model description"
+                ));
+            }
+        }
         if run.design.parameters.sample_period != run.sample_period
             || run.design != Design::new(&run.design.parameters)
         {
