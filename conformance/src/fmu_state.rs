@@ -6,7 +6,8 @@ use fmi2_export::snapshot::{serialized_payload, with_serialized_payload};
 
 /// The JSON payload of a serialized state.
 pub fn payload(bytes: &[u8]) -> serde_json::Value {
-    serde_json::from_slice(serialized_payload(bytes).expect("a whole frame")).expect("a JSON payload")
+    serde_json::from_slice(serialized_payload(bytes).expect("a whole frame"))
+        .expect("a JSON payload")
 }
 
 /// A serialized state with `payload` in place of its own, sealed with a valid checksum.
@@ -46,23 +47,49 @@ pub fn alter_a_field(rng: &mut Rng, json: &mut serde_json::Value) {
     use serde_json::{json, Value};
     let mut all = Vec::new();
     pointers(json, String::new(), &mut all);
-    let numbers: Vec<&String> = all.iter().filter(|p| json.pointer(p).is_some_and(Value::is_number)).collect();
-    let pointer = if rng.chance(0.7) { (*rng.pick(&numbers)).clone() } else { rng.pick(&all).clone() };
-    let target = json.pointer_mut(&pointer).expect("a pointer of this payload");
+    let numbers: Vec<&String> = all
+        .iter()
+        .filter(|p| json.pointer(p).is_some_and(Value::is_number))
+        .collect();
+    let pointer = if rng.chance(0.7) {
+        (*rng.pick(&numbers)).clone()
+    } else {
+        rng.pick(&all).clone()
+    };
+    let target = json
+        .pointer_mut(&pointer)
+        .expect("a pointer of this payload");
     let number = target.as_f64();
-    let integer = target.as_i64().or_else(|| target.as_u64().map(|u| u as i64));
+    let integer = target
+        .as_i64()
+        .or_else(|| target.as_u64().map(|u| u as i64));
     *target = match (rng.below(7), number) {
         (0, _) if integer.is_some() => json!(integer.unwrap().saturating_neg()),
-        (1, _) if integer.is_some() => json!(integer.unwrap().saturating_mul(10i64.pow(rng.below(19) as u32))),
+        (1, _) if integer.is_some() => json!(integer
+            .unwrap()
+            .saturating_mul(10i64.pow(rng.below(19) as u32))),
         (0, Some(x)) => json!(-x),
         (1, Some(x)) => json!(x * 10f64.powi(rng.below(61) as i32 - 30)),
         (2, Some(x)) => json!(x * 10f64.powi(*rng.pick(&[-300, -150, 150, 300]))),
         (3, _) => {
             let x = rng.nasty_real();
-            if x.is_finite() { json!(x) } else { json!(-1e308) }
+            if x.is_finite() {
+                json!(x)
+            } else {
+                json!(-1e308)
+            }
         }
         (4, _) => json!(*rng.pick(&[0.0, -1.0, 1.0, 1e30, -1e-30, 2f64.powi(64)])),
-        (5, _) => rng.pick(&[json!(null), json!("Fatal"), json!([]), json!({}), json!([0, 0, 0, 0]), json!(true)]).clone(),
+        (5, _) => rng
+            .pick(&[
+                json!(null),
+                json!("Fatal"),
+                json!([]),
+                json!({}),
+                json!([0, 0, 0, 0]),
+                json!(true),
+            ])
+            .clone(),
         _ => {
             // Remove the field (or the item) altogether.
             if let Some((parent, key)) = pointer.rsplit_once('/') {
@@ -80,7 +107,6 @@ pub fn alter_a_field(rng: &mut Rng, json: &mut serde_json::Value) {
         }
     };
 }
-
 
 /// Every alteration `alter` knows, of one field.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -106,7 +132,11 @@ pub const ALTERATIONS: [Alteration; 8] = [
 
 /// `json` with the field at `pointer` altered; `None` when the alteration does not
 /// apply to it (a number alteration of a non-number).
-pub fn alter(json: &serde_json::Value, pointer: &str, alteration: Alteration) -> Option<serde_json::Value> {
+pub fn alter(
+    json: &serde_json::Value,
+    pointer: &str,
+    alteration: Alteration,
+) -> Option<serde_json::Value> {
     use serde_json::{json, Value};
     let mut altered = json.clone();
     if alteration == Alteration::Removed {
@@ -129,10 +159,16 @@ pub fn alter(json: &serde_json::Value, pointer: &str, alteration: Alteration) ->
     *target = match (alteration, integer, number) {
         (Alteration::Negated, Some(i), _) => json!(i.saturating_neg()),
         (Alteration::Negated, None, Some(x)) => json!(-x),
-        (Alteration::TimesTenToThe(k), Some(i), _) if k > 0 => json!(i.saturating_mul(10i64.saturating_pow(k.min(18) as u32))),
+        (Alteration::TimesTenToThe(k), Some(i), _) if k > 0 => {
+            json!(i.saturating_mul(10i64.saturating_pow(k.min(18) as u32)))
+        }
         (Alteration::TimesTenToThe(k), _, Some(x)) => {
             let y = x * 10f64.powi(k);
-            if y.is_finite() { json!(y) } else { json!(f64::MAX.copysign(x)) }
+            if y.is_finite() {
+                json!(y)
+            } else {
+                json!(f64::MAX.copysign(x))
+            }
         }
         (Alteration::Negated | Alteration::TimesTenToThe(_), _, None) => return None,
         (Alteration::Zero, _, _) => json!(0),
@@ -168,28 +204,47 @@ pub fn alter_every_field(s: &mut crate::Slave, good: &[u8], step: f64) -> Altera
     s.restore(good).expect("the good state restores");
     for pointer in all.iter().filter(|p| !p.is_empty()) {
         for alteration in ALTERATIONS {
-            let Some(altered) = alter(&json, pointer, alteration) else { continue };
+            let Some(altered) = alter(&json, pointer, alteration) else {
+                continue;
+            };
             let bytes = with_payload(good, &altered);
             let what = format!("{pointer} {alteration:?}");
             s.log.take();
             let mut state: fmi2FMUstate = std::ptr::null_mut();
             watchdog.calling(format!("fmi2DeSerializeFMUstate of {what}"));
             let status = unsafe {
-                (s.api.fmi2DeSerializeFMUstate)(s.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut state)
+                (s.api.fmi2DeSerializeFMUstate)(
+                    s.c,
+                    bytes.as_ptr() as *const fmi2Byte,
+                    bytes.len(),
+                    &mut state,
+                )
             };
             watchdog.returned();
             let lines = s.log.take();
             if status != fmi2Status::fmi2OK {
                 assert_eq!(status, fmi2Status::fmi2Error, "{what}");
                 assert!(state.is_null() && lines.len() == 1, "{what}: {lines:?}");
-                assert_eq!(s.serialize().unwrap(), good, "{what}: a refused state changed the instance");
+                assert_eq!(
+                    s.serialize().unwrap(),
+                    good,
+                    "{what}: a refused state changed the instance"
+                );
                 found.refused += 1;
                 continue;
             }
             found.accepted += 1;
             unsafe {
-                assert_eq!((s.api.fmi2SetFMUstate)(s.c, state), fmi2Status::fmi2OK, "{what}");
-                assert_eq!((s.api.fmi2FreeFMUstate)(s.c, &mut state), fmi2Status::fmi2OK, "{what}");
+                assert_eq!(
+                    (s.api.fmi2SetFMUstate)(s.c, state),
+                    fmi2Status::fmi2OK,
+                    "{what}"
+                );
+                assert_eq!(
+                    (s.api.fmi2FreeFMUstate)(s.c, &mut state),
+                    fmi2Status::fmi2OK,
+                    "{what}"
+                );
             }
             s.time = altered["time"].as_f64().unwrap_or(time);
             watchdog.calling(format!("fmi2DoStep after {what}"));

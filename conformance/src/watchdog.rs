@@ -18,7 +18,9 @@ impl Watchdog {
             while let Some(call) = watched.upgrade() {
                 if let Some((started, what)) = call.lock().unwrap().as_ref() {
                     if started.elapsed() > limit {
-                        eprintln!("watchdog: {what} has not returned after {limit:?}: the FMU hangs");
+                        eprintln!(
+                            "watchdog: {what} has not returned after {limit:?}: the FMU hangs"
+                        );
                         std::process::abort();
                     }
                 }
@@ -37,4 +39,3 @@ impl Watchdog {
         *self.call.lock().unwrap() = None;
     }
 }
-

@@ -372,29 +372,63 @@ fn implemented_loop_parameters_come_from_initialization() {
 fn an_impossible_auto_tune_reads_back_in_initialization_mode() {
     use fmi2_export::{logger::Logger, CallError, Instance, Value};
     let description = std::sync::Arc::new(fmi2_export::description_of::<Autopilot>().unwrap());
-    let logger = Logger::new(None, std::ptr::null_mut(), "autopilot", &description.log_categories, false);
+    let logger = Logger::new(
+        None,
+        std::ptr::null_mut(),
+        "autopilot",
+        &description.log_categories,
+        false,
+    );
     let mut instance = Instance::<Autopilot>::new(description, logger).unwrap();
     instance.enter_initialization_mode().unwrap();
-    instance.set_values(&[vr::AUTO_TUNE], |_| Value::Boolean(true)).unwrap();
     instance
-        .set_values(&[vr::MINIMUM_GAIN_MARGIN, vr::HEADING_SETPOINT], |i| Value::Real([1000.0, 0.5][i]))
+        .set_values(&[vr::AUTO_TUNE], |_| Value::Boolean(true))
+        .unwrap();
+    instance
+        .set_values(&[vr::MINIMUM_GAIN_MARGIN, vr::HEADING_SETPOINT], |i| {
+            Value::Real([1000.0, 0.5][i])
+        })
         .unwrap();
     let mut booleans = Vec::new();
-    instance.get_values(&[vr::AUTO_TUNE], BaseType::Boolean, |_, v| booleans.push(v)).unwrap();
+    instance
+        .get_values(&[vr::AUTO_TUNE], BaseType::Boolean, |_, v| booleans.push(v))
+        .unwrap();
     assert_eq!(booleans, [Value::Boolean(true)]);
     let mut reals = Vec::new();
-    let wanted = [vr::MINIMUM_GAIN_MARGIN, vr::HEADING_SETPOINT, vr::OBSERVER_BANDWIDTH, vr::SAMPLE_PERIOD];
-    instance.get_values(&wanted, BaseType::Real, |_, v| reals.push(v)).unwrap();
-    assert_eq!(reals, [Value::Real(1000.0), Value::Real(0.5), Value::Real(0.3), Value::Real(0.1)]);
+    let wanted = [
+        vr::MINIMUM_GAIN_MARGIN,
+        vr::HEADING_SETPOINT,
+        vr::OBSERVER_BANDWIDTH,
+        vr::SAMPLE_PERIOD,
+    ];
+    instance
+        .get_values(&wanted, BaseType::Real, |_, v| reals.push(v))
+        .unwrap();
+    assert_eq!(
+        reals,
+        [
+            Value::Real(1000.0),
+            Value::Real(0.5),
+            Value::Real(0.3),
+            Value::Real(0.1)
+        ]
+    );
     let mut integers = Vec::new();
-    instance.get_values(&[vr::RUDDER_DIRECTION], BaseType::Integer, |_, v| integers.push(v)).unwrap();
+    instance
+        .get_values(&[vr::RUDDER_DIRECTION], BaseType::Integer, |_, v| {
+            integers.push(v)
+        })
+        .unwrap();
     assert_eq!(integers, [Value::Integer(1)]);
     let Err(CallError::Refused(why)) =
         instance.get_values(&[vr::TUNED_OBSERVER_BANDWIDTH], BaseType::Real, |_, _| {})
     else {
         panic!("tunedObserverBandwidth cannot be computed");
     };
-    assert!(why.contains("'tunedObserverBandwidth' cannot be computed"), "{why}");
+    assert!(
+        why.contains("'tunedObserverBandwidth' cannot be computed"),
+        "{why}"
+    );
     assert!(why.contains("minimumGainMargin"), "{why}");
 }
 
@@ -408,7 +442,13 @@ fn resealed_states_with_edited_content_are_refused_by_their_rules() {
     use fmi2_export::{logger::Logger, CallError, Instance};
     use serde_json::json;
     let description = std::sync::Arc::new(fmi2_export::description_of::<Autopilot>().unwrap());
-    let logger = Logger::new(None, std::ptr::null_mut(), "autopilot", &description.log_categories, false);
+    let logger = Logger::new(
+        None,
+        std::ptr::null_mut(),
+        "autopilot",
+        &description.log_categories,
+        false,
+    );
     let mut instance = Instance::<Autopilot>::new(description, logger).unwrap();
     instance.setup_experiment(5.0, None).unwrap();
     instance.enter_initialization_mode().unwrap();
@@ -421,32 +461,66 @@ fn resealed_states_with_edited_content_are_refused_by_their_rules() {
     let state = instance.get_fmu_state(std::ptr::null_mut()).unwrap();
     let good = instance.serialize_fmu_state(state).unwrap();
     let edited = |edit: fn(&mut serde_json::Value)| {
-        let mut json: serde_json::Value = serde_json::from_slice(serialized_payload(&good).unwrap()).unwrap();
+        let mut json: serde_json::Value =
+            serde_json::from_slice(serialized_payload(&good).unwrap()).unwrap();
         edit(&mut json);
         with_serialized_payload(&good, &serde_json::to_vec(&json).unwrap()).unwrap()
     };
     type Edit = fn(&mut serde_json::Value);
     let forged: [(Edit, &str); 10] = [
-        (|j| j["model"]["run"]["sample_period"] = json!(-0.1), "the sample clock runs at -0.1 s"),
-        (|j| j["model"]["parameters"]["sample_period"] = json!(-0.1), "'samplePeriod' must be >= 0.001"),
-        (|j| j["model"]["run"]["next_sample"] = json!(1000000), "is not at the communication point 11.25 s"),
-        (|j| j["model"]["run"]["next_sample"] = json!(3), "is not at the communication point 11.25 s"),
-        (|j| j["model"]["run"]["start_time"] = json!(0.0), "the sample clock started at 0 s"),
-        (|j| j["model"]["run"]["design"]["parameters"]["control_gain"] = json!(0.5), "the design of the last sample is not"),
-        (|j| j["model"]["run"]["state"] = json!(null), "the controller state does not match"),
-        (|j| j["model"]["tuning"]["minimum_gain_margin"] = json!(0.5), "'minimumGainMargin' must be >= 1"),
-        (|j| j["model"]["run"] = json!(null), "the autopilot is not initialized"),
+        (
+            |j| j["model"]["run"]["sample_period"] = json!(-0.1),
+            "the sample clock runs at -0.1 s",
+        ),
+        (
+            |j| j["model"]["parameters"]["sample_period"] = json!(-0.1),
+            "'samplePeriod' must be >= 0.001",
+        ),
+        (
+            |j| j["model"]["run"]["next_sample"] = json!(1000000),
+            "is not at the communication point 11.25 s",
+        ),
+        (
+            |j| j["model"]["run"]["next_sample"] = json!(3),
+            "is not at the communication point 11.25 s",
+        ),
+        (
+            |j| j["model"]["run"]["start_time"] = json!(0.0),
+            "the sample clock started at 0 s",
+        ),
+        (
+            |j| j["model"]["run"]["design"]["parameters"]["control_gain"] = json!(0.5),
+            "the design of the last sample is not",
+        ),
+        (
+            |j| j["model"]["run"]["state"] = json!(null),
+            "the controller state does not match",
+        ),
+        (
+            |j| j["model"]["tuning"]["minimum_gain_margin"] = json!(0.5),
+            "'minimumGainMargin' must be >= 1",
+        ),
+        (
+            |j| j["model"]["run"] = json!(null),
+            "the autopilot is not initialized",
+        ),
         (|j| j["state"] = json!("Fatal"), "the FMI state 'fatal'"),
     ];
     for (edit, why) in forged {
         match instance.deserialize_fmu_state(&edited(edit)) {
-            Err(CallError::Refused(message)) => assert!(message.contains(why), "expected '{why}' in {message}"),
+            Err(CallError::Refused(message)) => {
+                assert!(message.contains(why), "expected '{why}' in {message}")
+            }
             Err(other) => panic!("{why}: {other:?}"),
             Ok(_) => panic!("{why}: accepted"),
         }
     }
     assert_eq!(instance.serialize_fmu_state(state).unwrap(), good);
-    let turned = instance.deserialize_fmu_state(&edited(|j| j["model"]["inputs"]["heading_setpoint"] = json!(0.2))).unwrap();
+    let turned = instance
+        .deserialize_fmu_state(&edited(|j| {
+            j["model"]["inputs"]["heading_setpoint"] = json!(0.2)
+        }))
+        .unwrap();
     instance.set_fmu_state(turned).unwrap();
     instance.do_step(time, 0.25).unwrap();
     assert_eq!(instance.model().inputs.heading_setpoint, 0.2);
@@ -463,12 +537,31 @@ fn stability_flags_account_for_the_sample_period() {
         model.set_real(vr::SAMPLE_PERIOD, h).unwrap();
         Model::initialize(&mut model, 0.0).unwrap();
         let implemented_stable = h < 4.9;
-        assert_eq!(model.get_boolean(vr::CLOSED_LOOP_STABLE), Some(stable), "{h}");
-        assert_eq!(model.get_boolean(vr::IMPLEMENTED_CLOSED_LOOP_STABLE), Some(implemented_stable), "{h}");
+        assert_eq!(
+            model.get_boolean(vr::CLOSED_LOOP_STABLE),
+            Some(stable),
+            "{h}"
+        );
+        assert_eq!(
+            model.get_boolean(vr::IMPLEMENTED_CLOSED_LOOP_STABLE),
+            Some(implemented_stable),
+            "{h}"
+        );
         let warnings = model.initialization_warnings();
-        assert_eq!(warnings.len(), [!stable, !implemented_stable, !implemented_stable].iter().filter(|w| **w).count(), "{h}: {warnings:?}");
+        assert_eq!(
+            warnings.len(),
+            [!stable, !implemented_stable, !implemented_stable]
+                .iter()
+                .filter(|w| **w)
+                .count(),
+            "{h}: {warnings:?}"
+        );
         for w in &warnings {
-            assert!(w.contains(&format!("samplePeriod {h} s is too long")) && w.contains("hold for samplePeriod <"), "{w}");
+            assert!(
+                w.contains(&format!("samplePeriod {h} s is too long"))
+                    && w.contains("hold for samplePeriod <"),
+                "{w}"
+            );
         }
     }
 }
@@ -479,13 +572,31 @@ fn stability_flags_account_for_the_sample_period() {
 fn heading_inputs_are_bounded() {
     use fmi2_export::{logger::Logger, CallError, Instance, Value};
     let description = std::sync::Arc::new(fmi2_export::description_of::<Autopilot>().unwrap());
-    let logger = Logger::new(None, std::ptr::null_mut(), "autopilot", &description.log_categories, false);
+    let logger = Logger::new(
+        None,
+        std::ptr::null_mut(),
+        "autopilot",
+        &description.log_categories,
+        false,
+    );
     let mut instance = Instance::<Autopilot>::new(description, logger).unwrap();
-    for (reference, name) in [(vr::HEADING, "heading"), (vr::HEADING_SETPOINT, "headingSetpoint")] {
-        let Err(CallError::Refused(why)) = instance.set_values(&[reference], |_| Value::Real(1e300)) else {
+    for (reference, name) in [
+        (vr::HEADING, "heading"),
+        (vr::HEADING_SETPOINT, "headingSetpoint"),
+    ] {
+        let Err(CallError::Refused(why)) =
+            instance.set_values(&[reference], |_| Value::Real(1e300))
+        else {
             panic!("{name} 1e300 accepted");
         };
-        assert!(why.starts_with(&format!("'{name}' must be <= 6283.18")), "{why}");
-        instance.set_values(&[reference], |_| Value::Real(-999.0 * std::f64::consts::TAU)).unwrap();
+        assert!(
+            why.starts_with(&format!("'{name}' must be <= 6283.18")),
+            "{why}"
+        );
+        instance
+            .set_values(&[reference], |_| {
+                Value::Real(-999.0 * std::f64::consts::TAU)
+            })
+            .unwrap();
     }
 }

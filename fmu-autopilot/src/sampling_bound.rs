@@ -56,7 +56,11 @@ pub fn warning(which: &str, margins: &LoopMargins, sample_period: f64) -> Option
         return None;
     }
     let tau = sampling_delay(sample_period);
-    let w = margins.gain_crossovers.iter().copied().fold(margins.phase_margin.frequency, f64::max);
+    let w = margins
+        .gain_crossovers
+        .iter()
+        .copied()
+        .fold(margins.phase_margin.frequency, f64::max);
     Some(format!(
         "samplePeriod {sample_period} s is too long for the continuous analysis of {which}: the hold and one \
          sample of delay (1.5 samplePeriod = {tau} s) lag the phase by {:.0} deg at the gain crossover \
@@ -83,19 +87,29 @@ mod tests {
     fn the_bound_is_the_phase_margin_over_the_delay_lag_at_crossover() {
         let c = configuration();
         let paper = &c.analysis.margins;
-        let expected = paper.phase_margin.value / (1.5 * paper.gain_crossovers.iter().copied().fold(0.0, f64::max));
+        let expected = paper.phase_margin.value
+            / (1.5 * paper.gain_crossovers.iter().copied().fold(0.0, f64::max));
         assert_eq!(largest_sample_period(paper), expected);
         assert!((3.0..4.0).contains(&expected), "{expected}");
-        for margins in [paper, &c.implemented.at_rudder_demand, &c.implemented.at_heading] {
+        for margins in [
+            paper,
+            &c.implemented.at_rudder_demand,
+            &c.implemented.at_heading,
+        ] {
             assert!(stable_when_sampled(margins, 0.1));
             assert!(warning("the loop", margins, 0.1).is_none());
             for long in [30.0, 60.0] {
                 assert!(!stable_when_sampled(margins, long), "{long}");
                 let text = warning("the loop", margins, long).unwrap();
-                assert!(text.contains(&format!("samplePeriod {long} s is too long")), "{text}");
+                assert!(
+                    text.contains(&format!("samplePeriod {long} s is too long")),
+                    "{text}"
+                );
             }
         }
-        let implemented: Vec<f64> = [&c.implemented.at_rudder_demand, &c.implemented.at_heading].map(largest_sample_period).into();
+        let implemented: Vec<f64> = [&c.implemented.at_rudder_demand, &c.implemented.at_heading]
+            .map(largest_sample_period)
+            .into();
         println!("largest sample periods: paper {expected} s, implemented {implemented:?} s");
         let bound = largest_sample_period(paper);
         assert!(stable_when_sampled(paper, bound * 0.99) && !stable_when_sampled(paper, bound));

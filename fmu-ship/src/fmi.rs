@@ -302,7 +302,9 @@ mod tests {
                 let r = v.value_reference;
                 assert!(before.holds_initial_value(v.access_type(), r));
                 match v.access_type() {
-                    BaseType::Real => assert_eq!(before.get_real(r), after.get_real(r), "{}", v.name),
+                    BaseType::Real => {
+                        assert_eq!(before.get_real(r), after.get_real(r), "{}", v.name)
+                    }
                     _ => assert_eq!(before.get_integer(r), after.get_integer(r), "{}", v.name),
                 }
             }
@@ -316,20 +318,36 @@ mod tests {
     fn an_inconsistent_ship_reads_back_in_initialization_mode() {
         use fmi2_export::{logger::Logger, Value};
         let description = std::sync::Arc::new(fmi2_export::description_of::<Ship>().unwrap());
-        let logger = Logger::new(None, std::ptr::null_mut(), "ship", &description.log_categories, false);
+        let logger = Logger::new(
+            None,
+            std::ptr::null_mut(),
+            "ship",
+            &description.log_categories,
+            false,
+        );
         let mut instance = fmi2_export::Instance::<Ship>::new(description, logger).unwrap();
         instance.enter_initialization_mode().unwrap();
         instance
             .set_values(&[vr::STEERING_TIME_CONSTANT], |_| Value::Real(0.005))
             .unwrap();
         let mut reals = Vec::new();
-        let wanted = [vr::STEERING_TIME_CONSTANT, vr::INTERNAL_STEP_SIZE, vr::HEADING, vr::EFFECTIVE_NOMOTO_GAIN];
+        let wanted = [
+            vr::STEERING_TIME_CONSTANT,
+            vr::INTERNAL_STEP_SIZE,
+            vr::HEADING,
+            vr::EFFECTIVE_NOMOTO_GAIN,
+        ];
         instance
             .get_values(&wanted, BaseType::Real, |_, v| reals.push(v))
             .unwrap();
         assert_eq!(
             reals,
-            [Value::Real(0.005), Value::Real(0.01), Value::Real(0.0), Value::Real(0.0702)]
+            [
+                Value::Real(0.005),
+                Value::Real(0.01),
+                Value::Real(0.0),
+                Value::Real(0.0702)
+            ]
         );
         let mut seed = Vec::new();
         instance
@@ -339,7 +357,10 @@ mod tests {
         let Err(fmi2_export::CallError::Refused(why)) = instance.exit_initialization_mode() else {
             panic!("exit must refuse the inconsistent parameters");
         };
-        assert!(why.contains("internalStepSize 0.01 s is too large"), "{why}");
+        assert!(
+            why.contains("internalStepSize 0.01 s is too large"),
+            "{why}"
+        );
     }
 
     /// Issue 12: initialHeading = 1e300 was accepted and froze the heading output (its
@@ -349,16 +370,26 @@ mod tests {
     fn initial_heading_is_bounded_to_a_few_turns() {
         use fmi2_export::{logger::Logger, CallError, Value};
         let description = std::sync::Arc::new(fmi2_export::description_of::<Ship>().unwrap());
-        let logger = Logger::new(None, std::ptr::null_mut(), "ship", &description.log_categories, false);
+        let logger = Logger::new(
+            None,
+            std::ptr::null_mut(),
+            "ship",
+            &description.log_categories,
+            false,
+        );
         let mut instance = fmi2_export::Instance::<Ship>::new(description, logger).unwrap();
         for heading in [1e300, -63.0, 63.0] {
-            let Err(CallError::Refused(why)) = instance.set_values(&[vr::INITIAL_HEADING], |_| Value::Real(heading)) else {
+            let Err(CallError::Refused(why)) =
+                instance.set_values(&[vr::INITIAL_HEADING], |_| Value::Real(heading))
+            else {
                 panic!("initialHeading {heading} accepted");
             };
             assert!(why.starts_with("'initialHeading' must be"), "{why}");
         }
         let four_turns = 4.0 * std::f64::consts::TAU + 0.5;
-        instance.set_values(&[vr::INITIAL_HEADING], |_| Value::Real(four_turns)).unwrap();
+        instance
+            .set_values(&[vr::INITIAL_HEADING], |_| Value::Real(four_turns))
+            .unwrap();
         instance.enter_initialization_mode().unwrap();
         instance.exit_initialization_mode().unwrap();
         assert!((instance.model().heading() - 0.5).abs() < 1e-12);

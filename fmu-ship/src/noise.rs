@@ -54,7 +54,10 @@ impl Xoshiro256StarStar {
 
     /// A generator with an explicit state (must not be all zero).
     pub fn from_state(state: [u64; 4]) -> Self {
-        assert!(Self::is_valid_state(&state), "xoshiro256** state must not be all zero");
+        assert!(
+            Self::is_valid_state(&state),
+            "xoshiro256** state must not be all zero"
+        );
         Self { state }
     }
 
@@ -108,7 +111,9 @@ impl NormalGenerator {
     /// sample the method can give.
     pub fn check_state(&self) -> Result<(), String> {
         if !Xoshiro256StarStar::is_valid_state(&self.uniform.state) {
-            return Err("the noise generator state is all zero (it would never give a sample)".into());
+            return Err(
+                "the noise generator state is all zero (it would never give a sample)".into(),
+            );
         }
         match self.spare {
             Some(spare) if !(spare.abs() <= LARGEST_STANDARD_NORMAL) => Err(format!(

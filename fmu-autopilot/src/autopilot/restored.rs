@@ -20,13 +20,17 @@ impl Autopilot {
         let initialized = self.run.is_some();
         match restored {
             Restored::BeforeInitialization if initialized || self.configuration.is_some() => {
-                return Err("the autopilot is initialized, but its FMI state says it is not".into());
+                return Err(
+                    "the autopilot is initialized, but its FMI state says it is not".into(),
+                );
             }
             Restored::BeforeInitialization if self.outputs != Outputs::default() => {
                 return Err("before initialization the outputs must be 0 and false".into());
             }
             Restored::Initialized { .. } if !initialized => {
-                return Err("the autopilot is not initialized, but its FMI state says it is".into());
+                return Err(
+                    "the autopilot is not initialized, but its FMI state says it is".into(),
+                );
             }
             _ => {}
         }
@@ -64,7 +68,9 @@ impl Autopilot {
             let variable = description
                 .by_name(name)
                 .ok_or_else(|| format!("the model description has no '{name}'"))?;
-            if variable.min.is_some_and(|min| value < min) || variable.max.is_some_and(|max| value > max) {
+            if variable.min.is_some_and(|min| value < min)
+                || variable.max.is_some_and(|max| value > max)
+            {
                 return Err(format!(
                     "the design of the last sample: '{name}' {value} is outside the min/max of the model description"
                 ));
@@ -90,8 +96,8 @@ impl Autopilot {
             let due = time - 1e-9 * run.sample_period;
             let rounding = 2.0 * time_tolerance(time);
             let next = self.sample_time(run, run.next_sample);
-            let last_taken_before = run.next_sample == 0
-                || self.sample_time(run, run.next_sample - 1) < due + rounding;
+            let last_taken_before =
+                run.next_sample == 0 || self.sample_time(run, run.next_sample - 1) < due + rounding;
             if !(next >= due - rounding && last_taken_before) {
                 return Err(format!(
                     "the sample clock ({} samples of {} s from {} s) is not at the communication point {time} s",
