@@ -74,12 +74,12 @@
        only at its sample instants, and they are held in between. -->
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="headingSetpoint" valueReference="0" causality="input" variability="continuous" description="Wanted heading phi_r, any range (e.g. [0, 2 pi)); a new value is reached the short way round">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="headingSetpoint" valueReference="0" causality="input" variability="continuous" description="Wanted heading phi_r, any representation within 1000 turns (e.g. [0, 2 pi), or unwrapped); a new value is reached the short way round">
+      <Real unit="rad" displayUnit="deg" start="0" min="-6283.185307179586" max="6283.185307179586"/>
     </ScalarVariable>
     <!-- 2 -->
-    <ScalarVariable name="heading" valueReference="1" causality="input" variability="continuous" description="Measured heading (gyrocompass), any range; the observer unwraps it">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+    <ScalarVariable name="heading" valueReference="1" causality="input" variability="continuous" description="Measured heading (gyrocompass), any representation within 1000 turns (wrapped or not); the observer unwraps it">
+      <Real unit="rad" displayUnit="deg" start="0" min="-6283.185307179586" max="6283.185307179586"/>
     </ScalarVariable>
     <!-- 3 -->
     <ScalarVariable name="rudderAngle" valueReference="2" causality="input" variability="continuous" description="Measured actual rudder angle delta (within +-90 deg); fed to the observer, so saturation and rate limits of the steering gear need no anti-windup">
@@ -250,7 +250,7 @@
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="closedLoopStable" valueReference="4" causality="calculatedParameter" variability="fixed" initial="calculated" description="All poles of the paper's linear closed loop of section 4 (eq. 43; observer fed with u, T_E lag) lie in the open left half plane">
+    <ScalarVariable name="closedLoopStable" valueReference="4" causality="calculatedParameter" variability="fixed" initial="calculated" description="All poles of the paper's linear closed loop of section 4 (eq. 43; observer fed with u, T_E lag) lie in the open left half plane, and samplePeriod is short enough for that continuous analysis to hold (hold and one-sample delay, 1.5 samplePeriod, lag the phase at the gain crossover by less than the phase margin; false with a warning otherwise)">
       <Boolean/>
     </ScalarVariable>
     <!-- 46 -->
@@ -310,7 +310,7 @@
       <Real/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="implementedClosedLoopStable" valueReference="6" causality="calculatedParameter" variability="fixed" initial="calculated" description="All poles of the loop as implemented: observer fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, continuous-time, linearized lie in the open left half plane">
+    <ScalarVariable name="implementedClosedLoopStable" valueReference="6" causality="calculatedParameter" variability="fixed" initial="calculated" description="All poles of the loop as implemented: observer fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, continuous-time, linearized lie in the open left half plane, and samplePeriod is short enough for that continuous analysis to hold (as for closedLoopStable, at both break points)">
       <Boolean/>
     </ScalarVariable>
     <!-- 61 -->

@@ -8,10 +8,12 @@
 pub mod api;
 pub mod closed_loop;
 pub mod fmu_file;
+pub mod fmu_state;
 pub mod host;
 pub mod platform_checks;
 pub mod rng;
 pub mod statistics;
+pub mod watchdog;
 
 pub use api::Fmi2Api;
 pub use host::{Log, Slave};

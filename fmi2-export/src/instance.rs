@@ -43,8 +43,9 @@ pub struct Instance<M: Model> {
     /// The communication point the next fmi2DoStep starts from.
     pub(crate) time: f64,
     /// In initialization mode: the model as exit would make it, so that outputs and
-    /// calculated parameters read before exit are computed from the current knowns.
-    pub(crate) initialized_view: Option<M>,
+    /// calculated parameters read before exit are computed from the current knowns, or
+    /// the rule that keeps initialization from succeeding.
+    pub(crate) initialized_view: Option<Result<M, String>>,
     /// Value references of the Real outputs, checked for finiteness after every step.
     real_outputs: Arc<[u32]>,
     /// The FMU states handed out (freed with the instance at the latest).
@@ -117,16 +118,7 @@ impl<M: Model> Instance<M> {
 
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> CallResult {
         self.require(Call::SetupExperiment)?;
-        if !start_time.is_finite() {
-            return Err(CallError::Refused(format!("startTime must be finite, got {start_time}")));
-        }
-        if let Some(stop) = stop_time {
-            if !stop.is_finite() || stop < start_time {
-                return Err(CallError::Refused(format!(
-                    "stopTime must be finite and >= startTime ({start_time}), got {stop}"
-                )));
-            }
-        }
+        check_experiment(start_time, stop_time).map_err(CallError::Refused)?;
         self.experiment = Experiment { start_time, stop_time };
         self.time = start_time;
         Ok(())
@@ -149,6 +141,9 @@ impl<M: Model> Instance<M> {
             v.access_type() == BaseType::Real && model.get_real(v.value_reference).is_some_and(|x| !x.is_finite())
         }) {
             return Err(CallError::Refused(format!("cannot initialize: '{}' would not be finite", v.name)));
+        }
+        for warning in model.initialization_warnings() {
+            self.logger.warning(&format!("fmi2ExitInitializationMode: {warning}"));
         }
         self.model = model;
         self.initialized_view = None;
@@ -237,9 +232,31 @@ impl<M: Model> Instance<M> {
 }
 
 /// How far a communication point may be from the FMU's time and still count as the
-/// same: rounding drift of a master that adds step sizes up, nothing more.
+/// same: the rounding of a master that computes its time another way than the FMU
+/// (t0 + k h against the FMU's previous point + h differ by at most one ulp of t,
+/// measured for t0 up to 1e12 s), with a margin: four ulp of `time`, and nothing more
+/// at any magnitude (at t = 1.7e9 s that is 1 microsecond; at t = 0 it is exact).
 pub fn time_tolerance(time: f64) -> f64 {
-    1e-9 * time.abs().max(1.0)
+    4.0 * ulp(time)
+}
+
+/// The distance from |x| to the next larger f64.
+fn ulp(x: f64) -> f64 {
+    let x = x.abs();
+    x.next_up() - x
+}
+
+/// The rules of fmi2SetupExperiment's times.
+pub(crate) fn check_experiment(start_time: f64, stop_time: Option<f64>) -> Result<(), String> {
+    if !start_time.is_finite() {
+        return Err(format!("startTime must be finite, got {start_time}"));
+    }
+    if let Some(stop) = stop_time {
+        if !stop.is_finite() || stop < start_time {
+            return Err(format!("stopTime must be finite and >= startTime ({start_time}), got {stop}"));
+        }
+    }
+    Ok(())
 }
 
 /// A new model with the start values of the model description applied.

@@ -342,3 +342,154 @@ fn a_freed_fmu_state_stays_refused_even_when_its_memory_is_reused() {
         abi::free_instance::<C>(c);
     }
 }
+
+/// In initialization mode with parameters that break a rule across them (offset >
+/// 10 gain), the host reads back everything it set and every value that does not need
+/// initialization; only what initialization computes is refused, saying why, and the
+/// instance stays as it was. Once the host fixes the rule, everything reads.
+#[test]
+fn inconsistent_parameters_in_initialization_mode_still_read_back() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = instantiate(&f);
+    unsafe {
+        ok(abi::enter_initialization_mode::<C>(c));
+        ok(set_real(c, 3, 50.0));
+        ok(set_real(c, 0, 4.0));
+        ok(abi::set_integer::<C>(c, &0, 1, &0));
+        assert_eq!(get_real(c, 3), 50.0, "offset, as set");
+        assert_eq!(get_real(c, 2), 2.0, "gain, its start value");
+        assert_eq!(get_real(c, 0), 4.0, "u, as set");
+        assert_eq!(get_real(c, 4), 4.0, "doubleGain does not need initialization");
+        let mut mode = -1;
+        ok(abi::get_integer::<C>(c, &0, 1, &mut mode));
+        assert_eq!(mode, 0);
+        let mut explode = 7;
+        ok(abi::get_boolean::<C>(c, &0, 1, &mut explode));
+        assert_eq!(explode, fmi2False);
+        assert!(log.lines().is_empty(), "{:?}", log.lines());
+
+        let mut y = f64::NAN;
+        assert_eq!(abi::get_real::<C>(c, &1, 1, &mut y), fmi2Status::fmi2Error);
+        let errors = log.errors();
+        assert_eq!(errors.len(), 1, "{errors:?}");
+        assert!(errors[0].contains("'y' cannot be computed"), "{errors:?}");
+        assert!(errors[0].contains("offset 50 must not exceed 10 gain = 20"), "{errors:?}");
+        let mut steps = -1;
+        assert_eq!(abi::get_integer::<C>(c, &1, 1, &mut steps), fmi2Status::fmi2Error, "steps is computed");
+        assert_eq!(abi::component::<C>(c).unwrap().instance.state(), fmi2_export::machine::State::InitializationMode);
+
+        ok(set_real(c, 2, 5.0));
+        assert_eq!(get_real(c, 1), 50.0, "y once the rule holds");
+        ok(abi::exit_initialization_mode::<C>(c));
+        abi::free_instance::<C>(c);
+    }
+}
+
+/// A serialized state edited and re-sealed (the checksum is no secret) is accepted
+/// only when its content passes every rule the normal path keeps; otherwise
+/// fmi2DeSerializeFMUstate refuses it with one log line saying which rule, and the
+/// instance is left exactly as it was.
+#[test]
+fn a_resealed_state_with_edited_content_must_keep_every_rule() {
+    use serde_json::json;
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = ready(&f);
+    unsafe {
+        ok(abi::do_step::<C>(c, 0.0, 1.0, 1));
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::get_fmu_state::<C>(c, &mut state));
+        let bytes = serialize(c, state);
+        let untouched = resealed(&bytes, |_| {});
+        let mut copy: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::de_serialize_fmu_state::<C>(c, untouched.as_ptr() as *const fmi2Byte, untouched.len(), &mut copy));
+        ok(abi::free_fmu_state::<C>(c, &mut copy));
+
+        type Edit = fn(&mut serde_json::Value);
+        let forged: [(Edit, &str); 13] = [
+            (|j| j["model"]["offset"] = json!(1234.5), "the model cannot be rebuilt from it (a model whose own computation panics"),
+            (|j| j["state"] = json!("Fatal"), "the FMI state 'fatal'"),
+            (|j| j["state"] = json!("StepFailed"), "the FMI state 'step failed'"),
+            (|j| j["time"] = json!(-1.0), "time -1 is not a communication point"),
+            (|j| j["time"] = json!(10.5), "time 10.5 is not a communication point"),
+            (|j| j["state"] = json!("InitializationMode"), "time 1 is not a communication point"),
+            (|j| j["experiment"]["stop_time"] = json!(-5.0), "stopTime must be finite and >= startTime"),
+            (|j| j["experiment"]["start_time"] = json!(2.0), "time 1 is not a communication point"),
+            (|j| j["model"]["gain"] = json!(11.0), "'gain' must be <= 10"),
+            (|j| j["model"]["gain"] = json!(-2.0), "'gain' must be >= 0"),
+            (|j| j["model"]["gain"] = json!(0.0), "gain must be > 0"),
+            (|j| j["model"]["mode"] = json!(1), "'mode' 1 is not one of the enumeration items"),
+            (|j| j["model"]["steps"] = json!(-3), "steps -3 cannot be reached"),
+        ];
+        let instance_before = serialize(c, state);
+        for (edit, rule) in forged {
+            log.clear();
+            let edited = resealed(&bytes, edit);
+            let mut restored: fmi2FMUstate = std::ptr::null_mut();
+            let status = abi::de_serialize_fmu_state::<C>(c, edited.as_ptr() as *const fmi2Byte, edited.len(), &mut restored);
+            let errors = log.errors();
+            assert_eq!(status, fmi2Status::fmi2Error, "{rule}: {errors:?}");
+            assert!(restored.is_null());
+            assert_eq!(errors.len(), 1, "{errors:?}");
+            assert!(errors[0].contains("its content breaks a rule") && errors[0].contains(rule), "{rule}: {errors:?}");
+        }
+        let mut now: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::get_fmu_state::<C>(c, &mut now));
+        assert_eq!(serialize(c, now), instance_before, "a refused state changed the instance");
+        ok(abi::do_step::<C>(c, 1.0, 1.0, 1));
+
+        // An edit that keeps every rule is a state the FMU could be in: accepted.
+        let edited = resealed(&bytes, |j| j["model"]["y"] = json!(-4.25));
+        let mut restored: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::de_serialize_fmu_state::<C>(c, edited.as_ptr() as *const fmi2Byte, edited.len(), &mut restored));
+        ok(abi::set_fmu_state::<C>(c, restored));
+        assert_eq!(get_real(c, 1), -4.25);
+        for mut s in [state, copy, now, restored] {
+            let _ = abi::free_fmu_state::<C>(c, &mut s);
+        }
+        abi::free_instance::<C>(c);
+    }
+}
+
+/// FMI 2.0 message syntax: '#' starts a variable reference, so a literal '#' from the
+/// importer's text (here a GUID and a log category) reaches the logger as '##'.
+#[test]
+fn a_literal_hash_in_a_log_message_is_written_twice() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let name = CString::new("x").unwrap();
+    let wrong = CString::new("{guid#r1#with#hashes}").unwrap();
+    let c = unsafe { abi::instantiate::<C>(name.as_ptr(), fmi2CoSimulation, wrong.as_ptr(), std::ptr::null(), &f, 0, 0) };
+    assert!(c.is_null());
+    let errors = log.errors();
+    assert!(errors[0].contains("fmuGUID {guid#r1#with##hashes} does not match"), "{errors:?}");
+    log.clear();
+    let c = ready(&f);
+    let category = CString::new("log#Calls").unwrap();
+    unsafe {
+        assert_eq!(abi::set_debug_logging::<C>(c, 1, 1, &category.as_ptr()), fmi2Status::fmi2Error);
+        abi::free_instance::<C>(c);
+    }
+    let errors = log.errors();
+    assert!(errors[0].contains("unknown log category 'log##Calls'"), "{errors:?}");
+}
+
+/// A model's initialization warnings are logged, one line each, by a successful
+/// fmi2ExitInitializationMode.
+#[test]
+fn initialization_warnings_are_logged_and_initialization_succeeds() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = instantiate(&f);
+    unsafe {
+        ok(abi::enter_initialization_mode::<C>(c));
+        ok(set_real(c, 0, 200.0));
+        ok(abi::exit_initialization_mode::<C>(c));
+        abi::free_instance::<C>(c);
+    }
+    let lines = log.lines();
+    assert_eq!(lines.len(), 1, "{lines:?}");
+    assert_eq!((lines[0].1, lines[0].2.as_str()), (fmi2Status::fmi2Warning as i32, "logStatusWarning"));
+    assert_eq!(lines[0].3, "fmi2ExitInitializationMode: u = 200 is more than 100");
+}

@@ -122,6 +122,32 @@ impl WaveState {
     }
 }
 
+impl ControllerState {
+    /// `Err` unless the wave filter's memory is one `design` can leave behind: there
+    /// exactly when the filter is on, finite, its frequency in range and its observer
+    /// the one the design gives for that frequency (for a restored FMU state).
+    pub fn check_wave_state(&self, design: &Design) -> Result<(), String> {
+        match (&self.wave, design.estimator.is_some()) {
+            (None, false) => Ok(()),
+            (Some(wave), true) => {
+                let frequency = wave.observer.wave_frequency;
+                let finite = wave.estimates.iter().chain(&wave.measurement).all(|x| x.is_finite());
+                if !(finite && wave.estimator.is_finite()) {
+                    Err("the wave filter's state is not finite".into())
+                } else if !(frequency > 0.0 && frequency <= 3.0 && wave.estimator.frequency > 0.0 && wave.estimator.frequency <= 3.0) {
+                    Err(format!("the wave frequency {frequency} rad/s is outside (0, 3]"))
+                } else if design.wave_observer(frequency).as_ref() != Some(&wave.observer) {
+                    Err("the wave observer is not the one the design gives for its frequency".into())
+                } else {
+                    Ok(())
+                }
+            }
+            (None, true) => Err("waveFilter is on, but the controller has no wave state".into()),
+            (Some(_), false) => Err("waveFilter is off, but the controller has a wave state".into()),
+        }
+    }
+}
+
 impl Design {
     fn wave_observer(&self, wave_frequency: f64) -> Option<WaveObserver> {
         let p = &self.parameters;

@@ -35,6 +35,7 @@ pub mod loop_analysis;
 pub mod observer;
 pub mod parameters;
 pub mod polynomial;
+pub mod sampling_bound;
 pub mod signals;
 pub mod tuning_parameters;
 pub mod wave_frequency;

@@ -156,6 +156,15 @@ impl PidAutopilot {
         Ok(())
     }
 
+    /// For `restored`: the clock, whether the last sample's design is the one its
+    /// parameters give, and whether a controller state exists.
+    pub(crate) fn run_summary(&self) -> Option<(&SampleClock, bool, bool)> {
+        self.run.as_ref().map(|run| {
+            let current = run.design.parameters.validate().is_ok() && run.design == Design::new(&run.design.parameters);
+            (&run.clock, current, run.state.is_some())
+        })
+    }
+
     /// Whether [`PidAutopilot::step`] takes this step (bounded work per call).
     pub fn check_step(&self, time: f64, step_size: f64) -> Result<(), String> {
         match self.run.as_ref() {

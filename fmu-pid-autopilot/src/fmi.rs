@@ -128,6 +128,10 @@ impl Model for PidAutopilot {
     fn step(&mut self, time: f64, step_size: f64) -> Result<(), String> {
         PidAutopilot::step(self, time, step_size)
     }
+
+    fn check_restored(&self, restored: fmi2_export::Restored) -> Result<(), String> {
+        PidAutopilot::check_restored(self, restored)
+    }
 }
 
 #[cfg(test)]

@@ -25,6 +25,7 @@ pub use interface::{GUID, MODEL_IDENTIFIER};
 pub mod autopilot;
 pub mod controller;
 mod fmi;
+mod restored;
 pub mod gains;
 pub mod parameters;
 pub mod signals;
