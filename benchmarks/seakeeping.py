@@ -45,52 +45,85 @@ AUTOPILOTS = {
 }
 
 
-def setpoint(t):
-    return COURSE + (CHANGE if t >= SETTLE + HOLD else 0.0)
+def course_keeping(ship_fmu, autopilot_fmu, condition, hs, seed, spectrum="linear", autopilot_parameters=None,
+                   settle=SETTLE, hold=HOLD, turn=TURN, autopilot_outputs=("rudderCommand",)):
+    """One run of the scenario: the closed-loop record and its figures (`metrics`)."""
+    ship = dict(loadingCondition=condition, significantWaveHeight=hs, waveSeed=seed)
+    if spectrum != "linear":
+        ship["waveSpectrum"] = spectrum
+    run = closed_loop(ship_fmu, autopilot_fmu, stop_time=settle + hold + turn, step=STEP,
+                      setpoint=lambda t: COURSE + (CHANGE if t >= settle + hold else 0.0), ship_parameters=ship,
+                      autopilot_parameters=dict(autopilot_parameters or {}),
+                      ship_outputs=("heading", "rudderAngle", "lowFrequencyHeading"), autopilot_outputs=autopilot_outputs)
+    servo_law = "LadrcAutopilot" in str(autopilot_fmu)
+    return run, metrics(run, servo_law, settle, hold)
 
 
 def run_one(case):
     name, condition, hs, spectrum, seed = case
     fmu_name, parameters = AUTOPILOTS[name]
-    ship = dict(loadingCondition=condition, significantWaveHeight=hs, waveSeed=seed)
-    if spectrum != "linear":
-        ship["waveSpectrum"] = 2
-    outputs = ("rudderCommand",)
-    run = closed_loop(FMU / "NomotoShip.fmu", FMU / fmu_name, stop_time=SETTLE + HOLD + TURN, step=STEP,
-                      setpoint=setpoint, ship_parameters=ship, autopilot_parameters=dict(parameters),
-                      ship_outputs=("heading", "rudderAngle", "lowFrequencyHeading"), autopilot_outputs=outputs)
-    return case, metrics(run, "LADRC" in name)
+    _, figures = course_keeping(FMU / "NomotoShip.fmu", FMU / fmu_name, condition, hs, seed, spectrum, parameters)
+    return case, figures
 
 
-def metrics(run, servo_law):
+def metrics(run, servo_law, settle=SETTLE, hold_time=HOLD):
     t = run["time"]
     lf = np.unwrap(run["lowFrequencyHeading"])
     rudder = run["rudderAngle"]
-    hold = (t >= SETTLE) & (t < SETTLE + HOLD)
+    hold = (t >= settle) & (t < settle + hold_time)
     error = lf[hold] - COURSE
     rates = np.abs(np.diff(rudder)) / STEP
     limit = min(SERVO_RATE_LIMIT, SHIP_RATE_LIMIT) if servo_law else SHIP_RATE_LIMIT
-    after = t >= SETTLE + HOLD
+    after = t >= settle + hold_time
     overshoot = max(0.0, np.max(lf[after] - (COURSE + CHANGE)))
     return dict(
         lf_error_rms=np.sqrt(np.mean(error**2)) / DEG,
         rudder_rms=np.sqrt(np.mean(rudder[hold] ** 2)) / DEG,
-        travel=np.sum(np.abs(np.diff(rudder[hold]))) / DEG / (HOLD / 3600),
+        travel=np.sum(np.abs(np.diff(rudder[hold]))) / DEG / (hold_time / 3600),
         rate_limited=np.mean(rates[hold[1:]] >= 0.95 * limit),
         overshoot=overshoot / DEG,
     )
 
 
-def calm_turn(name, condition):
+def calm_turn(name, condition, fmu_dir=FMU):
     """Time to 98 % and overshoot of a 20 deg turn in calm water."""
     fmu_name, parameters = AUTOPILOTS[name]
-    run = closed_loop(FMU / "NomotoShip.fmu", FMU / fmu_name, stop_time=400.0, step=STEP, setpoint=CHANGE,
+    run = closed_loop(fmu_dir / "NomotoShip.fmu", fmu_dir / fmu_name, stop_time=400.0, step=STEP, setpoint=CHANGE,
                       ship_parameters=dict(loadingCondition=condition, initialHeading=0.0),
                       autopilot_parameters=dict(parameters), ship_outputs=("lowFrequencyHeading",),
                       autopilot_outputs=("rudderCommand",))
     heading = np.unwrap(run["lowFrequencyHeading"])
     reached = np.nonzero(heading >= 0.98 * CHANGE)[0]
     return (run["time"][reached[0]] if len(reached) else math.inf), max(0.0, heading.max() - CHANGE) / DEG
+
+
+def figure(path, seed=1, condition=9):
+    """Heading error and rudder at Hs 7 m, full load: filter off, filter on, PID."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    cases = [("LADRC paper (filter off)", "tab:red"), ("LADRC wave filter", "tab:blue"), ("PID + wave filter", "tab:green")]
+    fig, axes = plt.subplots(2, 1, figsize=(12, 7), sharex=True)
+    for name, colour in cases:
+        fmu_name, parameters = AUTOPILOTS[name]
+        run, m = course_keeping(FMU / "NomotoShip.fmu", FMU / fmu_name, condition, 7.0, seed, "linear", parameters)
+        t = run["time"]
+        error = np.unwrap(run["lowFrequencyHeading"]) - (COURSE + np.where(t >= SETTLE + HOLD, CHANGE, 0.0))
+        label = f"{name}: LF error {m['lf_error_rms']:.2f} deg RMS, travel {m['travel']:.0f} deg/h"
+        axes[0].plot(t, error / DEG, color=colour, lw=0.7, label=label)
+        axes[1].plot(t, run["rudderAngle"] / DEG, color=colour, lw=0.5, label=name)
+    axes[0].set_ylim(-6, 6)
+    axes[0].set_ylabel("LF heading error [deg]")
+    axes[1].set_ylabel("rudder angle [deg]")
+    axes[1].set_xlabel(f"time [s] (course keeping {SETTLE:.0f}-{SETTLE + HOLD:.0f} s, then a 20 deg course change)")
+    for a in axes:
+        a.grid(True, lw=0.3)
+    axes[0].legend(loc="upper left", fontsize=8)
+    fig.suptitle(f"NomotoShip, loading condition {condition}, Hs 7 m (linear wave model, seed {seed}), 0.1 s loop")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
 
 
 def main():
@@ -101,7 +134,11 @@ def main():
     parser.add_argument("--spectra", nargs="*", default=["linear", "jonswap"])
     parser.add_argument("--autopilots", nargs="*", default=list(AUTOPILOTS))
     parser.add_argument("--csv", default=str(ROOT / "target" / "seakeeping.csv"))
+    parser.add_argument("--figure", help="write the Hs 7 m figure (filter off / on / PID) to this path and stop")
     args = parser.parse_args()
+    if args.figure:
+        figure(args.figure)
+        return
     autopilots = [a for a in args.autopilots if (FMU / AUTOPILOTS[a][0]).exists()]
     cases = [(a, c, hs, sp, seed) for a in autopilots for c in args.conditions for hs in args.seas
              for sp in args.spectra for seed in range(1, args.seeds + 1)]

@@ -12,7 +12,8 @@ from shipcosim import closed_loop
 from shipcosim.metrics import turn_metrics
 
 DEG = math.pi / 180
-PAPER_GAINS = dict(observerBandwidth=0.3, controlBandwidth=0.04, controlGain=0.00065,
+# The paper's controller: LadrcAutopilot with the wave filter off.
+PAPER_GAINS = dict(waveFilter=False, observerBandwidth=0.3, controlBandwidth=0.04, controlGain=0.00065,
                    servoRateLimit=0.05, servoGain=20.0)
 DRAFTS = {12.8: 9, 9.5: 4, 6.8: 2}  # draft [m] -> loadingCondition (Table 5 order)
 

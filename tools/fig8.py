@@ -5,9 +5,12 @@ with FMPy: a 1 rad setpoint step, drafts 12.8, 9.5 and 6.8 m, one parameter set
     .venv/bin/python tools/fig8.py            # writes target/paper/fig8.{png,csv}, fig8-metrics.md
     .venv/bin/python tools/fig8.py --docs     # also refreshes docs/fig8.png and docs/fig8-metrics.md
 
-Hs = 7 m is run twice: with the default NomotoShip sea, where the wave model's output
-both drives the yaw (eq. 3) and adds about 1 deg of wave-frequency heading to the
-measured heading, and with the paper's reading of eq. 3 alone (waveHeadingGain = 0).
+The paper's controller is LadrcAutopilot with waveFilter = false. Hs = 7 m is run
+with the paper's reading of eq. 3 alone (waveHeadingGain = 0) and with the default
+NomotoShip sea, where the wave model's output both drives the yaw (eq. 3) and adds
+about 1 deg of wave-frequency heading to the measured heading; the default sea once
+more with the wave filter on (LadrcAutopilot's default: the paper's gains in calm water,
+the wave-filtering observer in a seaway).
 """
 
 import argparse
@@ -29,11 +32,15 @@ from shipcosim.metrics import activity_metrics, turn_metrics  # noqa: E402
 DEG = math.pi / 180
 PAPER_GAINS = dict(observerBandwidth=0.3, controlBandwidth=0.04, controlGain=0.00065,
                    servoRateLimit=0.05, servoGain=20.0)
+PAPER = dict(PAPER_GAINS, waveFilter=False)
+WAVE_FILTER = dict(PAPER_GAINS, waveFilter=True)
 DRAFTS = {12.8: 9, 9.5: 4, 6.8: 2}
+# sea: (ship parameters, autopilot parameters)
 SEAS = {
-    "calm": dict(significantWaveHeight=0.0),
-    "Hs 7 m, eq. 3 only": dict(significantWaveHeight=7.0, waveSeed=1, waveHeadingGain=0.0),
-    "Hs 7 m, default sea": dict(significantWaveHeight=7.0, waveSeed=1),
+    "calm": (dict(significantWaveHeight=0.0), PAPER),
+    "Hs 7 m, eq. 3 only": (dict(significantWaveHeight=7.0, waveSeed=1, waveHeadingGain=0.0), PAPER),
+    "Hs 7 m, default sea": (dict(significantWaveHeight=7.0, waveSeed=1), PAPER),
+    "Hs 7 m, default sea, wave filter": (dict(significantWaveHeight=7.0, waveSeed=1), WAVE_FILTER),
 }
 STOP, STEP, SETPOINT = 600.0, 0.1, 1.0
 HOLD_FROM = 300.0  # course-keeping statistics over 300..600 s, after the turn
@@ -42,9 +49,9 @@ HOLD_FROM = 300.0  # course-keeping statistics over 300..600 s, after the turn
 def run_all(ship_fmu, autopilot_fmu):
     return {
         (sea, draft): closed_loop(ship_fmu, autopilot_fmu, stop_time=STOP, step=STEP, setpoint=SETPOINT,
-                                  ship_parameters=dict(loadingCondition=condition, **parameters),
-                                  autopilot_parameters=PAPER_GAINS)
-        for sea, parameters in SEAS.items()
+                                  ship_parameters=dict(loadingCondition=condition, **ship),
+                                  autopilot_parameters=autopilot)
+        for sea, (ship, autopilot) in SEAS.items()
         for draft, condition in DRAFTS.items()
     }
 
@@ -96,7 +103,7 @@ def plot(runs, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    figure, axes = plt.subplots(2, len(SEAS), figsize=(15, 7.5), sharex=True)
+    figure, axes = plt.subplots(2, len(SEAS), figsize=(19, 7.5), sharex=True)
     for column, sea in enumerate(SEAS):
         for draft in DRAFTS:
             run = runs[sea, draft]
@@ -112,7 +119,8 @@ def plot(runs, path):
             a.grid(True, lw=0.3)
         axes[0, column].legend(loc="lower right", fontsize=8)
     figure.suptitle("Fig. 8 reproduced: LadrcAutopilot + NomotoShip (FMI 2.0 CS, FMPy), 1 rad setpoint step, "
-                    "wo 0.3, wc 0.04, b0 0.00065, k1 0.05, k2 20")
+                    "wo 0.3, wc 0.04, b0 0.00065, k1 0.05, k2 20; the paper's controller (waveFilter off) "
+                    "and, right, the wave filter on")
     figure.tight_layout()
     figure.savefig(path, dpi=110)
     plt.close(figure)
