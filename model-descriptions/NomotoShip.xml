@@ -8,7 +8,7 @@
   fmiVersion="2.0"
   modelName="NomotoShip"
   guid="@GUID@"
-  description="First-order Nomoto ship with rate- and angle-limited steering machine and Pierson-Moskowitz wave disturbance (Li, Cao, Li 2018, eqs. 1-11)"
+  description="First-order Nomoto ship with rate- and angle-limited steering machine and Pierson-Moskowitz wave disturbance (Li, Cao, Li 2018, eqs. 1-11), or a JONSWAP sea seen at encounter frequencies"
   version="0.1.0"
   author="The LADRC ship autopilot FMU authors"
   copyright="Copyright (c) 2026 The LADRC ship autopilot FMU authors"
@@ -56,6 +56,12 @@
         <Item name="full_10_9m" value="7" description="draft 10.9 m, 6.945 m/s"/>
         <Item name="full_11_4m" value="8" description="draft 11.4 m, 6.945 m/s"/>
         <Item name="full_12_8m" value="9" description="draft 12.8 m, 6.945 m/s"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="WaveSpectrum" description="How the sea is made">
+      <Enumeration>
+        <Item name="linearModel" value="1" description="the paper's second-order linear wave model driven by white noise (eqs. 8, 10), fitted to the Pierson-Moskowitz spectrum; no encounter shift"/>
+        <Item name="jonswap" value="2" description="a JONSWAP spectrum (DNV-RP-C205) as a sum of waveComponents seeded harmonics seen at their encounter frequencies, scaled to the variance of the linear model's y_w"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -174,7 +180,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 27 -->
-    <ScalarVariable name="shipSpeed" valueReference="43" causality="calculatedParameter" variability="fixed" initial="calculated" description="Speed of the loading condition (0 when custom)">
+    <ScalarVariable name="loadingConditionSpeed" valueReference="43" causality="calculatedParameter" variability="fixed" initial="calculated" description="Speed of the loading condition in Table 5 (0 when custom); the encounter frequency uses shipSpeed">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 28 -->
@@ -184,6 +190,30 @@
     <!-- 29 -->
     <ScalarVariable name="waveGain" valueReference="45" causality="calculatedParameter" variability="fixed" initial="calculated" description="Gain Kw = 2 lambda wp sqrt(S(wp)) of the linear wave model (0 in calm water)">
       <Real/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="waveSpectrum" valueReference="2" causality="parameter" variability="fixed" description="The sea: linearModel (the paper's, default) or jonswap (harmonics at their encounter frequencies)">
+      <Enumeration declaredType="WaveSpectrum" start="1"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="jonswapGamma" valueReference="32" causality="parameter" variability="fixed" description="Peak enhancement factor gamma of the JONSWAP spectrum (1 = Pierson-Moskowitz; used when waveSpectrum = jonswap)">
+      <Real start="3.3" min="1" max="5"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="waveComponents" valueReference="3" causality="parameter" variability="fixed" description="Number of harmonics of the JONSWAP sea, one per equal-energy band (used when waveSpectrum = jonswap)">
+      <Integer start="200" min="100" max="5000"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="shipSpeed" valueReference="33" causality="parameter" variability="fixed" description="Speed through the water U for the encounter frequency of the JONSWAP sea (default: 6.945 m/s, the default loading condition's speed in Table 5)">
+      <Real unit="m/s" start="6.945" min="0" max="25"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="waveDirection" valueReference="34" causality="parameter" variability="fixed" description="Direction the waves travel towards, in the heading frame (0 = north, clockwise); pi with heading 0 is head seas (used when waveSpectrum = jonswap)">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="peakEncounterFrequency" valueReference="9" causality="output" variability="continuous" initial="calculated" description="Frequency at which the ship meets the spectrum's peak now, |wp - wp^2 U cos(beta) / g| (jonswap); wavePeakFrequency for linearModel (no encounter shift); 0 in calm water">
+      <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
 
@@ -197,6 +227,7 @@
       <Unknown index="7" dependencies=""/>
       <Unknown index="8" dependencies=""/>
       <Unknown index="9" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2"/>
@@ -213,6 +244,7 @@
       <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
+      <Unknown index="35"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

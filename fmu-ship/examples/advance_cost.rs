@@ -1,12 +1,15 @@
 //! Prints the cost of `Ship::advance(0.1)` (ten internal steps at the default 0.01 s)
-//! in calm water and at Hs = 7 m: `cargo run --release -p fmu-ship --example advance_cost`.
+//! in calm water and at Hs = 7 m, with the linear wave model and with the JONSWAP sea
+//! (200 harmonics, head seas at 6.945 m/s, the ship weaving so the encounter
+//! frequencies change every cell): `cargo run --release -p fmu-ship --example advance_cost [steps]`.
 
 use fmu_ship::{Ship, ShipParameters};
 use std::time::Instant;
 
-fn cost(significant_wave_height: f64) -> f64 {
-    let mut ship = Ship::with_parameters(ShipParameters { significant_wave_height, ..Default::default() })
-        .expect("valid parameters");
+fn cost(significant_wave_height: f64, wave_spectrum: i32) -> f64 {
+    let mut ship =
+        Ship::with_parameters(ShipParameters { significant_wave_height, wave_spectrum, ..Default::default() })
+            .expect("valid parameters");
     ship.initialize(0.0).expect("initialize");
     let steps: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(500_000);
     let mut best = f64::INFINITY;
@@ -24,6 +27,8 @@ fn cost(significant_wave_height: f64) -> f64 {
 }
 
 fn main() {
-    println!("Ship::advance(0.1), calm water: {:.0} ns", cost(0.0));
-    println!("Ship::advance(0.1), Hs = 7 m:   {:.0} ns", cost(7.0));
+    use fmu_ship::parameters::{JONSWAP, LINEAR_MODEL};
+    println!("Ship::advance(0.1), calm water:         {:.0} ns", cost(0.0, LINEAR_MODEL));
+    println!("Ship::advance(0.1), Hs = 7 m, linear:   {:.0} ns", cost(7.0, LINEAR_MODEL));
+    println!("Ship::advance(0.1), Hs = 7 m, JONSWAP:  {:.0} ns", cost(7.0, JONSWAP));
 }

@@ -8,6 +8,7 @@
 //! x_w2'   = -wp^2 x_w1 - 2 lambda wp x_w2 + Kw n                 (eq. 10), y_w = x_w2
 //! ```
 
+use crate::harmonics::WaveSamples;
 use crate::steering::SteeringMachine;
 use crate::waves::LinearWaveModel;
 use serde::{Deserialize, Serialize};
@@ -77,24 +78,40 @@ impl ShipDynamics {
     /// white-noise sample n held.
     #[inline(always)]
     pub fn derivative(&self, state: &ShipState, rudder_command: f64, noise: f64) -> ShipState {
-        let wave_yaw_acceleration = self.wave_yaw_gain * state.wave_elevation_response;
-        let yaw_acceleration = (self.nomoto_gain * state.rudder_angle
-            - state.low_frequency_yaw_rate)
-            / self.nomoto_time_constant
-            + wave_yaw_acceleration;
         let (wave_integral_rate, wave_response_rate) = self.waves.derivative(
             state.wave_elevation_integral,
             state.wave_elevation_response,
             noise,
         );
         ShipState {
+            wave_elevation_integral: wave_integral_rate,
+            wave_elevation_response: wave_response_rate,
+            ..self.low_frequency_derivative(state, rudder_command, state.wave_elevation_response)
+        }
+    }
+
+    /// The derivative of psi_LF, r_LF and delta (eqs. 3, 5) with the wave output y_w
+    /// given; the wave states' rates are 0.
+    #[inline(always)]
+    fn low_frequency_derivative(
+        &self,
+        state: &ShipState,
+        rudder_command: f64,
+        wave_elevation_response: f64,
+    ) -> ShipState {
+        let wave_yaw_acceleration = self.wave_yaw_gain * wave_elevation_response;
+        let yaw_acceleration = (self.nomoto_gain * state.rudder_angle
+            - state.low_frequency_yaw_rate)
+            / self.nomoto_time_constant
+            + wave_yaw_acceleration;
+        ShipState {
             low_frequency_heading: state.low_frequency_yaw_rate,
             low_frequency_yaw_rate: yaw_acceleration,
             rudder_angle: self
                 .steering_machine
                 .rudder_rate(rudder_command, state.rudder_angle),
-            wave_elevation_integral: wave_integral_rate,
-            wave_elevation_response: wave_response_rate,
+            wave_elevation_integral: 0.0,
+            wave_elevation_response: 0.0,
         }
     }
 
@@ -112,6 +129,35 @@ impl ShipDynamics {
         let k2 = f(&state.advanced(k1, step / 2.0));
         let k3 = f(&state.advanced(k2, step / 2.0));
         let k4 = f(&state.advanced(k3, step));
+        Self::combine(state, [k1, k2, k3, k4], step, &self.steering_machine)
+    }
+
+    /// The RK4 step of psi_LF, r_LF and delta in a sea given as y_w at the start,
+    /// middle and end of the step (the harmonic sea, harmonics.rs); the wave states
+    /// are left as they are (the caller sets y_w to `wave.end`).
+    pub fn runge_kutta_step_in_sea(
+        &self,
+        state: &ShipState,
+        rudder_command: f64,
+        wave: WaveSamples,
+        step: f64,
+    ) -> ShipState {
+        let f = |x: &ShipState, y_w| self.low_frequency_derivative(x, rudder_command, y_w);
+        let k1 = f(state, wave.start);
+        let k2 = f(&state.advanced(k1, step / 2.0), wave.middle);
+        let k3 = f(&state.advanced(k2, step / 2.0), wave.middle);
+        let k4 = f(&state.advanced(k3, step), wave.end);
+        Self::combine(state, [k1, k2, k3, k4], step, &self.steering_machine)
+    }
+
+    /// x + step/6 (k1 + 2 k2 + 2 k3 + k4), then the rudder angle limit.
+    #[inline(always)]
+    fn combine(
+        state: &ShipState,
+        [k1, k2, k3, k4]: [ShipState; 4],
+        step: f64,
+        steering_machine: &SteeringMachine,
+    ) -> ShipState {
         let (x, k1, k2, k3, k4) = (
             state.to_array(),
             k1.to_array(),
@@ -122,7 +168,7 @@ impl ShipDynamics {
         let mut next = ShipState::from_array(std::array::from_fn(|i| {
             x[i] + step / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
         }));
-        next.rudder_angle = self.steering_machine.limit_angle(next.rudder_angle);
+        next.rudder_angle = steering_machine.limit_angle(next.rudder_angle);
         next
     }
 }

@@ -4,7 +4,10 @@
 //! both 1).
 
 use crate::loading::check_loading_condition;
-use crate::parameters::{must_be_finite, must_be_non_negative, must_be_positive, ShipParameters};
+use crate::parameters::{
+    check_jonswap_gamma, check_ship_speed, check_wave_components, check_wave_direction,
+    check_wave_spectrum, must_be_finite, must_be_non_negative, must_be_positive, ShipParameters,
+};
 use crate::ship::Ship;
 use crate::vr;
 use fmi2_export::model::Model;
@@ -47,7 +50,11 @@ impl Model for Ship {
             vr::EFFECTIVE_NOMOTO_GAIN => c.nomoto_gain,
             vr::EFFECTIVE_NOMOTO_TIME_CONSTANT => c.nomoto_time_constant,
             vr::DRAFT => c.draft,
-            vr::SHIP_SPEED => c.ship_speed,
+            vr::LOADING_CONDITION_SPEED => c.loading_condition_speed,
+            vr::JONSWAP_GAMMA => p.jonswap_gamma,
+            vr::SHIP_SPEED => p.ship_speed,
+            vr::WAVE_DIRECTION => p.wave_direction,
+            vr::PEAK_ENCOUNTER_FREQUENCY => self.peak_encounter_frequency(),
             vr::WAVE_PEAK_FREQUENCY => c.waves.peak_frequency,
             vr::WAVE_GAIN => c.waves.gain,
             _ => return None,
@@ -58,6 +65,8 @@ impl Model for Ship {
         match value_reference {
             vr::WAVE_SEED => Some(self.parameters().wave_seed),
             vr::LOADING_CONDITION => Some(self.parameters().loading_condition),
+            vr::WAVE_SPECTRUM => Some(self.parameters().wave_spectrum),
+            vr::WAVE_COMPONENTS => Some(self.parameters().wave_components),
             _ => None,
         }
     }
@@ -82,6 +91,9 @@ impl Model for Ship {
             vr::INITIAL_HEADING => (&mut p.initial_heading, must_be_finite),
             vr::INITIAL_YAW_RATE => (&mut p.initial_yaw_rate, must_be_finite),
             vr::INTERNAL_STEP_SIZE => (&mut p.internal_step_size, must_be_positive),
+            vr::JONSWAP_GAMMA => (&mut p.jonswap_gamma, check_jonswap_gamma),
+            vr::SHIP_SPEED => (&mut p.ship_speed, check_ship_speed),
+            vr::WAVE_DIRECTION => (&mut p.wave_direction, check_wave_direction),
             other => return Err(not_settable(other, self.get_real(other).is_some())),
         };
         rule(value)?;
@@ -96,6 +108,14 @@ impl Model for Ship {
             vr::LOADING_CONDITION => {
                 check_loading_condition(value)?;
                 p.loading_condition = value;
+            }
+            vr::WAVE_SPECTRUM => {
+                check_wave_spectrum(value)?;
+                p.wave_spectrum = value;
+            }
+            vr::WAVE_COMPONENTS => {
+                check_wave_components(value)?;
+                p.wave_components = value;
             }
             other => return Err(not_settable(other, false)),
         }
@@ -212,6 +232,13 @@ mod tests {
         );
         assert!(ship.set_integer(vr::LOADING_CONDITION, 10).is_err());
         assert!(ship.set_integer(vr::LOADING_CONDITION, -1).is_err());
+        assert!(ship.set_integer(vr::WAVE_SPECTRUM, 3).is_err());
+        assert!(ship.set_integer(vr::WAVE_COMPONENTS, 99).is_err());
+        assert!(ship.set_real(vr::JONSWAP_GAMMA, 0.5).is_err());
+        assert!(ship.set_real(vr::SHIP_SPEED, -1.0).is_err());
+        assert!(ship.set_real(vr::WAVE_DIRECTION, 7.0).is_err());
+        assert!(ship.set_real(vr::PEAK_ENCOUNTER_FREQUENCY, 1.0).is_err());
+        assert!(ship.set_real(vr::LOADING_CONDITION_SPEED, 1.0).is_err());
         assert!(ship.set_real(vr::HEADING, 1.0).is_err());
         assert!(ship.set_real(vr::WAVE_GAIN, 1.0).is_err());
         assert!(ship.set_real(999, 1.0).is_err());

@@ -31,6 +31,8 @@ mod interface {
 
 pub mod dynamics;
 mod fmi;
+pub mod harmonics;
+pub mod jonswap;
 pub mod loading;
 pub mod noise;
 pub mod parameters;

@@ -39,7 +39,39 @@ pub struct ShipParameters {
     pub initial_yaw_rate: f64,
     /// `internalStepSize` [s]: RK4 step and white-noise sample period.
     pub internal_step_size: f64,
+    /// `waveSpectrum`: [`LINEAR_MODEL`] (the paper's eqs. 8, 10) or [`JONSWAP`].
+    pub wave_spectrum: i32,
+    /// `jonswapGamma`: peak enhancement factor gamma of the JONSWAP spectrum.
+    pub jonswap_gamma: f64,
+    /// `waveComponents`: number N of harmonics of the JONSWAP sea.
+    pub wave_components: i32,
+    /// `shipSpeed` U [m/s]: speed through the water, for the encounter frequency.
+    pub ship_speed: f64,
+    /// `waveDirection` chi [rad]: the direction the waves travel towards, in the
+    /// heading's frame (gyro: 0 = north, clockwise).
+    pub wave_direction: f64,
 }
+
+/// `waveSpectrum` = linearModel: the paper's second-order linear wave model driven by
+/// white noise (eqs. 8, 10), fitted to the Pierson-Moskowitz spectrum.
+pub const LINEAR_MODEL: i32 = 1;
+/// `waveSpectrum` = jonswap: a JONSWAP spectrum (jonswap.rs) as a sum of harmonics seen
+/// at their encounter frequencies (harmonics.rs).
+pub const JONSWAP: i32 = 2;
+
+/// Default of `waveComponents`: 200 harmonics, each 0.5 % of the energy.
+pub const DEFAULT_WAVE_COMPONENTS: i32 = 200;
+/// The fewest and most harmonics allowed: fewer than 100 is a visibly lumpy spectrum,
+/// more than 5000 costs 25 x the default for nothing.
+pub const WAVE_COMPONENTS_RANGE: (i32, i32) = (100, 5000);
+/// gamma from 1 (Pierson-Moskowitz) to 5, the range of DNV-RP-C205's gamma(Tp, Hs)
+/// (section 3.5.5.5), in which Goda's A_gamma keeps the area within 1 % (tested).
+pub const JONSWAP_GAMMA_RANGE: (f64, f64) = (1.0, 5.0);
+/// Default of `shipSpeed` [m/s]: 6.945 m/s (13.5 kn), the speed of the default
+/// loading condition 9 (full load, Table 5), at which its K and T were identified.
+pub const DEFAULT_SHIP_SPEED: f64 = 6.945;
+/// The largest `shipSpeed` [m/s] (about 50 kn): beyond any displacement ship.
+pub const MAXIMUM_SHIP_SPEED: f64 = 25.0;
 
 /// Default of `waveHeadingGain` [rad/m]. At Hs = 7 m, std(y_w) = sqrt(Kw^2/(4 lambda
 /// wp)) = 1.063 m, so the wave-frequency heading has a standard deviation of
@@ -74,6 +106,11 @@ impl Default for ShipParameters {
             initial_heading: 0.0,
             initial_yaw_rate: 0.0,
             internal_step_size: 0.01,
+            wave_spectrum: LINEAR_MODEL,
+            jonswap_gamma: crate::jonswap::DEFAULT_GAMMA,
+            wave_components: DEFAULT_WAVE_COMPONENTS,
+            ship_speed: DEFAULT_SHIP_SPEED,
+            wave_direction: std::f64::consts::PI,
         }
     }
 }
@@ -84,6 +121,53 @@ pub fn must_be_positive(value: f64) -> Result<(), String> {
         Ok(())
     } else {
         Err("must be > 0".into())
+    }
+}
+
+/// Rule of `waveSpectrum`.
+pub fn check_wave_spectrum(value: i32) -> Result<(), String> {
+    if value == LINEAR_MODEL || value == JONSWAP {
+        Ok(())
+    } else {
+        Err(format!("must be {LINEAR_MODEL} (linearModel) or {JONSWAP} (jonswap), not {value}"))
+    }
+}
+
+/// Rule of `waveComponents`.
+pub fn check_wave_components(value: i32) -> Result<(), String> {
+    let (fewest, most) = WAVE_COMPONENTS_RANGE;
+    if (fewest..=most).contains(&value) {
+        Ok(())
+    } else {
+        Err(format!("must be in [{fewest}, {most}], not {value}"))
+    }
+}
+
+/// Rule of `jonswapGamma`.
+pub fn check_jonswap_gamma(value: f64) -> Result<(), String> {
+    let (low, high) = JONSWAP_GAMMA_RANGE;
+    if (low..=high).contains(&value) {
+        Ok(())
+    } else {
+        Err(format!("must be in [{low}, {high}]"))
+    }
+}
+
+/// Rule of `shipSpeed`.
+pub fn check_ship_speed(value: f64) -> Result<(), String> {
+    if (0.0..=MAXIMUM_SHIP_SPEED).contains(&value) {
+        Ok(())
+    } else {
+        Err(format!("must be in [0, {MAXIMUM_SHIP_SPEED}] m/s"))
+    }
+}
+
+/// Rule of `waveDirection`: one turn either way (a direction, not a count of turns).
+pub fn check_wave_direction(value: f64) -> Result<(), String> {
+    if value.abs() <= std::f64::consts::TAU {
+        Ok(())
+    } else {
+        Err("must be in [-2 pi, 2 pi]".into())
     }
 }
 
@@ -108,7 +192,7 @@ pub fn must_be_finite(value: f64) -> Result<(), String> {
 impl ShipParameters {
     /// Every single-parameter rule, each error prefixed with the FMI variable name.
     pub fn check(&self) -> Result<(), String> {
-        let rules: [(&str, Result<(), String>); 14] = [
+        let rules: [(&str, Result<(), String>); 19] = [
             (
                 "loadingCondition",
                 check_loading_condition(self.loading_condition),
@@ -138,6 +222,11 @@ impl ShipParameters {
                 "internalStepSize",
                 must_be_positive(self.internal_step_size),
             ),
+            ("waveSpectrum", check_wave_spectrum(self.wave_spectrum)),
+            ("jonswapGamma", check_jonswap_gamma(self.jonswap_gamma)),
+            ("waveComponents", check_wave_components(self.wave_components)),
+            ("shipSpeed", check_ship_speed(self.ship_speed)),
+            ("waveDirection", check_wave_direction(self.wave_direction)),
         ];
         for (name, rule) in rules {
             rule.map_err(|e| format!("{name}: {e}"))?;
@@ -163,8 +252,8 @@ pub struct CalculatedParameters {
     pub nomoto_time_constant: f64,
     /// `draft` [m], 0 when custom.
     pub draft: f64,
-    /// `shipSpeed` [m/s], 0 when custom.
-    pub ship_speed: f64,
+    /// `loadingConditionSpeed` [m/s] of Table 5, 0 when custom.
+    pub loading_condition_speed: f64,
     /// wp (`wavePeakFrequency`), lambda and Kw (`waveGain`).
     pub waves: LinearWaveModel,
 }
@@ -178,14 +267,14 @@ impl CalculatedParameters {
                 nomoto_gain: condition.nomoto_gain,
                 nomoto_time_constant: condition.nomoto_time_constant,
                 draft: condition.draft,
-                ship_speed: condition.ship_speed,
+                loading_condition_speed: condition.ship_speed,
                 waves,
             },
             None => Self {
                 nomoto_gain: parameters.nomoto_gain,
                 nomoto_time_constant: parameters.nomoto_time_constant,
                 draft: 0.0,
-                ship_speed: 0.0,
+                loading_condition_speed: 0.0,
                 waves,
             },
         }
@@ -247,7 +336,7 @@ mod tests {
     fn rules_reject_what_the_physics_forbids() {
         let base = ShipParameters::default();
         type Change = fn(&mut ShipParameters);
-        let cases: [(Change, &str); 8] = [
+        let cases: [(Change, &str); 19] = [
             (|p| p.nomoto_gain = 0.0, "nomotoGain: must be > 0"),
             (
                 |p| p.nomoto_time_constant = -1.0,
@@ -268,6 +357,17 @@ mod tests {
                 "significantWaveHeight: must be >= 0",
             ),
             (|p| p.loading_condition = 10, ""),
+            (|p| p.wave_spectrum = 0, "waveSpectrum: must be 1"),
+            (|p| p.wave_spectrum = 3, "waveSpectrum: must be 1"),
+            (|p| p.jonswap_gamma = 0.9, "jonswapGamma: must be in [1, 5]"),
+            (|p| p.jonswap_gamma = 5.5, "jonswapGamma: must be in [1, 5]"),
+            (|p| p.jonswap_gamma = f64::NAN, "jonswapGamma: must be in [1, 5]"),
+            (|p| p.wave_components = 99, "waveComponents: must be in [100, 5000]"),
+            (|p| p.wave_components = 5001, "waveComponents: must be in [100, 5000]"),
+            (|p| p.ship_speed = -0.1, "shipSpeed: must be in [0, 25] m/s"),
+            (|p| p.ship_speed = f64::INFINITY, "shipSpeed: must be in [0, 25] m/s"),
+            (|p| p.wave_direction = 6.3, "waveDirection: must be in [-2 pi, 2 pi]"),
+            (|p| p.wave_direction = f64::NAN, "waveDirection: must be in [-2 pi, 2 pi]"),
         ];
         for (change, message) in cases {
             let mut p = base.clone();
@@ -277,6 +377,24 @@ mod tests {
         }
         let mut p = base.clone();
         p.significant_wave_height = 0.0;
+        assert_eq!(p.check(), Ok(()));
+        // The edges of the ranges are allowed.
+        let p = ShipParameters {
+            wave_spectrum: JONSWAP,
+            jonswap_gamma: 1.0,
+            wave_components: 100,
+            ship_speed: 0.0,
+            wave_direction: -std::f64::consts::TAU,
+            ..base.clone()
+        };
+        assert_eq!(p.check(), Ok(()));
+        let p = ShipParameters {
+            jonswap_gamma: 5.0,
+            wave_components: 5000,
+            ship_speed: 25.0,
+            wave_direction: std::f64::consts::TAU,
+            ..base
+        };
         assert_eq!(p.check(), Ok(()));
     }
 
@@ -290,7 +408,7 @@ mod tests {
         };
         let c = CalculatedParameters::of(&p);
         assert_eq!((c.nomoto_gain, c.nomoto_time_constant), (0.05, 80.0));
-        assert_eq!((c.draft, c.ship_speed), (0.0, 0.0));
+        assert_eq!((c.draft, c.loading_condition_speed), (0.0, 0.0));
     }
 
     #[test]

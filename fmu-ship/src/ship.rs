@@ -32,9 +32,11 @@
 //! [`DEFAULT_WAVE_HEADING_GAIN`]: crate::parameters::DEFAULT_WAVE_HEADING_GAIN
 //! [`DEFAULT_WAVE_YAW_GAIN`]: crate::parameters::DEFAULT_WAVE_YAW_GAIN
 
-use crate::dynamics::ShipState;
-use crate::noise::{seed_from_integer, NormalGenerator};
-use crate::parameters::{self, CalculatedParameters, ShipParameters};
+use crate::dynamics::{ShipDynamics, ShipState};
+use crate::harmonics::{encounter_frequency, HarmonicSea, WaveSamples, RESYNC_CELLS};
+use crate::jonswap::harmonic_frequencies;
+use crate::noise::{seed_from_integer, NormalGenerator, Xoshiro256StarStar};
+use crate::parameters::{self, CalculatedParameters, ShipParameters, JONSWAP};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
@@ -42,9 +44,35 @@ use std::f64::consts::TAU;
 /// 0.01 s, about ten seconds of work. A longer step is refused (see [`Ship::check_step`]).
 pub const MAX_INTERNAL_STEPS_PER_CALL: f64 = 1e8;
 
-/// A step that ends within this fraction of dt before a cell boundary ends on it
+/// A step that ends within this fraction of dt of a cell boundary ends on it
 /// (h = 0.1 with dt = 0.01 is ten full cells, whatever the rounding of 0.1).
 const BOUNDARY_SNAP: f64 = 1e-9;
+
+/// Mixed into the seed for the JONSWAP sea's frequencies and phases, so they are a
+/// stream of their own ("JONSWAP!" in ASCII).
+const JONSWAP_STREAM: u64 = 0x4A4F_4E53_5741_5021;
+
+/// How a communication step of `step` from `elapsed` into a cell of length `cell`
+/// splits into cells: `boundaries` cell boundaries crossed (whole cells counted as an
+/// integer, issue 12), then `remainder` in [0, cell) into the last cell. An end within
+/// BOUNDARY_SNAP cell (or the rounding of elapsed + step) of a boundary is on it.
+pub fn split_into_cells(elapsed: f64, step: f64, cell: f64) -> (u64, f64) {
+    let end = elapsed + step;
+    let tolerance = (BOUNDARY_SNAP * cell).max(8.0 * f64::EPSILON * end);
+    let mut boundaries = (end / cell).floor();
+    let mut remainder = end - boundaries * cell;
+    if remainder < 0.0 {
+        boundaries -= 1.0;
+        remainder += cell;
+    }
+    if remainder >= cell - tolerance {
+        boundaries += 1.0;
+        remainder = 0.0;
+    } else if remainder <= tolerance {
+        remainder = 0.0;
+    }
+    (boundaries as u64, remainder)
+}
 
 /// The calculated parameters, refused when a sea too small for f64 (0 < Hs < ~1e-154 m)
 /// would make the wave peak frequency infinite and the wave gain NaN.
@@ -92,6 +120,8 @@ pub struct Ship {
     cell_index: u64,
     /// Time already integrated inside the current cell, in [0, dt).
     cell_elapsed: f64,
+    /// The JONSWAP sea (waveSpectrum = jonswap and Hs > 0), else None.
+    sea: Option<HarmonicSea>,
     start_time: f64,
     initialized: bool,
 }
@@ -121,6 +151,7 @@ impl Ship {
             noise_sample: 0.0,
             cell_index: 0,
             cell_elapsed: 0.0,
+            sea: None,
             start_time: 0.0,
             initialized: false,
         };
@@ -175,7 +206,42 @@ impl Ship {
         self.noise = NormalGenerator::new(seed_from_integer(self.parameters.wave_seed));
         self.cell_index = 0;
         self.cell_elapsed = 0.0;
-        self.noise_sample = self.draw_noise_sample();
+        self.sea = self.harmonic_sea();
+        match &self.sea {
+            None => self.noise_sample = self.draw_noise_sample(),
+            Some(sea) => {
+                self.noise_sample = 0.0; // not used: no white noise in the harmonic sea
+                self.state.wave_elevation_response = sea.elevation();
+            }
+        }
+    }
+
+    /// The JONSWAP sea of the parameters: `waveComponents` harmonics in equal-energy
+    /// bands, frequencies and phases from `waveSeed`, each of amplitude
+    /// sqrt(2 var / N) with var = Kw^2 / (4 lambda wp), the variance of the linear
+    /// model's y_w: y_w has the same variance with either spectrum at zero speed (a
+    /// yaw response normalised to the linear model, so waveHeadingGain and waveYawGain
+    /// mean the same). None for the linear model and in calm water.
+    fn harmonic_sea(&self) -> Option<HarmonicSea> {
+        let p = &self.parameters;
+        if p.wave_spectrum != JONSWAP || self.calculated.waves.peak_frequency == 0.0 {
+            return None;
+        }
+        let mut uniform = Xoshiro256StarStar::from_seed(seed_from_integer(p.wave_seed) ^ JONSWAP_STREAM);
+        let count = p.wave_components as usize;
+        let frequencies = harmonic_frequencies(p.significant_wave_height, p.jonswap_gamma, count, || {
+            uniform.next_unit_interval()
+        });
+        let amplitude = (2.0 * self.calculated.waves.output_variance() / count as f64).sqrt();
+        Some(HarmonicSea::new(frequencies, amplitude, p.internal_step_size, || {
+            uniform.next_unit_interval()
+        }))
+    }
+
+    /// The ship's speed along the wave direction, U cos(psi - chi) [m/s], at the
+    /// low-frequency heading psi.
+    fn along_wave_speed(&self, heading: f64) -> f64 {
+        self.parameters.ship_speed * (heading - self.parameters.wave_direction).cos()
     }
 
     fn draw_noise_sample(&mut self) -> f64 {
@@ -218,44 +284,79 @@ impl Ship {
         }
         self.check_step(step_size)?;
         let dt = self.parameters.internal_step_size;
-        let snap = BOUNDARY_SNAP * dt;
         let dynamics = parameters::dynamics(&self.parameters, &self.calculated);
-        let mut remaining = step_size;
-        loop {
-            let to_boundary = dt - self.cell_elapsed;
-            if remaining >= to_boundary - snap {
-                // To the end of the cell, then into the next one with a new sample.
-                self.state = dynamics.runge_kutta_step(
-                    &self.state,
-                    self.rudder_command,
-                    self.noise_sample,
-                    to_boundary,
-                );
+        let (boundaries, remainder) = split_into_cells(self.cell_elapsed, step_size, dt);
+        if boundaries == 0 {
+            self.integrate(&dynamics, step_size, false);
+            self.cell_elapsed += step_size;
+        } else {
+            // To the end of the current cell (a whole cell if at its start), then
+            // whole cells, each into the next one with a new sample, then the rest.
+            for crossed in 0..boundaries {
+                let whole = crossed > 0 || self.cell_elapsed == 0.0;
+                self.integrate(&dynamics, if whole { dt } else { dt - self.cell_elapsed }, whole);
                 self.cell_index += 1;
                 self.cell_elapsed = 0.0;
-                self.noise_sample = self.draw_noise_sample();
-                remaining -= to_boundary;
-                if remaining <= snap {
-                    break; // what is left is the rounding of a step that ends here
+                if self.sea.is_none() {
+                    self.noise_sample = self.draw_noise_sample();
                 }
-            } else {
-                self.state = dynamics.runge_kutta_step(
-                    &self.state,
-                    self.rudder_command,
-                    self.noise_sample,
-                    remaining,
-                );
-                self.cell_elapsed += remaining;
-                break;
+            }
+            if remainder > 0.0 {
+                self.integrate(&dynamics, remainder, false);
+                self.cell_elapsed = remainder;
             }
         }
-        if self.state.is_finite() {
+        if self.state.is_finite() && self.sea.as_ref().is_none_or(HarmonicSea::is_finite) {
             Ok(())
         } else {
             Err(format!(
                 "the state is no longer finite at t = {} s",
                 self.time()
             ))
+        }
+    }
+
+    /// One RK4 step of `step` inside the current cell (`whole`: the whole cell), in the
+    /// linear model's sea (eq. 10 integrated with the ship) or in the harmonic sea
+    /// (its phases turned at the encounter frequencies of the heading predicted for the
+    /// middle of the step, psi_LF + r_LF step / 2).
+    fn integrate(&mut self, dynamics: &ShipDynamics, step: f64, whole: bool) {
+        let Some(sea) = self.sea.as_mut() else {
+            self.state =
+                dynamics.runge_kutta_step(&self.state, self.rudder_command, self.noise_sample, step);
+            return;
+        };
+        let middle_heading =
+            self.state.low_frequency_heading + 0.5 * step * self.state.low_frequency_yaw_rate;
+        let speed = self.parameters.ship_speed * (middle_heading - self.parameters.wave_direction).cos();
+        let (middle, end) = if whole {
+            sea.advance_full_cell(speed, self.cell_index % RESYNC_CELLS == 0)
+        } else {
+            sea.advance_part_of_cell(speed, step)
+        };
+        let wave = WaveSamples {
+            start: self.state.wave_elevation_response,
+            middle,
+            end,
+        };
+        self.state = dynamics.runge_kutta_step_in_sea(&self.state, self.rudder_command, wave, step);
+        self.state.wave_elevation_response = end;
+    }
+
+    /// The harmonic sea, when waveSpectrum = jonswap in a sea (Hs > 0).
+    pub fn harmonics(&self) -> Option<&HarmonicSea> {
+        self.sea.as_ref()
+    }
+
+    /// `peakEncounterFrequency` [rad/s]: for jonswap, |w_e(wp)| = |wp - wp^2 U
+    /// cos(psi_LF - chi) / g|, the frequency at which the ship meets the spectrum's
+    /// peak now; for the linear model wp itself (the paper's model has no encounter
+    /// shift: its wp is already the frequency the ship sees); 0 in calm water.
+    pub fn peak_encounter_frequency(&self) -> f64 {
+        let wp = self.calculated.waves.peak_frequency;
+        match self.sea {
+            None => wp,
+            Some(_) => encounter_frequency(wp, self.along_wave_speed(self.state.low_frequency_heading)).abs(),
         }
     }
 
@@ -308,7 +409,16 @@ impl Ship {
     /// step-size-dependent random spike train instead of a rate. The rate output is the
     /// derivative without that feedthrough term, i.e. the drift of eq. 10 (what a rate
     /// gyro, which cannot see an infinitely fast component, would measure).
+    ///
+    /// In the harmonic sea the wave heading has an exact derivative,
+    /// waveHeadingGain * d y_w / dt = -waveHeadingGain a sum w_e,i sin phi_i, with the
+    /// encounter frequencies of the current low-frequency heading.
     pub fn yaw_rate(&self) -> f64 {
+        if let Some(sea) = &self.sea {
+            let speed = self.along_wave_speed(self.state.low_frequency_heading);
+            return self.state.low_frequency_yaw_rate
+                + self.parameters.wave_heading_gain * sea.elevation_rate(speed);
+        }
         let (_, wave_drift) = self.calculated.waves.drift(
             self.state.wave_elevation_integral,
             self.state.wave_elevation_response,

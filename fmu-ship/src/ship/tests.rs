@@ -138,7 +138,7 @@ fn the_nine_loading_conditions() {
         assert_eq!(c.nomoto_gain, condition.nomoto_gain);
         assert_eq!(c.nomoto_time_constant, condition.nomoto_time_constant);
         assert_eq!(c.draft, condition.draft);
-        assert_eq!(c.ship_speed, condition.ship_speed);
+        assert_eq!(c.loading_condition_speed, condition.ship_speed);
         ship.state.rudder_angle = 0.2;
         ship.set_rudder_command(0.2);
         ship.advance(condition.nomoto_time_constant).unwrap();

@@ -1,0 +1,309 @@
+//! The JONSWAP sea realised as a sum of harmonics, seen from the moving ship.
+//!
+//! y_w(t) = a sum_i cos(phi_i(t)), one harmonic per equal-energy band (jonswap.rs), with
+//! random initial phases. A long-crested deep-water sea travelling towards the
+//! direction chi is eta(x, t) = sum a_i cos(w_i t - k_i x_chi + phi_i0), k_i = w_i^2 / g,
+//! x_chi the position along chi. The ship at speed U and heading psi moves along chi at
+//! v = U cos(psi - chi), so each phase advances at the encounter frequency
+//!
+//! ```text
+//! d phi_i / dt = w_e,i = w_i - k_i v = w_i - w_i^2 U cos(beta) / g,   beta = psi - chi
+//! ```
+//!
+//! (Fossen 2011, Handbook of Marine Craft Hydrodynamics and Motion Control, eq. 8.79):
+//! beta = pi (head seas) raises the frequency, beta = 0 (following seas) lowers it and,
+//! for w_i > g / (U cos beta), makes it negative: the phase then runs backwards, the
+//! harmonic is seen at |w_e,i| and overtaken by the ship, which the phase integration
+//! handles without a special case.
+//!
+//! # Integration, exactly and cheaply
+//!
+//! Inside one cell of the ship's grid the ship's speed along chi is held at v of the
+//! heading predicted for the middle of the cell (the midpoint rule for the phase
+//! integral, second order; a turn changes the frequencies cell by cell, smoothly).
+//! Then each harmonic turns at a constant rate over the cell, and the ship's RK4 needs
+//! y_w at the start, middle and end of the cell. Each phase is kept as its unit phasor
+//! (cos phi, sin phi) and turned twice by the half-cell rotation (cos, sin)(w_e dt/2):
+//! two complex products and no sine per harmonic. The rotation itself only changes
+//! with v, by (cos, sin)(-k_i dv dt/2) of a tiny angle, taken from its Taylor series
+//! to 5th order (error < 1e-20 below [`TAYLOR_LIMIT`]); larger changes, and every
+//! [`RESYNC_CELLS`] cells, recompute the rotations from sin/cos and renormalise the
+//! phasors, so rounding cannot accumulate. Cells cut short by a communication step
+//! turn by (cos, sin)(w_e h/2) computed directly. Everything depends only on the state
+//! and the cell index: bit-identical for any communication step that is a multiple
+//! of dt.
+
+use crate::waves::GRAVITY;
+use serde::{Deserialize, Serialize};
+
+/// The largest rotation change (rad) taken from the Taylor series.
+pub const TAYLOR_LIMIT: f64 = 1e-3;
+
+/// Every this many cells the rotations are recomputed exactly and the phasors
+/// renormalised.
+pub const RESYNC_CELLS: u64 = 256;
+
+/// The values of y_w the ship's RK4 step needs: at the start, middle and end of it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WaveSamples {
+    pub start: f64,
+    pub middle: f64,
+    pub end: f64,
+}
+
+/// w - w^2 v / g, the encounter frequency of a harmonic of frequency w for a ship
+/// moving at v along the wave direction [rad/s].
+pub fn encounter_frequency(frequency: f64, along_wave_speed: f64) -> f64 {
+    frequency - frequency * frequency / GRAVITY * along_wave_speed
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct HarmonicSea {
+    /// w_i [rad/s], ascending.
+    frequency: Vec<f64>,
+    /// k_i = w_i^2 / g [rad/m] (deep water).
+    wavenumber: Vec<f64>,
+    /// a, the same for every harmonic (each carries the same energy) [m].
+    amplitude: f64,
+    /// cos phi_i, sin phi_i now.
+    cos_phase: Vec<f64>,
+    sin_phase: Vec<f64>,
+    /// cos, sin of w_e,i dt / 2 at the along-wave speed `rotation_speed`.
+    half_cell_cos: Vec<f64>,
+    half_cell_sin: Vec<f64>,
+    /// v [m/s] the half-cell rotations belong to.
+    rotation_speed: f64,
+    /// dt [s], the full cell.
+    cell: f64,
+}
+
+impl HarmonicSea {
+    /// Harmonics at `frequencies` of amplitude `amplitude` each, initial phases
+    /// 2 pi `uniform()`, on cells of `cell` seconds, the ship at rest (v = 0).
+    pub fn new(
+        frequencies: Vec<f64>,
+        amplitude: f64,
+        cell: f64,
+        mut uniform: impl FnMut() -> f64,
+    ) -> Self {
+        let (cos_phase, sin_phase) = frequencies
+            .iter()
+            .map(|_| {
+                let (sin, cos) = (std::f64::consts::TAU * uniform()).sin_cos();
+                (cos, sin)
+            })
+            .unzip();
+        let count = frequencies.len();
+        let mut sea = Self {
+            wavenumber: frequencies.iter().map(|w| w * w / GRAVITY).collect(),
+            frequency: frequencies,
+            amplitude,
+            cos_phase,
+            sin_phase,
+            half_cell_cos: vec![1.0; count],
+            half_cell_sin: vec![0.0; count],
+            rotation_speed: 0.0,
+            cell,
+        };
+        sea.recompute_rotations(0.0);
+        sea
+    }
+
+    pub fn frequencies(&self) -> &[f64] {
+        &self.frequency
+    }
+
+    pub fn amplitude(&self) -> f64 {
+        self.amplitude
+    }
+
+    /// The phases phi_i now, in (-pi, pi].
+    pub fn phases(&self) -> Vec<f64> {
+        self.sin_phase
+            .iter()
+            .zip(&self.cos_phase)
+            .map(|(s, c)| s.atan2(*c))
+            .collect()
+    }
+
+    /// y_w = a sum cos phi_i [m].
+    pub fn elevation(&self) -> f64 {
+        self.amplitude * self.cos_phase.iter().sum::<f64>()
+    }
+
+    /// d y_w / dt = -a sum w_e,i sin phi_i at the along-wave speed v [m/s].
+    pub fn elevation_rate(&self, along_wave_speed: f64) -> f64 {
+        let sum: f64 = self
+            .sin_phase
+            .iter()
+            .zip(&self.frequency)
+            .map(|(s, &w)| encounter_frequency(w, along_wave_speed) * s)
+            .sum();
+        -self.amplitude * sum
+    }
+
+    fn recompute_rotations(&mut self, along_wave_speed: f64) {
+        let half = 0.5 * self.cell;
+        for i in 0..self.frequency.len() {
+            let angle = encounter_frequency(self.frequency[i], along_wave_speed) * half;
+            (self.half_cell_sin[i], self.half_cell_cos[i]) = angle.sin_cos();
+            let norm = self.cos_phase[i].hypot(self.sin_phase[i]);
+            self.cos_phase[i] /= norm;
+            self.sin_phase[i] /= norm;
+        }
+        self.rotation_speed = along_wave_speed;
+    }
+
+    /// Advances the phases over one full cell at along-wave speed v; `resync` asks for
+    /// the exact recomputation of the rotations (the ship passes cell index %
+    /// RESYNC_CELLS == 0). Returns y_w at the middle and the end of the cell.
+    pub fn advance_full_cell(&mut self, along_wave_speed: f64, resync: bool) -> (f64, f64) {
+        let change = along_wave_speed - self.rotation_speed;
+        let largest_wavenumber = self.wavenumber.last().copied().unwrap_or(0.0);
+        let largest_angle = (change * largest_wavenumber * 0.5 * self.cell).abs();
+        if resync || largest_angle > TAYLOR_LIMIT {
+            self.recompute_rotations(along_wave_speed);
+        }
+        // The rotation change of each harmonic: -k_i dv dt / 2 (0 after a recompute).
+        let scale = -(along_wave_speed - self.rotation_speed) * 0.5 * self.cell;
+        self.rotation_speed = along_wave_speed;
+        let n = self.frequency.len();
+        let (k, rc, rs) = (
+            &self.wavenumber[..n],
+            &mut self.half_cell_cos[..n],
+            &mut self.half_cell_sin[..n],
+        );
+        let (pc, ps) = (&mut self.cos_phase[..n], &mut self.sin_phase[..n]);
+        // Four partial sums each: a fixed order (deterministic) that still pipelines.
+        let (mut middle, mut end) = ([0.0; 4], [0.0; 4]);
+        for i in 0..n {
+            let angle = k[i] * scale;
+            let squared = angle * angle;
+            let change_cos = 1.0 - squared * (0.5 - squared * (1.0 / 24.0));
+            let change_sin = angle * (1.0 - squared * (1.0 / 6.0 - squared * (1.0 / 120.0)));
+            let (c, s) = (rc[i], rs[i]);
+            let (c, s) = (c * change_cos - s * change_sin, s * change_cos + c * change_sin);
+            rc[i] = c;
+            rs[i] = s;
+            let (x, y) = (pc[i], ps[i]);
+            let (x, y) = (x * c - y * s, y * c + x * s);
+            middle[i % 4] += x;
+            let (x, y) = (x * c - y * s, y * c + x * s);
+            end[i % 4] += x;
+            pc[i] = x;
+            ps[i] = y;
+        }
+        let sum = |p: [f64; 4]| (p[0] + p[1]) + (p[2] + p[3]);
+        (self.amplitude * sum(middle), self.amplitude * sum(end))
+    }
+
+    /// Advances the phases over a part `step` < dt of a cell at along-wave speed v
+    /// (sin/cos computed directly; the full-cell rotations are kept). Returns y_w at
+    /// the middle and the end of the part.
+    pub fn advance_part_of_cell(&mut self, along_wave_speed: f64, step: f64) -> (f64, f64) {
+        let (mut middle, mut end) = (0.0, 0.0);
+        for i in 0..self.frequency.len() {
+            let angle = encounter_frequency(self.frequency[i], along_wave_speed) * 0.5 * step;
+            let (s, c) = angle.sin_cos();
+            let (x, y) = (self.cos_phase[i], self.sin_phase[i]);
+            let (x, y) = (x * c - y * s, y * c + x * s);
+            middle += x;
+            let (x, y) = (x * c - y * s, y * c + x * s);
+            end += x;
+            self.cos_phase[i] = x;
+            self.sin_phase[i] = y;
+        }
+        (self.amplitude * middle, self.amplitude * end)
+    }
+
+    /// Whether every number is finite.
+    pub fn is_finite(&self) -> bool {
+        [&self.cos_phase, &self.sin_phase, &self.half_cell_cos, &self.half_cell_sin]
+            .iter()
+            .all(|v| v.iter().all(|x| x.is_finite()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sea(cell: f64) -> HarmonicSea {
+        let frequencies: Vec<f64> = (0..150).map(|i| 0.3 + 0.013 * i as f64).collect();
+        let mut state = 0.1_f64;
+        HarmonicSea::new(frequencies, 0.1, cell, || {
+            state = (state * 991.0 + 0.317).fract();
+            state
+        })
+    }
+
+    /// With v held, cell after cell, the phases are phi_i0 + w_e,i t (the recurrence
+    /// against sin/cos of the accumulated angle).
+    #[test]
+    fn phases_turn_at_the_encounter_frequency() {
+        for speed in [0.0, 7.0, -7.0] {
+            let mut recurrence = sea(0.01);
+            let start = recurrence.phases();
+            let cells = 100_000;
+            for index in 0..cells {
+                recurrence.advance_full_cell(speed, index % RESYNC_CELLS == 0);
+            }
+            let t = cells as f64 * 0.01;
+            for (i, phase) in recurrence.phases().iter().enumerate() {
+                let w = recurrence.frequencies()[i];
+                let expected = start[i] + encounter_frequency(w, speed) * t;
+                let error = (phase - expected + std::f64::consts::PI)
+                    .rem_euclid(std::f64::consts::TAU)
+                    - std::f64::consts::PI;
+                assert!(error.abs() < 1e-9, "v {speed}, w {w}: error {error}");
+            }
+        }
+    }
+
+    /// A speed that changes every cell (a turn) takes the Taylor path; it agrees with
+    /// recomputing the rotations from sin/cos every cell.
+    #[test]
+    fn taylor_updates_agree_with_exact_rotations() {
+        let mut taylor = sea(0.01);
+        let mut exact = sea(0.01);
+        let mut largest: f64 = 0.0;
+        for index in 0..20_000u64 {
+            let speed = 7.0 * (1e-4 * index as f64).cos();
+            let (m1, e1) = taylor.advance_full_cell(speed, index % RESYNC_CELLS == 0);
+            let (m2, e2) = exact.advance_full_cell(speed, true);
+            largest = largest.max((m1 - m2).abs()).max((e1 - e2).abs());
+        }
+        // Rounding only: y_w is ~1, and a phase error of 1e-12 rad per harmonic is
+        // ~1e-11 on the sum.
+        assert!(largest < 1e-11, "largest difference {largest}");
+        println!("largest difference {largest:e}");
+    }
+
+    /// The middle value is the value half a cell on; a part of a cell turns like a
+    /// full cell of that length.
+    #[test]
+    fn middle_and_part_of_cell_values() {
+        let mut full = sea(0.02);
+        let mut halves = sea(0.02);
+        let (middle, end) = full.advance_full_cell(3.0, true);
+        let (_, first) = halves.advance_part_of_cell(3.0, 0.01);
+        let (_, second) = halves.advance_part_of_cell(3.0, 0.01);
+        assert!((middle - first).abs() < 1e-13, "{middle} vs {first}");
+        assert!((end - second).abs() < 1e-13);
+        assert!((full.elevation() - end).abs() < 1e-13);
+    }
+
+    /// The rate is the derivative of the elevation.
+    #[test]
+    fn elevation_rate_is_the_derivative() {
+        let mut sea = sea(1e-4);
+        for _ in 0..10 {
+            let before = sea.elevation();
+            let rate = sea.elevation_rate(5.0);
+            sea.advance_part_of_cell(5.0, 2e-4);
+            let after_rate = sea.elevation_rate(5.0);
+            let difference = (sea.elevation() - before) / 2e-4;
+            assert!((difference - 0.5 * (rate + after_rate)).abs() < 1e-6 * rate.abs().max(1.0));
+        }
+    }
+}
