@@ -167,31 +167,51 @@ impl HarmonicSea {
         // The rotation change of each harmonic: -k_i dv dt / 2 (0 after a recompute).
         let scale = -(along_wave_speed - self.rotation_speed) * 0.5 * self.cell;
         self.rotation_speed = along_wave_speed;
-        let n = self.frequency.len();
-        let (k, rc, rs) = (
-            &self.wavenumber[..n],
-            &mut self.half_cell_cos[..n],
-            &mut self.half_cell_sin[..n],
-        );
-        let (pc, ps) = (&mut self.cos_phase[..n], &mut self.sin_phase[..n]);
-        // Four partial sums each: a fixed order (deterministic) that still pipelines.
+        // Four lanes, each with its own partial sums: a fixed order (deterministic)
+        // that the compiler can vectorise; the last n % 4 harmonics go to lane 0.
         let (mut middle, mut end) = ([0.0; 4], [0.0; 4]);
-        for i in 0..n {
-            let angle = k[i] * scale;
+        let lanes = self.frequency.len() / 4 * 4;
+        let turn = |k: f64, rc: &mut f64, rs: &mut f64, pc: &mut f64, ps: &mut f64| {
+            let angle = k * scale;
             let squared = angle * angle;
             let change_cos = 1.0 - squared * (0.5 - squared * (1.0 / 24.0));
             let change_sin = angle * (1.0 - squared * (1.0 / 6.0 - squared * (1.0 / 120.0)));
-            let (c, s) = (rc[i], rs[i]);
+            let (c, s) = (*rc, *rs);
             let (c, s) = (c * change_cos - s * change_sin, s * change_cos + c * change_sin);
-            rc[i] = c;
-            rs[i] = s;
-            let (x, y) = (pc[i], ps[i]);
-            let (x, y) = (x * c - y * s, y * c + x * s);
-            middle[i % 4] += x;
-            let (x, y) = (x * c - y * s, y * c + x * s);
-            end[i % 4] += x;
-            pc[i] = x;
-            ps[i] = y;
+            *rc = c;
+            *rs = s;
+            let (x, y) = (*pc, *ps);
+            let (x_middle, y_middle) = (x * c - y * s, y * c + x * s);
+            let (x_end, y_end) = (
+                x_middle * c - y_middle * s,
+                y_middle * c + x_middle * s,
+            );
+            *pc = x_end;
+            *ps = y_end;
+            (x_middle, x_end)
+        };
+        let (k, k_tail) = self.wavenumber.split_at(lanes);
+        let (rc, rc_tail) = self.half_cell_cos.split_at_mut(lanes);
+        let (rs, rs_tail) = self.half_cell_sin.split_at_mut(lanes);
+        let (pc, pc_tail) = self.cos_phase.split_at_mut(lanes);
+        let (ps, ps_tail) = self.sin_phase.split_at_mut(lanes);
+        for ((((k, rc), rs), pc), ps) in k
+            .chunks_exact(4)
+            .zip(rc.chunks_exact_mut(4))
+            .zip(rs.chunks_exact_mut(4))
+            .zip(pc.chunks_exact_mut(4))
+            .zip(ps.chunks_exact_mut(4))
+        {
+            for lane in 0..4 {
+                let (m, e) = turn(k[lane], &mut rc[lane], &mut rs[lane], &mut pc[lane], &mut ps[lane]);
+                middle[lane] += m;
+                end[lane] += e;
+            }
+        }
+        for i in 0..k_tail.len() {
+            let (m, e) = turn(k_tail[i], &mut rc_tail[i], &mut rs_tail[i], &mut pc_tail[i], &mut ps_tail[i]);
+            middle[0] += m;
+            end[0] += e;
         }
         let sum = |p: [f64; 4]| (p[0] + p[1]) + (p[2] + p[3]);
         (self.amplitude * sum(middle), self.amplitude * sum(end))
