@@ -101,6 +101,8 @@ pub fn wrap_to_two_pi(angle: f64) -> f64 {
 }
 
 #[cfg(test)]
+mod sea_tests;
+#[cfg(test)]
 mod tests;
 
 /// The ship model. Construct with [`Ship::new`] (XML defaults) or

@@ -1,0 +1,390 @@
+//! Tests of the ship in the JONSWAP sea (waveSpectrum = jonswap) and of the cell
+//! counting for long steps (issue 12, item 3), for both spectra.
+
+use super::*;
+use crate::harmonics::encounter_frequency;
+use crate::jonswap::jonswap_spectrum;
+use crate::parameters::LINEAR_MODEL;
+use crate::waves::GRAVITY;
+use std::f64::consts::PI;
+
+fn jonswap_ship(change: impl FnOnce(&mut ShipParameters)) -> Ship {
+    let mut parameters = ShipParameters {
+        significant_wave_height: 7.0,
+        wave_spectrum: JONSWAP,
+        ..ShipParameters::default()
+    };
+    change(&mut parameters);
+    let mut ship = Ship::with_parameters(parameters).unwrap();
+    ship.initialize(0.0).unwrap();
+    ship
+}
+
+/// y_w sampled every `period` for `duration` seconds.
+fn record(ship: &mut Ship, period: f64, duration: f64) -> Vec<f64> {
+    let samples = (duration / period).round() as usize;
+    (0..samples)
+        .map(|_| {
+            ship.advance(period).unwrap();
+            ship.wave_elevation_response()
+        })
+        .collect()
+}
+
+fn variance(samples: &[f64]) -> f64 {
+    samples.iter().map(|y| y * y).sum::<f64>() / samples.len() as f64
+}
+
+/// Zero up-crossings per second.
+fn up_crossing_rate(samples: &[f64], period: f64) -> f64 {
+    let crossings = samples.windows(2).filter(|w| w[0] < 0.0 && w[1] >= 0.0).count();
+    crossings as f64 / (samples.len() as f64 * period)
+}
+
+/// sqrt(m2 / m0) / (2 pi) of the harmonics seen at along-wave speed v: the mean
+/// up-crossing rate (Rice) of a sum of equal-amplitude harmonics.
+fn expected_up_crossing_rate(ship: &Ship, along_wave_speed: f64) -> f64 {
+    let frequencies = ship.harmonics().unwrap().frequencies();
+    let m2: f64 = frequencies
+        .iter()
+        .map(|&w| encounter_frequency(w, along_wave_speed).powi(2))
+        .sum::<f64>()
+        / frequencies.len() as f64;
+    m2.sqrt() / (2.0 * PI)
+}
+
+/// At zero speed y_w has the linear model's variance Kw^2 / (4 lambda wp) (1.13 m^2 at
+/// Hs 7 m, not the elevation's Hs^2/16 = 3.06 m^2), so the default waveHeadingGain
+/// gives 1 deg of wave heading with either spectrum.
+#[test]
+fn the_realised_variance_is_that_of_the_linear_model() {
+    for seed in [1, 2] {
+        let mut ship = jonswap_ship(|p| {
+            p.ship_speed = 0.0;
+            p.wave_seed = seed;
+        });
+        let expected = ship.calculated().waves.output_variance();
+        assert!((expected - 1.129).abs() < 0.001);
+        let sea = ship.harmonics().unwrap();
+        let sum_of_powers = sea.frequencies().len() as f64 * sea.amplitude().powi(2) / 2.0;
+        assert!((sum_of_powers / expected - 1.0).abs() < 1e-12);
+        let samples = record(&mut ship, 0.5, 20_000.0);
+        let measured = variance(&samples);
+        assert!(
+            (measured / expected - 1.0).abs() < 0.03,
+            "seed {seed}: var(y_w) {measured}, linear model {expected}"
+        );
+        let wave_heading = (measured.sqrt() * ship.parameters().wave_heading_gain).to_degrees();
+        assert!((wave_heading - 1.0).abs() < 0.03, "{wave_heading} deg");
+    }
+}
+
+/// Welch's estimate (Hann windows of 1024 s, half overlapping) from 40,000 s of y_w at
+/// zero speed: the energy in bands around the peak is the JONSWAP spectrum's, and the
+/// estimate peaks at wp.
+#[test]
+fn the_spectrum_estimated_from_a_long_realisation_is_jonswap() {
+    let period = 0.5;
+    let mut ship = jonswap_ship(|p| {
+        p.ship_speed = 0.0;
+        p.wave_seed = 7;
+    });
+    let samples = record(&mut ship, period, 40_000.0);
+    let (length, hop) = (2048, 1024);
+    let window: Vec<f64> = (0..length)
+        .map(|i| 0.5 - 0.5 * (2.0 * PI * i as f64 / length as f64).cos())
+        .collect();
+    let resolution = 2.0 * PI / (length as f64 * period);
+    let wp = ship.calculated().waves.peak_frequency;
+    // The bins up to 6 wp, where the harmonics end (a direct DFT with a table of
+    // exp(-2 pi i n / length)).
+    let bins = (6.0 * wp / resolution) as usize + 1;
+    let table: Vec<(f64, f64)> = (0..length)
+        .map(|n| (2.0 * PI * n as f64 / length as f64).sin_cos())
+        .collect();
+    let mut power = vec![0.0; bins];
+    let mut start = 0;
+    while start + length <= samples.len() {
+        let segment: Vec<f64> = (0..length).map(|i| window[i] * samples[start + i]).collect();
+        for (bin, power) in power.iter_mut().enumerate() {
+            let (mut re, mut im) = (0.0, 0.0);
+            for (i, value) in segment.iter().enumerate() {
+                let (s, c) = table[bin * i % length];
+                re += value * c;
+                im -= value * s;
+            }
+            *power += re * re + im * im;
+        }
+        start += hop;
+    }
+    let peak_bin = (0..bins).max_by(|&a, &b| power[a].total_cmp(&power[b])).unwrap();
+    let peak = peak_bin as f64 * resolution;
+    assert!((peak / wp - 1.0).abs() < 0.05, "estimated peak {peak}, wp {wp}");
+    // Energy fractions of the estimate and of S_J in bands of the spectrum.
+    let total_estimate: f64 = power.iter().sum();
+    let energy = |low: f64, high: f64| {
+        let steps = 2000;
+        let dw = (high - low) / steps as f64;
+        (0..steps)
+            .map(|i| jonswap_spectrum(low + (i as f64 + 0.5) * dw, 7.0, 3.3) * dw)
+            .sum::<f64>()
+    };
+    let total_spectrum = energy(0.5 * wp, 6.0 * wp);
+    for (low, high) in [(0.8, 0.95), (0.95, 1.05), (1.05, 1.2), (1.2, 1.5), (1.5, 2.5)] {
+        let (low, high) = (low * wp, high * wp);
+        let estimate: f64 = (0..bins)
+            .filter(|&b| (low..high).contains(&(b as f64 * resolution)))
+            .map(|b| power[b])
+            .sum::<f64>()
+            / total_estimate;
+        let spectrum = energy(low, high) / total_spectrum;
+        assert!(
+            (estimate / spectrum - 1.0).abs() < 0.15,
+            "band {low:.3}..{high:.3} rad/s: estimate {estimate:.4}, JONSWAP {spectrum:.4}"
+        );
+    }
+}
+
+/// Head seas raise the frequencies (w + w^2 U / g), following seas lower them (some
+/// harmonics then run backwards, w_e < 0, and are seen at |w_e|), beam seas leave
+/// them: peakEncounterFrequency and the measured up-crossing rate of y_w both show it.
+#[test]
+fn the_encounter_shift() {
+    let speed = 6.945;
+    let mut rates = Vec::new();
+    for (direction, cosine) in [(PI, -1.0), (0.0, 1.0), (PI / 2.0, 0.0)] {
+        // Hs = 1.5 m (wp = 1.03 rad/s): a fifth of the energy lies above g / U.
+        let mut ship = jonswap_ship(|p| {
+            p.significant_wave_height = 1.5;
+            p.wave_direction = direction;
+            p.wave_yaw_gain = 0.0; // the ship keeps its heading 0 exactly
+            p.wave_seed = 3;
+        });
+        let wp = ship.calculated().waves.peak_frequency;
+        let expected_peak = (wp - wp * wp * speed * cosine / GRAVITY).abs();
+        assert!((ship.peak_encounter_frequency() - expected_peak).abs() < 1e-12);
+        let along = speed * cosine;
+        if cosine > 0.0 {
+            let backwards = ship
+                .harmonics()
+                .unwrap()
+                .frequencies()
+                .iter()
+                .filter(|&&w| encounter_frequency(w, along) < 0.0)
+                .count();
+            assert!(backwards > 20, "following seas: {backwards} harmonics overtaken");
+        }
+        let (samples, derivative): (Vec<f64>, Vec<f64>) = (0..300_000)
+            .map(|_| {
+                ship.advance(0.01).unwrap();
+                let sea = ship.harmonics().unwrap();
+                (ship.wave_elevation_response(), sea.elevation_rate(along))
+            })
+            .unzip();
+        let measured = up_crossing_rate(&samples, 0.01);
+        let expected = expected_up_crossing_rate(&ship, along);
+        // m2 / m0 measured: the variance of dy_w/dt over that of y_w.
+        let measured_m2 = (variance(&derivative) / variance(&samples)).sqrt() / (2.0 * PI);
+        assert!(
+            (measured_m2 / expected - 1.0).abs() < 0.04,
+            "direction {direction}: sqrt(m2/m0)/2pi {measured_m2}, expected {expected}"
+        );
+        // Counted crossings follow Rice's formula where the record holds many cycles
+        // of every component; in following seas the harmonics near w = g / U are
+        // seen at |w_e| < 0.01 rad/s, offsets that a 3000 s record cannot average
+        // (there the count is 15 % high, so it is only compared with the others).
+        if cosine <= 0.0 {
+            assert!(
+                (measured / expected - 1.0).abs() < 0.04,
+                "direction {direction}: {measured} up-crossings/s, expected {expected}"
+            );
+        }
+        rates.push((ship.peak_encounter_frequency(), measured));
+    }
+    let (head, following, beam) = (rates[0], rates[1], rates[2]);
+    assert!(head.0 > beam.0 && beam.0 > following.0);
+    // Following seas lower the peak (1.03 -> 0.28 rad/s) but flip the short waves of
+    // the tail (w > g / U) to large |w_e| (6 rad/s -> 20 rad/s), so their crossing
+    // rate is not simply lower; head seas raise both.
+    assert!(head.1 > 1.5 * beam.1, "{head:?} {beam:?}");
+    assert!(following.0 < 0.3 * beam.0);
+    let zero_speed = jonswap_ship(|p| p.ship_speed = 0.0);
+    assert_eq!(zero_speed.harmonics().unwrap().frequencies().len(), 200);
+    assert_eq!(zero_speed.peak_encounter_frequency(), zero_speed.calculated().waves.peak_frequency);
+}
+
+/// In a turn the phases follow phi_i0 + w_i t - k_i s(t), s(t) the ship's distance
+/// travelled along the wave direction (the integral of U cos(psi_LF - chi), here by the
+/// trapezoidal rule over the recorded heading): the frequencies change smoothly.
+#[test]
+fn a_turn_changes_the_encounter_frequencies() {
+    let mut ship = jonswap_ship(|p| {
+        p.wave_yaw_gain = 0.0;
+        p.wave_seed = 4;
+    });
+    let (speed, direction) = (ship.parameters().ship_speed, ship.parameters().wave_direction);
+    let sea = ship.harmonics().unwrap().clone();
+    let (initial_phases, amplitude) = (sea.phases(), sea.amplitude());
+    ship.set_rudder_command(20.0_f64.to_radians());
+    let dt = 0.01;
+    let (mut distance, mut previous_speed) = (0.0, speed * (0.0 - direction).cos());
+    let (mut largest_error, mut largest_change): (f64, f64) = (0.0, 0.0);
+    let mut previous_peak = ship.peak_encounter_frequency();
+    let start_peak = previous_peak;
+    for cell in 1..=60_000 {
+        ship.advance(dt).unwrap();
+        let along = speed * (ship.state().low_frequency_heading - direction).cos();
+        distance += 0.5 * (previous_speed + along) * dt;
+        previous_speed = along;
+        if cell % 500 == 0 {
+            let t = cell as f64 * dt;
+            let expected: f64 = sea
+                .frequencies()
+                .iter()
+                .zip(&initial_phases)
+                .map(|(&w, phase)| (phase + w * t - w * w / GRAVITY * distance).cos())
+                .sum::<f64>()
+                * amplitude;
+            largest_error = largest_error.max((ship.wave_elevation_response() - expected).abs());
+        }
+        let peak = ship.peak_encounter_frequency();
+        largest_change = largest_change.max((peak - previous_peak).abs());
+        previous_peak = peak;
+    }
+    // 600 s at 20 deg rudder turns the ship through head, beam and following seas.
+    assert!(ship.state().low_frequency_heading > PI, "{}", ship.state().low_frequency_heading);
+    println!("largest error {largest_error:e}, largest change {largest_change:e}");
+    assert!(largest_error < 1e-5, "y_w against the phase integral: {largest_error}");
+    assert!(largest_change < 1e-4, "largest change per 0.01 s: {largest_change}");
+    assert!(start_peak - ship.peak_encounter_frequency() > 0.05);
+}
+
+/// The same seed gives the same sea; 0.1 s steps and 0.01 s steps are bit-identical;
+/// other seeds give other frequencies and phases.
+#[test]
+fn the_harmonic_sea_is_deterministic() {
+    let mut coarse = jonswap_ship(|p| p.wave_seed = 5);
+    let mut fine = jonswap_ship(|p| p.wave_seed = 5);
+    assert_eq!(coarse, fine);
+    for i in 0..3000 {
+        let command = 0.3 * (0.01 * i as f64).sin();
+        coarse.set_rudder_command(command);
+        fine.set_rudder_command(command);
+        coarse.advance(0.1).unwrap();
+        for _ in 0..10 {
+            fine.advance(0.01).unwrap();
+        }
+        assert_eq!(coarse.state(), fine.state(), "step {i}");
+    }
+    assert_eq!(coarse, fine);
+    let other = jonswap_ship(|p| p.wave_seed = 6);
+    assert_ne!(other.harmonics().unwrap().frequencies(), fine.harmonics().unwrap().frequencies());
+    let more = jonswap_ship(|p| {
+        p.wave_seed = 5;
+        p.wave_components = 300;
+    });
+    assert_eq!(more.harmonics().unwrap().frequencies().len(), 300);
+}
+
+/// Issue 12, item 3: one 100, 1000 or 10000 s step ends exactly where 10^4, 10^5 or
+/// 10^6 steps of 0.01 s do, bit for bit, for both spectra.
+#[test]
+fn long_steps_equal_short_steps_bit_for_bit() {
+    for spectrum in [LINEAR_MODEL, JONSWAP] {
+        let make = || {
+            let mut ship = jonswap_ship(|p| {
+                p.wave_spectrum = spectrum;
+                p.wave_seed = 8;
+            });
+            ship.set_rudder_command(0.05);
+            ship
+        };
+        let (mut fine, mut hundreds, mut thousands, mut once) = (make(), make(), make(), make());
+        once.advance(10_000.0).unwrap();
+        for thousand in 1..=10 {
+            for _ in 0..10 {
+                hundreds.advance(100.0).unwrap();
+            }
+            thousands.advance(1_000.0).unwrap();
+            for _ in 0..100_000 {
+                fine.advance(0.01).unwrap();
+            }
+            assert_eq!(hundreds, fine, "spectrum {spectrum}, 100 s steps, t = {thousand}000 s");
+            assert_eq!(thousands, fine, "spectrum {spectrum}, 1000 s steps");
+        }
+        assert_eq!(once, fine, "spectrum {spectrum}, one 10000 s step");
+        assert_eq!(fine.cell_index, 1_000_000);
+        assert_eq!(fine.cell_elapsed, 0.0);
+    }
+}
+
+#[test]
+fn split_into_cells_counts_whole_cells() {
+    assert_eq!(split_into_cells(0.0, 0.1, 0.01), (10, 0.0));
+    assert_eq!(split_into_cells(0.0, 10_000.0, 0.01), (1_000_000, 0.0));
+    assert_eq!(split_into_cells(0.0, 0.005, 0.01), (0, 0.005));
+    assert_eq!(split_into_cells(0.007, 0.003, 0.01), (1, 0.0));
+    let (boundaries, remainder) = split_into_cells(0.0, 0.037, 0.01);
+    assert_eq!(boundaries, 3);
+    assert!((remainder - 0.007).abs() < 1e-15);
+    let (boundaries, remainder) = split_into_cells(0.004, 1e6 + 0.003, 0.01);
+    assert_eq!(boundaries, 100_000_000);
+    assert!((remainder - 0.007).abs() < 1e-9, "{remainder}");
+}
+
+/// The FMU state is the serialized ship: the phases and their rotations continue bit
+/// for bit from inside a cell.
+#[test]
+fn the_state_round_trip_includes_the_phases() {
+    let mut ship = jonswap_ship(|p| p.wave_seed = 9);
+    ship.set_rudder_command(0.2);
+    ship.advance(123.456).unwrap();
+    assert!(ship.cell_elapsed > 0.0);
+    let json = serde_json::to_string(&ship).unwrap();
+    let mut restored: Ship = serde_json::from_str(&json).unwrap();
+    assert_eq!(restored, ship);
+    for _ in 0..2000 {
+        ship.advance(0.07).unwrap();
+        restored.advance(0.07).unwrap();
+    }
+    assert_eq!(restored, ship);
+    assert!(ship.heading() != 0.0);
+}
+
+/// yawRate is the analytic derivative of the heading: a central difference agrees
+/// (over 2 ms, where its error, h^2/6 times the third derivative, is ~1e-8 rad/s in
+/// head seas at 6.9 m/s).
+#[test]
+fn yaw_rate_is_the_derivative_of_the_heading_in_the_harmonic_sea() {
+    let mut ship = jonswap_ship(|p| {
+        p.wave_seed = 10;
+        p.internal_step_size = 0.001;
+    });
+    ship.set_rudder_command(0.3);
+    ship.advance(60.0).unwrap();
+    let unwrapped = |s: &Ship| s.state().low_frequency_heading + s.wave_heading();
+    let mut largest_rate: f64 = 0.0;
+    for _ in 0..3000 {
+        let before = unwrapped(&ship);
+        ship.advance(0.001).unwrap();
+        let rate = ship.yaw_rate();
+        ship.advance(0.001).unwrap();
+        let difference = (unwrapped(&ship) - before) / 0.002;
+        assert!((difference - rate).abs() < 1e-6, "{difference} vs {rate}");
+        largest_rate = largest_rate.max((rate - ship.low_frequency_yaw_rate()).abs());
+    }
+    assert!(largest_rate > 1e-3, "the wave heading must move: {largest_rate}");
+}
+
+#[test]
+fn calm_water_and_the_linear_model_have_no_harmonics() {
+    let mut calm = jonswap_ship(|p| p.significant_wave_height = 0.0);
+    assert!(calm.harmonics().is_none());
+    calm.advance(100.0).unwrap();
+    assert_eq!(calm.wave_elevation_response(), 0.0);
+    assert_eq!(calm.peak_encounter_frequency(), 0.0);
+    let linear = jonswap_ship(|p| p.wave_spectrum = LINEAR_MODEL);
+    assert!(linear.harmonics().is_none());
+    // The linear model's wp, whatever the speed and direction.
+    assert_eq!(linear.peak_encounter_frequency(), linear.calculated().waves.peak_frequency);
+}
