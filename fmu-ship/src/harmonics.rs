@@ -167,19 +167,29 @@ impl HarmonicSea {
         // The rotation change of each harmonic: -k_i dv dt / 2 (0 after a recompute).
         let scale = -(along_wave_speed - self.rotation_speed) * 0.5 * self.cell;
         self.rotation_speed = along_wave_speed;
-        // Four lanes, each with its own partial sums: a fixed order (deterministic)
-        // that the compiler can vectorise; the last n % 4 harmonics go to lane 0.
+        // First the rotations (a plain loop over three arrays, which vectorises),
+        // skipped when v has not changed.
+        if scale != 0.0 {
+            for ((k, rc), rs) in self
+                .wavenumber
+                .iter()
+                .zip(self.half_cell_cos.iter_mut())
+                .zip(self.half_cell_sin.iter_mut())
+            {
+                let angle = k * scale;
+                let squared = angle * angle;
+                let change_cos = 1.0 - squared * (0.5 - squared * (1.0 / 24.0));
+                let change_sin = angle * (1.0 - squared * (1.0 / 6.0 - squared * (1.0 / 120.0)));
+                let (c, s) = (*rc, *rs);
+                *rc = c * change_cos - s * change_sin;
+                *rs = s * change_cos + c * change_sin;
+            }
+        }
+        // Then the phasors, in four lanes with their own partial sums: a fixed order
+        // (deterministic) that still vectorises; the last n % 4 harmonics go to lane 0.
         let (mut middle, mut end) = ([0.0; 4], [0.0; 4]);
         let lanes = self.frequency.len() / 4 * 4;
-        let turn = |k: f64, rc: &mut f64, rs: &mut f64, pc: &mut f64, ps: &mut f64| {
-            let angle = k * scale;
-            let squared = angle * angle;
-            let change_cos = 1.0 - squared * (0.5 - squared * (1.0 / 24.0));
-            let change_sin = angle * (1.0 - squared * (1.0 / 6.0 - squared * (1.0 / 120.0)));
-            let (c, s) = (*rc, *rs);
-            let (c, s) = (c * change_cos - s * change_sin, s * change_cos + c * change_sin);
-            *rc = c;
-            *rs = s;
+        let turn = |c: f64, s: f64, pc: &mut f64, ps: &mut f64| {
             let (x, y) = (*pc, *ps);
             let (x_middle, y_middle) = (x * c - y * s, y * c + x * s);
             let (x_end, y_end) = (
@@ -190,26 +200,24 @@ impl HarmonicSea {
             *ps = y_end;
             (x_middle, x_end)
         };
-        let (k, k_tail) = self.wavenumber.split_at(lanes);
-        let (rc, rc_tail) = self.half_cell_cos.split_at_mut(lanes);
-        let (rs, rs_tail) = self.half_cell_sin.split_at_mut(lanes);
+        let (rc, rc_tail) = self.half_cell_cos.split_at(lanes);
+        let (rs, rs_tail) = self.half_cell_sin.split_at(lanes);
         let (pc, pc_tail) = self.cos_phase.split_at_mut(lanes);
         let (ps, ps_tail) = self.sin_phase.split_at_mut(lanes);
-        for ((((k, rc), rs), pc), ps) in k
+        for (((rc, rs), pc), ps) in rc
             .chunks_exact(4)
-            .zip(rc.chunks_exact_mut(4))
-            .zip(rs.chunks_exact_mut(4))
+            .zip(rs.chunks_exact(4))
             .zip(pc.chunks_exact_mut(4))
             .zip(ps.chunks_exact_mut(4))
         {
             for lane in 0..4 {
-                let (m, e) = turn(k[lane], &mut rc[lane], &mut rs[lane], &mut pc[lane], &mut ps[lane]);
+                let (m, e) = turn(rc[lane], rs[lane], &mut pc[lane], &mut ps[lane]);
                 middle[lane] += m;
                 end[lane] += e;
             }
         }
-        for i in 0..k_tail.len() {
-            let (m, e) = turn(k_tail[i], &mut rc_tail[i], &mut rs_tail[i], &mut pc_tail[i], &mut ps_tail[i]);
+        for i in 0..rc_tail.len() {
+            let (m, e) = turn(rc_tail[i], rs_tail[i], &mut pc_tail[i], &mut ps_tail[i]);
             middle[0] += m;
             end[0] += e;
         }
