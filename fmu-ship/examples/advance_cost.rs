@@ -7,11 +7,17 @@ use fmu_ship::{Ship, ShipParameters};
 use std::time::Instant;
 
 fn cost(significant_wave_height: f64, wave_spectrum: i32) -> f64 {
-    let mut ship =
-        Ship::with_parameters(ShipParameters { significant_wave_height, wave_spectrum, ..Default::default() })
-            .expect("valid parameters");
+    let mut ship = Ship::with_parameters(ShipParameters {
+        significant_wave_height,
+        wave_spectrum,
+        ..Default::default()
+    })
+    .expect("valid parameters");
     ship.initialize(0.0).expect("initialize");
-    let steps: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(500_000);
+    let steps: usize = std::env::args()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(500_000);
     let mut best = f64::INFINITY;
     let repeats = if steps < 100_000 { 1 } else { 5 };
     for _ in 0..repeats {
@@ -28,7 +34,16 @@ fn cost(significant_wave_height: f64, wave_spectrum: i32) -> f64 {
 
 fn main() {
     use fmu_ship::parameters::{JONSWAP, LINEAR_MODEL};
-    println!("Ship::advance(0.1), calm water:         {:.0} ns", cost(0.0, LINEAR_MODEL));
-    println!("Ship::advance(0.1), Hs = 7 m, linear:   {:.0} ns", cost(7.0, LINEAR_MODEL));
-    println!("Ship::advance(0.1), Hs = 7 m, JONSWAP:  {:.0} ns", cost(7.0, JONSWAP));
+    println!(
+        "Ship::advance(0.1), calm water:         {:.0} ns",
+        cost(0.0, LINEAR_MODEL)
+    );
+    println!(
+        "Ship::advance(0.1), Hs = 7 m, linear:   {:.0} ns",
+        cost(7.0, LINEAR_MODEL)
+    );
+    println!(
+        "Ship::advance(0.1), Hs = 7 m, JONSWAP:  {:.0} ns",
+        cost(7.0, JONSWAP)
+    );
 }

@@ -192,10 +192,7 @@ impl HarmonicSea {
         let turn = |c: f64, s: f64, pc: &mut f64, ps: &mut f64| {
             let (x, y) = (*pc, *ps);
             let (x_middle, y_middle) = (x * c - y * s, y * c + x * s);
-            let (x_end, y_end) = (
-                x_middle * c - y_middle * s,
-                y_middle * c + x_middle * s,
-            );
+            let (x_end, y_end) = (x_middle * c - y_middle * s, y_middle * c + x_middle * s);
             *pc = x_end;
             *ps = y_end;
             (x_middle, x_end)
@@ -246,9 +243,14 @@ impl HarmonicSea {
 
     /// Whether every number is finite.
     pub fn is_finite(&self) -> bool {
-        [&self.cos_phase, &self.sin_phase, &self.half_cell_cos, &self.half_cell_sin]
-            .iter()
-            .all(|v| v.iter().all(|x| x.is_finite()))
+        [
+            &self.cos_phase,
+            &self.sin_phase,
+            &self.half_cell_cos,
+            &self.half_cell_sin,
+        ]
+        .iter()
+        .all(|v| v.iter().all(|x| x.is_finite()))
     }
 }
 

@@ -182,7 +182,11 @@ mod tests {
             let total = area(height, gamma, 40.0 * wp);
             let inside = area(height, gamma, HIGHEST_PEAK_MULTIPLE * wp)
                 - area(height, gamma, LOWEST_PEAK_MULTIPLE * wp);
-            assert!(inside / total > 0.999, "Hs {height}, gamma {gamma}: {}", inside / total);
+            assert!(
+                inside / total > 0.999,
+                "Hs {height}, gamma {gamma}: {}",
+                inside / total
+            );
         }
     }
 

@@ -29,6 +29,7 @@ mod interface {
     include!(concat!(env!("OUT_DIR"), "/interface.rs"));
 }
 
+pub mod cells;
 pub mod dynamics;
 mod fmi;
 pub mod harmonics;

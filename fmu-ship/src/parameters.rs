@@ -129,7 +129,9 @@ pub fn check_wave_spectrum(value: i32) -> Result<(), String> {
     if value == LINEAR_MODEL || value == JONSWAP {
         Ok(())
     } else {
-        Err(format!("must be {LINEAR_MODEL} (linearModel) or {JONSWAP} (jonswap), not {value}"))
+        Err(format!(
+            "must be {LINEAR_MODEL} (linearModel) or {JONSWAP} (jonswap), not {value}"
+        ))
     }
 }
 
@@ -224,7 +226,10 @@ impl ShipParameters {
             ),
             ("waveSpectrum", check_wave_spectrum(self.wave_spectrum)),
             ("jonswapGamma", check_jonswap_gamma(self.jonswap_gamma)),
-            ("waveComponents", check_wave_components(self.wave_components)),
+            (
+                "waveComponents",
+                check_wave_components(self.wave_components),
+            ),
             ("shipSpeed", check_ship_speed(self.ship_speed)),
             ("waveDirection", check_wave_direction(self.wave_direction)),
         ];
@@ -361,13 +366,31 @@ mod tests {
             (|p| p.wave_spectrum = 3, "waveSpectrum: must be 1"),
             (|p| p.jonswap_gamma = 0.9, "jonswapGamma: must be in [1, 5]"),
             (|p| p.jonswap_gamma = 5.5, "jonswapGamma: must be in [1, 5]"),
-            (|p| p.jonswap_gamma = f64::NAN, "jonswapGamma: must be in [1, 5]"),
-            (|p| p.wave_components = 99, "waveComponents: must be in [100, 5000]"),
-            (|p| p.wave_components = 5001, "waveComponents: must be in [100, 5000]"),
+            (
+                |p| p.jonswap_gamma = f64::NAN,
+                "jonswapGamma: must be in [1, 5]",
+            ),
+            (
+                |p| p.wave_components = 99,
+                "waveComponents: must be in [100, 5000]",
+            ),
+            (
+                |p| p.wave_components = 5001,
+                "waveComponents: must be in [100, 5000]",
+            ),
             (|p| p.ship_speed = -0.1, "shipSpeed: must be in [0, 25] m/s"),
-            (|p| p.ship_speed = f64::INFINITY, "shipSpeed: must be in [0, 25] m/s"),
-            (|p| p.wave_direction = 6.3, "waveDirection: must be in [-2 pi, 2 pi]"),
-            (|p| p.wave_direction = f64::NAN, "waveDirection: must be in [-2 pi, 2 pi]"),
+            (
+                |p| p.ship_speed = f64::INFINITY,
+                "shipSpeed: must be in [0, 25] m/s",
+            ),
+            (
+                |p| p.wave_direction = 6.3,
+                "waveDirection: must be in [-2 pi, 2 pi]",
+            ),
+            (
+                |p| p.wave_direction = f64::NAN,
+                "waveDirection: must be in [-2 pi, 2 pi]",
+            ),
         ];
         for (change, message) in cases {
             let mut p = base.clone();

@@ -32,6 +32,7 @@
 //! [`DEFAULT_WAVE_HEADING_GAIN`]: crate::parameters::DEFAULT_WAVE_HEADING_GAIN
 //! [`DEFAULT_WAVE_YAW_GAIN`]: crate::parameters::DEFAULT_WAVE_YAW_GAIN
 
+use crate::cells::split_into_cells;
 use crate::dynamics::{ShipDynamics, ShipState};
 use crate::harmonics::{encounter_frequency, HarmonicSea, WaveSamples, RESYNC_CELLS};
 use crate::jonswap::harmonic_frequencies;
@@ -44,35 +45,9 @@ use std::f64::consts::TAU;
 /// 0.01 s, about ten seconds of work. A longer step is refused (see [`Ship::check_step`]).
 pub const MAX_INTERNAL_STEPS_PER_CALL: f64 = 1e8;
 
-/// A step that ends within this fraction of dt of a cell boundary ends on it
-/// (h = 0.1 with dt = 0.01 is ten full cells, whatever the rounding of 0.1).
-const BOUNDARY_SNAP: f64 = 1e-9;
-
 /// Mixed into the seed for the JONSWAP sea's frequencies and phases, so they are a
 /// stream of their own ("JONSWAP!" in ASCII).
 const JONSWAP_STREAM: u64 = 0x4A4F_4E53_5741_5021;
-
-/// How a communication step of `step` from `elapsed` into a cell of length `cell`
-/// splits into cells: `boundaries` cell boundaries crossed (whole cells counted as an
-/// integer, issue 12), then `remainder` in [0, cell) into the last cell. An end within
-/// BOUNDARY_SNAP cell (or the rounding of elapsed + step) of a boundary is on it.
-pub fn split_into_cells(elapsed: f64, step: f64, cell: f64) -> (u64, f64) {
-    let end = elapsed + step;
-    let tolerance = (BOUNDARY_SNAP * cell).max(8.0 * f64::EPSILON * end);
-    let mut boundaries = (end / cell).floor();
-    let mut remainder = end - boundaries * cell;
-    if remainder < 0.0 {
-        boundaries -= 1.0;
-        remainder += cell;
-    }
-    if remainder >= cell - tolerance {
-        boundaries += 1.0;
-        remainder = 0.0;
-    } else if remainder <= tolerance {
-        remainder = 0.0;
-    }
-    (boundaries as u64, remainder)
-}
 
 /// The calculated parameters, refused when a sea too small for f64 (0 < Hs < ~1e-154 m)
 /// would make the wave peak frequency infinite and the wave gain NaN.
@@ -229,15 +204,20 @@ impl Ship {
         if p.wave_spectrum != JONSWAP || self.calculated.waves.peak_frequency == 0.0 {
             return None;
         }
-        let mut uniform = Xoshiro256StarStar::from_seed(seed_from_integer(p.wave_seed) ^ JONSWAP_STREAM);
+        let mut uniform =
+            Xoshiro256StarStar::from_seed(seed_from_integer(p.wave_seed) ^ JONSWAP_STREAM);
         let count = p.wave_components as usize;
-        let frequencies = harmonic_frequencies(p.significant_wave_height, p.jonswap_gamma, count, || {
-            uniform.next_unit_interval()
-        });
+        let frequencies =
+            harmonic_frequencies(p.significant_wave_height, p.jonswap_gamma, count, || {
+                uniform.next_unit_interval()
+            });
         let amplitude = (2.0 * self.calculated.waves.output_variance() / count as f64).sqrt();
-        Some(HarmonicSea::new(frequencies, amplitude, p.internal_step_size, || {
-            uniform.next_unit_interval()
-        }))
+        Some(HarmonicSea::new(
+            frequencies,
+            amplitude,
+            p.internal_step_size,
+            || uniform.next_unit_interval(),
+        ))
     }
 
     /// The ship's speed along the wave direction, U cos(psi - chi) [m/s], at the
@@ -296,7 +276,11 @@ impl Ship {
             // whole cells, each into the next one with a new sample, then the rest.
             for crossed in 0..boundaries {
                 let whole = crossed > 0 || self.cell_elapsed == 0.0;
-                self.integrate(&dynamics, if whole { dt } else { dt - self.cell_elapsed }, whole);
+                self.integrate(
+                    &dynamics,
+                    if whole { dt } else { dt - self.cell_elapsed },
+                    whole,
+                );
                 self.cell_index += 1;
                 self.cell_elapsed = 0.0;
                 if self.sea.is_none() {
@@ -324,13 +308,18 @@ impl Ship {
     /// middle of the step, psi_LF + r_LF step / 2).
     fn integrate(&mut self, dynamics: &ShipDynamics, step: f64, whole: bool) {
         let Some(sea) = self.sea.as_mut() else {
-            self.state =
-                dynamics.runge_kutta_step(&self.state, self.rudder_command, self.noise_sample, step);
+            self.state = dynamics.runge_kutta_step(
+                &self.state,
+                self.rudder_command,
+                self.noise_sample,
+                step,
+            );
             return;
         };
         let middle_heading =
             self.state.low_frequency_heading + 0.5 * step * self.state.low_frequency_yaw_rate;
-        let speed = self.parameters.ship_speed * (middle_heading - self.parameters.wave_direction).cos();
+        let speed =
+            self.parameters.ship_speed * (middle_heading - self.parameters.wave_direction).cos();
         let (middle, end) = if whole {
             sea.advance_full_cell(speed, self.cell_index % RESYNC_CELLS == 0)
         } else {
@@ -358,7 +347,10 @@ impl Ship {
         let wp = self.calculated.waves.peak_frequency;
         match self.sea {
             None => wp,
-            Some(_) => encounter_frequency(wp, self.along_wave_speed(self.state.low_frequency_heading)).abs(),
+            Some(_) => {
+                encounter_frequency(wp, self.along_wave_speed(self.state.low_frequency_heading))
+                    .abs()
+            }
         }
     }
 

@@ -37,7 +37,10 @@ fn variance(samples: &[f64]) -> f64 {
 
 /// Zero up-crossings per second.
 fn up_crossing_rate(samples: &[f64], period: f64) -> f64 {
-    let crossings = samples.windows(2).filter(|w| w[0] < 0.0 && w[1] >= 0.0).count();
+    let crossings = samples
+        .windows(2)
+        .filter(|w| w[0] < 0.0 && w[1] >= 0.0)
+        .count();
     crossings as f64 / (samples.len() as f64 * period)
 }
 
@@ -105,7 +108,9 @@ fn the_spectrum_estimated_from_a_long_realisation_is_jonswap() {
     let mut power = vec![0.0; bins];
     let mut start = 0;
     while start + length <= samples.len() {
-        let segment: Vec<f64> = (0..length).map(|i| window[i] * samples[start + i]).collect();
+        let segment: Vec<f64> = (0..length)
+            .map(|i| window[i] * samples[start + i])
+            .collect();
         for (bin, power) in power.iter_mut().enumerate() {
             let (mut re, mut im) = (0.0, 0.0);
             for (i, value) in segment.iter().enumerate() {
@@ -117,9 +122,14 @@ fn the_spectrum_estimated_from_a_long_realisation_is_jonswap() {
         }
         start += hop;
     }
-    let peak_bin = (0..bins).max_by(|&a, &b| power[a].total_cmp(&power[b])).unwrap();
+    let peak_bin = (0..bins)
+        .max_by(|&a, &b| power[a].total_cmp(&power[b]))
+        .unwrap();
     let peak = peak_bin as f64 * resolution;
-    assert!((peak / wp - 1.0).abs() < 0.05, "estimated peak {peak}, wp {wp}");
+    assert!(
+        (peak / wp - 1.0).abs() < 0.05,
+        "estimated peak {peak}, wp {wp}"
+    );
     // Energy fractions of the estimate and of S_J in bands of the spectrum.
     let total_estimate: f64 = power.iter().sum();
     let energy = |low: f64, high: f64| {
@@ -130,7 +140,13 @@ fn the_spectrum_estimated_from_a_long_realisation_is_jonswap() {
             .sum::<f64>()
     };
     let total_spectrum = energy(0.5 * wp, 6.0 * wp);
-    for (low, high) in [(0.8, 0.95), (0.95, 1.05), (1.05, 1.2), (1.2, 1.5), (1.5, 2.5)] {
+    for (low, high) in [
+        (0.8, 0.95),
+        (0.95, 1.05),
+        (1.05, 1.2),
+        (1.2, 1.5),
+        (1.5, 2.5),
+    ] {
         let (low, high) = (low * wp, high * wp);
         let estimate: f64 = (0..bins)
             .filter(|&b| (low..high).contains(&(b as f64 * resolution)))
@@ -172,7 +188,10 @@ fn the_encounter_shift() {
                 .iter()
                 .filter(|&&w| encounter_frequency(w, along) < 0.0)
                 .count();
-            assert!(backwards > 20, "following seas: {backwards} harmonics overtaken");
+            assert!(
+                backwards > 20,
+                "following seas: {backwards} harmonics overtaken"
+            );
         }
         let (samples, derivative): (Vec<f64>, Vec<f64>) = (0..300_000)
             .map(|_| {
@@ -210,7 +229,10 @@ fn the_encounter_shift() {
     assert!(following.0 < 0.3 * beam.0);
     let zero_speed = jonswap_ship(|p| p.ship_speed = 0.0);
     assert_eq!(zero_speed.harmonics().unwrap().frequencies().len(), 200);
-    assert_eq!(zero_speed.peak_encounter_frequency(), zero_speed.calculated().waves.peak_frequency);
+    assert_eq!(
+        zero_speed.peak_encounter_frequency(),
+        zero_speed.calculated().waves.peak_frequency
+    );
 }
 
 /// In a turn the phases follow phi_i0 + w_i t - k_i s(t), s(t) the ship's distance
@@ -222,7 +244,10 @@ fn a_turn_changes_the_encounter_frequencies() {
         p.wave_yaw_gain = 0.0;
         p.wave_seed = 4;
     });
-    let (speed, direction) = (ship.parameters().ship_speed, ship.parameters().wave_direction);
+    let (speed, direction) = (
+        ship.parameters().ship_speed,
+        ship.parameters().wave_direction,
+    );
     let sea = ship.harmonics().unwrap().clone();
     let (initial_phases, amplitude) = (sea.phases(), sea.amplitude());
     ship.set_rudder_command(20.0_f64.to_radians());
@@ -252,10 +277,20 @@ fn a_turn_changes_the_encounter_frequencies() {
         previous_peak = peak;
     }
     // 600 s at 20 deg rudder turns the ship through head, beam and following seas.
-    assert!(ship.state().low_frequency_heading > PI, "{}", ship.state().low_frequency_heading);
+    assert!(
+        ship.state().low_frequency_heading > PI,
+        "{}",
+        ship.state().low_frequency_heading
+    );
     println!("largest error {largest_error:e}, largest change {largest_change:e}");
-    assert!(largest_error < 1e-5, "y_w against the phase integral: {largest_error}");
-    assert!(largest_change < 1e-4, "largest change per 0.01 s: {largest_change}");
+    assert!(
+        largest_error < 1e-5,
+        "y_w against the phase integral: {largest_error}"
+    );
+    assert!(
+        largest_change < 1e-4,
+        "largest change per 0.01 s: {largest_change}"
+    );
     assert!(start_peak - ship.peak_encounter_frequency() > 0.05);
 }
 
@@ -278,7 +313,10 @@ fn the_harmonic_sea_is_deterministic() {
     }
     assert_eq!(coarse, fine);
     let other = jonswap_ship(|p| p.wave_seed = 6);
-    assert_ne!(other.harmonics().unwrap().frequencies(), fine.harmonics().unwrap().frequencies());
+    assert_ne!(
+        other.harmonics().unwrap().frequencies(),
+        fine.harmonics().unwrap().frequencies()
+    );
     let more = jonswap_ship(|p| {
         p.wave_seed = 5;
         p.wave_components = 300;
@@ -309,27 +347,16 @@ fn long_steps_equal_short_steps_bit_for_bit() {
             for _ in 0..100_000 {
                 fine.advance(0.01).unwrap();
             }
-            assert_eq!(hundreds, fine, "spectrum {spectrum}, 100 s steps, t = {thousand}000 s");
+            assert_eq!(
+                hundreds, fine,
+                "spectrum {spectrum}, 100 s steps, t = {thousand}000 s"
+            );
             assert_eq!(thousands, fine, "spectrum {spectrum}, 1000 s steps");
         }
         assert_eq!(once, fine, "spectrum {spectrum}, one 10000 s step");
         assert_eq!(fine.cell_index, 1_000_000);
         assert_eq!(fine.cell_elapsed, 0.0);
     }
-}
-
-#[test]
-fn split_into_cells_counts_whole_cells() {
-    assert_eq!(split_into_cells(0.0, 0.1, 0.01), (10, 0.0));
-    assert_eq!(split_into_cells(0.0, 10_000.0, 0.01), (1_000_000, 0.0));
-    assert_eq!(split_into_cells(0.0, 0.005, 0.01), (0, 0.005));
-    assert_eq!(split_into_cells(0.007, 0.003, 0.01), (1, 0.0));
-    let (boundaries, remainder) = split_into_cells(0.0, 0.037, 0.01);
-    assert_eq!(boundaries, 3);
-    assert!((remainder - 0.007).abs() < 1e-15);
-    let (boundaries, remainder) = split_into_cells(0.004, 1e6 + 0.003, 0.01);
-    assert_eq!(boundaries, 100_000_000);
-    assert!((remainder - 0.007).abs() < 1e-9, "{remainder}");
 }
 
 /// The FMU state is the serialized ship: the phases and their rotations continue bit
@@ -373,7 +400,10 @@ fn yaw_rate_is_the_derivative_of_the_heading_in_the_harmonic_sea() {
         assert!((difference - rate).abs() < 1e-6, "{difference} vs {rate}");
         largest_rate = largest_rate.max((rate - ship.low_frequency_yaw_rate()).abs());
     }
-    assert!(largest_rate > 1e-3, "the wave heading must move: {largest_rate}");
+    assert!(
+        largest_rate > 1e-3,
+        "the wave heading must move: {largest_rate}"
+    );
 }
 
 #[test]
@@ -386,5 +416,8 @@ fn calm_water_and_the_linear_model_have_no_harmonics() {
     let linear = jonswap_ship(|p| p.wave_spectrum = LINEAR_MODEL);
     assert!(linear.harmonics().is_none());
     // The linear model's wp, whatever the speed and direction.
-    assert_eq!(linear.peak_encounter_frequency(), linear.calculated().waves.peak_frequency);
+    assert_eq!(
+        linear.peak_encounter_frequency(),
+        linear.calculated().waves.peak_frequency
+    );
 }
