@@ -7,6 +7,10 @@
 //! x_w1'   = x_w2                                                 (eq. 10)
 //! x_w2'   = -wp^2 x_w1 - 2 lambda wp x_w2 + Kw n                 (eq. 10), y_w = x_w2
 //! ```
+//!
+//! In the JONSWAP sea y_w is a given function of time inside each step (harmonics.rs):
+//! [`ShipDynamics::runge_kutta_step_in_sea`] integrates the first three lines with it,
+//! and x_w1 stays 0.
 
 use crate::harmonics::WaveSamples;
 use crate::steering::SteeringMachine;

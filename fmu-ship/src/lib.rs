@@ -2,7 +2,8 @@
 //! design and parameters configuration for ship steering with wave disturbance") as an
 //! FMI 2.0 Co-Simulation FMU. A first-order Nomoto model (eqs. 1-3) behind a rate- and
 //! angle-limited steering machine (eqs. 4-5), in a Pierson-Moskowitz sea through the
-//! linear wave model (eqs. 6-11), for the nine loading conditions of Table 5.
+//! linear wave model (eqs. 6-11) or in a JONSWAP sea of harmonics seen at their
+//! encounter frequencies, for the nine loading conditions of Table 5.
 //!
 //! Plain Rust: [`Ship`] can be used directly; `fmi.rs` maps it to the export layer's
 //! `Model` trait, and the export layer provides the C ABI.

@@ -1,5 +1,8 @@
 //! The ship: Nomoto model (eqs. 1-3) behind a steering machine (eqs. 4-5), disturbed
-//! by a Pierson-Moskowitz sea through the linear wave model (eqs. 6-11).
+//! by a Pierson-Moskowitz sea through the linear wave model (eqs. 6-11), or
+//! (`waveSpectrum` = jonswap) by a JONSWAP sea realised as harmonics seen at their
+//! encounter frequencies (jonswap.rs, harmonics.rs), whose y_w takes the linear
+//! model's place in the same two readings below.
 //!
 //! # How the waves reach the ship
 //!
@@ -27,7 +30,9 @@
 //! it enters a new cell. The same seed therefore gives the bit-identical trajectory for
 //! every communication step that is a multiple of dt, and a consistent one otherwise.
 //! The ship counts cells (an integer) and the time spent in the current cell; it never
-//! accumulates floating-point time.
+//! accumulates floating-point time, and a long step is split into a count of whole
+//! cells (cells.rs), so that 100, 1000 or 10000 s steps equal 0.01 s steps bit for bit.
+//! The JONSWAP sea has no white noise: its phases turn cell by cell (harmonics.rs).
 //!
 //! [`DEFAULT_WAVE_HEADING_GAIN`]: crate::parameters::DEFAULT_WAVE_HEADING_GAIN
 //! [`DEFAULT_WAVE_YAW_GAIN`]: crate::parameters::DEFAULT_WAVE_YAW_GAIN
