@@ -84,7 +84,7 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 3 -->
-    <ScalarVariable name="yawRate" valueReference="2" causality="output" variability="continuous" initial="calculated" description="Total yaw rate: low-frequency rate plus the rate of the wave-frequency heading (without the white-noise feedthrough of the wave model)">
+    <ScalarVariable name="yawRate" valueReference="2" causality="output" variability="continuous" initial="calculated" description="Total yaw rate: low-frequency rate plus the rate of the wave-frequency heading (linearModel: without the white-noise feedthrough of the wave model; jonswap: its exact derivative)">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- 4 -->
@@ -108,7 +108,7 @@
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- 9 -->
-    <ScalarVariable name="waveElevationResponse" valueReference="8" causality="output" variability="continuous" initial="calculated" description="Output y_w = x_w2 of the linear wave model (eq. 10), in the units of the spectrum">
+    <ScalarVariable name="waveElevationResponse" valueReference="8" causality="output" variability="continuous" initial="calculated" description="Wave output y_w: x_w2 of the linear wave model (eq. 10), or the JONSWAP harmonic sum scaled to the same variance; in the units of the spectrum">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 10 -->
@@ -136,7 +136,7 @@
       <Real unit="rad/s" displayUnit="deg/s" start="0.06981317007977318" min="0" max="1"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="significantWaveHeight" valueReference="25" causality="parameter" variability="fixed" description="Significant wave height Hs of the Pierson-Moskowitz sea; 0 = calm water">
+    <ScalarVariable name="significantWaveHeight" valueReference="25" causality="parameter" variability="fixed" description="Significant wave height Hs of the sea (Pierson-Moskowitz for linearModel, JONSWAP for jonswap); 0 = calm water">
       <Real unit="m" start="0" min="0" max="20"/>
     </ScalarVariable>
     <!-- 17 -->
@@ -184,7 +184,7 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 28 -->
-    <ScalarVariable name="wavePeakFrequency" valueReference="44" causality="calculatedParameter" variability="fixed" initial="calculated" description="Peak frequency wp of the Pierson-Moskowitz spectrum (eq. 9; 0 in calm water)">
+    <ScalarVariable name="wavePeakFrequency" valueReference="44" causality="calculatedParameter" variability="fixed" initial="calculated" description="Peak frequency wp of the spectrum (eq. 9, the same for both spectra; 0 in calm water)">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- 29 -->

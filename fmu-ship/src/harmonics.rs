@@ -10,7 +10,8 @@
 //! d phi_i / dt = w_e,i = w_i - k_i v = w_i - w_i^2 U cos(beta) / g,   beta = psi - chi
 //! ```
 //!
-//! (Fossen 2011, Handbook of Marine Craft Hydrodynamics and Motion Control, eq. 8.79):
+//! (the frequency of encounter, Fossen 2011, Handbook of Marine Craft Hydrodynamics and
+//! Motion Control, ch. 8):
 //! beta = pi (head seas) raises the frequency, beta = 0 (following seas) lowers it and,
 //! for w_i > g / (U cos beta), makes it negative: the phase then runs backwards, the
 //! harmonic is seen at |w_e,i| and overtaken by the ship, which the phase integration
