@@ -134,6 +134,24 @@ def test_wave_variance_matches_the_linear_wave_model(ship_fmu):
     assert 0.8 * DEG < np.std(out["waveHeading"][100:]) < 1.2 * DEG
 
 
+def test_jonswap_sea_has_the_linear_models_variance_and_the_encounter_shift(ship_fmu):
+    hs, damping, speed, g = 7.0, 0.2567, 6.945, 9.81
+    names = ("waveElevationResponse", "peakEncounterFrequency", "heading")
+    t, out = run(ship_fmu, 20000, 0.5, names, significantWaveHeight=hs, waveSeed=7, waveSpectrum=2)
+    wp, kw = pm_peak_and_gain(hs)
+    assert np.var(out["waveElevationResponse"]) == pytest.approx(kw**2 / (4 * damping * wp), rel=0.05)
+    # Default: head seas (waves travel towards pi, the ship heads about 0) at 6.945 m/s.
+    head = wp + wp**2 * speed / g
+    assert out["peakEncounterFrequency"][0] == pytest.approx(head, rel=1e-9)
+    # The ship wanders off its heading a little: cos(beta) stays near -1.
+    assert np.all(np.abs(out["peakEncounterFrequency"] - head) < 0.01)
+    _, beam = run(ship_fmu, 1, 0.5, ("peakEncounterFrequency",), significantWaveHeight=hs,
+                  waveSpectrum=2, waveDirection=math.pi / 2)
+    assert beam["peakEncounterFrequency"][0] == pytest.approx(wp, rel=1e-9)
+    _, linear = run(ship_fmu, 1, 0.5, ("peakEncounterFrequency",), significantWaveHeight=hs)
+    assert linear["peakEncounterFrequency"][0] == pytest.approx(wp, rel=1e-12)
+
+
 def test_calm_water_has_no_waves(ship_fmu):
     t, out = run(ship_fmu, 100, 1.0, ("waveHeading", "waveYawAcceleration"))
     assert np.all(out["waveHeading"] == 0) and np.all(out["waveYawAcceleration"] == 0)
@@ -193,9 +211,10 @@ def _stepped(ship, n, step=0.1):
     return values
 
 
-def test_state_rollback_and_serialization_round_trip(ship_fmu):
+@pytest.mark.parametrize("spectrum", [1, 2])
+def test_state_rollback_and_serialization_round_trip(ship_fmu, spectrum):
     with Fmu(str(ship_fmu)) as ship:
-        ship.initialize(0.0, significantWaveHeight=6, waveSeed=11)
+        ship.initialize(0.0, significantWaveHeight=6, waveSeed=11, waveSpectrum=spectrum)
         _stepped(ship, 50)
         state = ship.slave.getFMUstate()
         time = ship.time
@@ -283,6 +302,11 @@ def test_two_instances_are_independent(ship_fmu):
     ("rudderLimit", 0.0, "rudderLimit"),
     ("significantWaveHeight", -1.0, "significantWaveHeight"),
     ("steeringTimeConstant", float("nan"), "steeringTimeConstant"),
+    ("waveSpectrum", 3, "waveSpectrum"),
+    ("waveComponents", 99, "waveComponents"),
+    ("jonswapGamma", 6.0, "jonswapGamma"),
+    ("shipSpeed", -1.0, "shipSpeed"),
+    ("waveDirection", 7.0, "waveDirection"),
 ])
 def test_bad_parameters_are_refused_and_the_old_value_kept(ship_fmu, name, value, rule):
     with Fmu(str(ship_fmu)) as ship:
