@@ -242,6 +242,44 @@ impl HarmonicSea {
         (self.amplitude * middle, self.amplitude * end)
     }
 
+    /// Whether `self` could be `design` run on: the same frequencies, wavenumbers,
+    /// amplitude and cell bit for bit, phasors and rotations of unit length (to 1e-9,
+    /// far above the rounding the renormalisation leaves) and a speed the ship can
+    /// have. For a state read back from outside (a serialized FMU state).
+    pub fn check_against(&self, design: &HarmonicSea, largest_speed: f64) -> Result<(), String> {
+        if self.frequency != design.frequency
+            || self.wavenumber != design.wavenumber
+            || self.amplitude.to_bits() != design.amplitude.to_bits()
+            || self.cell.to_bits() != design.cell.to_bits()
+        {
+            return Err("the harmonics are not those of the parameters".into());
+        }
+        let n = self.frequency.len();
+        let pairs = [
+            (&self.cos_phase, &self.sin_phase),
+            (&self.half_cell_cos, &self.half_cell_sin),
+        ];
+        for (cos, sin) in pairs {
+            if cos.len() != n || sin.len() != n {
+                return Err("the harmonics' phases do not match their number".into());
+            }
+            if !cos
+                .iter()
+                .zip(sin)
+                .all(|(c, s)| (c * c + s * s - 1.0).abs() < 1e-9)
+            {
+                return Err("a harmonic's phasor or rotation is not of unit length".into());
+            }
+        }
+        if !(self.rotation_speed.abs() <= largest_speed) {
+            return Err(format!(
+                "the speed along the waves {} m/s exceeds shipSpeed",
+                self.rotation_speed
+            ));
+        }
+        Ok(())
+    }
+
     /// Whether every number is finite.
     pub fn is_finite(&self) -> bool {
         [
@@ -322,6 +360,35 @@ mod tests {
         assert!((middle - first).abs() < 1e-13, "{middle} vs {first}");
         assert!((end - second).abs() < 1e-13);
         assert!((full.elevation() - end).abs() < 1e-13);
+    }
+
+    #[test]
+    fn check_against_accepts_a_sea_run_on_and_refuses_edits() {
+        let design = sea(0.01);
+        let mut run_on = design.clone();
+        for index in 0..1000 {
+            run_on.advance_full_cell(
+                6.0 * (0.001 * index as f64).cos(),
+                index % RESYNC_CELLS == 0,
+            );
+        }
+        assert_eq!(run_on.check_against(&design, 7.0), Ok(()));
+        assert!(run_on.check_against(&design, 5.0).is_err());
+        type Edit = fn(&mut HarmonicSea);
+        let edits: [Edit; 5] = [
+            |s| s.frequency[3] *= 1.0 + 1e-15,
+            |s| s.amplitude = -s.amplitude,
+            |s| s.cos_phase[0] = 2.0,
+            |s| s.half_cell_sin[1] = f64::NAN,
+            |s| {
+                s.sin_phase.pop();
+            },
+        ];
+        for edit in edits {
+            let mut edited = run_on.clone();
+            edit(&mut edited);
+            assert!(edited.check_against(&design, 7.0).is_err());
+        }
     }
 
     /// The rate is the derivative of the elevation.

@@ -339,6 +339,18 @@ impl Ship {
         self.state.wave_elevation_response = end;
     }
 
+    /// Whether the harmonic sea is the one the parameters make, run on (see
+    /// [`HarmonicSea::check_against`]), or absent where they make none: the check of
+    /// the harmonics for a state read back from outside (issue 12, item 2).
+    pub fn check_sea(&self) -> Result<(), String> {
+        match (&self.sea, self.harmonic_sea()) {
+            (None, None) => Ok(()),
+            (Some(sea), Some(design)) => sea.check_against(&design, self.parameters.ship_speed),
+            (Some(_), None) => Err("the state holds harmonics the parameters do not make".into()),
+            (None, Some(_)) => Err("the state lacks the harmonics of the JONSWAP sea".into()),
+        }
+    }
+
     /// The harmonic sea, when waveSpectrum = jonswap in a sea (Hs > 0).
     pub fn harmonics(&self) -> Option<&HarmonicSea> {
         self.sea.as_ref()

@@ -376,6 +376,21 @@ fn the_state_round_trip_includes_the_phases() {
     }
     assert_eq!(restored, ship);
     assert!(ship.heading() != 0.0);
+    assert_eq!(restored.check_sea(), Ok(()));
+    // A state whose harmonics do not belong to its parameters is recognised.
+    let mut other_seed = restored.clone();
+    other_seed.parameters.wave_seed = 10;
+    assert!(other_seed.check_sea().is_err());
+    let mut linear = restored.clone();
+    linear.parameters.wave_spectrum = LINEAR_MODEL;
+    assert!(linear.check_sea().is_err());
+    let mut missing = restored;
+    missing.sea = None;
+    assert!(missing.check_sea().is_err());
+    assert_eq!(
+        jonswap_ship(|p| p.wave_spectrum = LINEAR_MODEL).check_sea(),
+        Ok(())
+    );
 }
 
 /// yawRate is the analytic derivative of the heading: a central difference agrees
