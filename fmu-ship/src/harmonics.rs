@@ -373,7 +373,8 @@ mod tests {
             );
         }
         assert_eq!(run_on.check_against(&design, 7.0), Ok(()));
-        assert!(run_on.check_against(&design, 5.0).is_err());
+        // The last speed along the waves was 6 cos(0.999) = 3.25 m/s.
+        assert!(run_on.check_against(&design, 3.0).is_err());
         type Edit = fn(&mut HarmonicSea);
         let edits: [Edit; 5] = [
             |s| s.frequency[3] *= 1.0 + 1e-15,
