@@ -239,6 +239,12 @@ impl ShipParameters {
         Ok(())
     }
 
+    /// The ship's speed along the waves' direction of travel, v = U cos(psi - chi)
+    /// [m/s], at the heading psi (the low-frequency heading).
+    pub fn along_wave_speed(&self, heading: f64) -> f64 {
+        self.ship_speed * (heading - self.wave_direction).cos()
+    }
+
     pub fn steering_machine(&self) -> SteeringMachine {
         SteeringMachine {
             time_constant: self.steering_time_constant,

@@ -225,12 +225,6 @@ impl Ship {
         ))
     }
 
-    /// The ship's speed along the wave direction, U cos(psi - chi) [m/s], at the
-    /// low-frequency heading psi.
-    fn along_wave_speed(&self, heading: f64) -> f64 {
-        self.parameters.ship_speed * (heading - self.parameters.wave_direction).cos()
-    }
-
     fn draw_noise_sample(&mut self) -> f64 {
         self.noise.next_standard_normal() / self.parameters.internal_step_size.sqrt()
     }
@@ -323,8 +317,7 @@ impl Ship {
         };
         let middle_heading =
             self.state.low_frequency_heading + 0.5 * step * self.state.low_frequency_yaw_rate;
-        let speed =
-            self.parameters.ship_speed * (middle_heading - self.parameters.wave_direction).cos();
+        let speed = self.parameters.along_wave_speed(middle_heading);
         let (middle, end) = if whole {
             sea.advance_full_cell(speed, self.cell_index % RESYNC_CELLS == 0)
         } else {
@@ -364,10 +357,12 @@ impl Ship {
         let wp = self.calculated.waves.peak_frequency;
         match self.sea {
             None => wp,
-            Some(_) => {
-                encounter_frequency(wp, self.along_wave_speed(self.state.low_frequency_heading))
-                    .abs()
-            }
+            Some(_) => encounter_frequency(
+                wp,
+                self.parameters
+                    .along_wave_speed(self.state.low_frequency_heading),
+            )
+            .abs(),
         }
     }
 
@@ -426,7 +421,9 @@ impl Ship {
     /// encounter frequencies of the current low-frequency heading.
     pub fn yaw_rate(&self) -> f64 {
         if let Some(sea) = &self.sea {
-            let speed = self.along_wave_speed(self.state.low_frequency_heading);
+            let speed = self
+                .parameters
+                .along_wave_speed(self.state.low_frequency_heading);
             return self.state.low_frequency_yaw_rate
                 + self.parameters.wave_heading_gain * sea.elevation_rate(speed);
         }
