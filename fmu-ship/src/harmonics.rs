@@ -79,8 +79,9 @@ pub struct HarmonicSea {
 }
 
 impl HarmonicSea {
-    /// Harmonics at `frequencies` of amplitude `amplitude` each, initial phases
-    /// 2 pi `uniform()`, on cells of `cell` seconds, the ship at rest (v = 0).
+    /// Harmonics at `frequencies` (ascending: the Taylor guard takes the last as the
+    /// largest) of amplitude `amplitude` each, initial phases 2 pi `uniform()`, on
+    /// cells of `cell` seconds, the ship at rest (v = 0).
     pub fn new(
         frequencies: Vec<f64>,
         amplitude: f64,
