@@ -36,6 +36,7 @@ impl Ship {
         if !self.state.is_finite() {
             return Err("the state is not finite".into());
         }
+        self.check_sea()?;
         if !(self.state.rudder_angle.abs() <= self.parameters.rudder_limit) {
             return Err(format!(
                 "the rudder angle {} rad is beyond rudderLimit {} rad",
