@@ -37,6 +37,9 @@ FMU = ROOT / "target" / "fmu"
 SHIP_RATE_LIMIT = 4 * DEG  # NomotoShip's default rudderRateLimit
 SERVO_RATE_LIMIT = 0.05  # LadrcAutopilot's default servoRateLimit k1
 
+# NomotoShip's waveSpectrum items.
+SPECTRA = {"linear": 1, "jonswap": 2}
+
 AUTOPILOTS = {
     "LADRC wave filter": ("LadrcAutopilot.fmu", {}),
     "LADRC economy": ("LadrcAutopilot.fmu", {"steeringMode": 1}),
@@ -49,8 +52,7 @@ def course_keeping(ship_fmu, autopilot_fmu, condition, hs, seed, spectrum="linea
                    settle=SETTLE, hold=HOLD, turn=TURN, autopilot_outputs=("rudderCommand",)):
     """One run of the scenario: the closed-loop record and its figures (`metrics`)."""
     ship = dict(loadingCondition=condition, significantWaveHeight=hs, waveSeed=seed)
-    if spectrum != "linear":
-        ship["waveSpectrum"] = spectrum
+    ship["waveSpectrum"] = SPECTRA[spectrum]
     run = closed_loop(ship_fmu, autopilot_fmu, stop_time=settle + hold + turn, step=STEP,
                       setpoint=lambda t: COURSE + (CHANGE if t >= settle + hold else 0.0), ship_parameters=ship,
                       autopilot_parameters=dict(autopilot_parameters or {}),

@@ -1,11 +1,13 @@
-"""A Dask sweep of the closed loop (python/shipcosim/closed_loop.closed_loop): loading
-conditions x sea states x seeds, each a run of --duration seconds with a heading
-setpoint step at t = 0, on a local cluster (one single-threaded worker per core) or on
+"""A Dask sweep of the closed loop (python/shipcosim/closed_loop.closed_loop): autopilots
+(LadrcAutopilot with its defaults, PidAutopilot) x wave spectra (the linear model,
+JONSWAP) x loading conditions x sea states x seeds, each a run of --duration seconds
+with a heading setpoint step at t = 0, on a local cluster (one single-threaded worker per core) or on
 the cluster whose scheduler address is given. Prints a progress bar, a summary table
-(heading error RMS, rudder travel per hour; mean over seeds) and the wall time.
+(low-frequency heading error RMS after the step, rudder travel per hour; mean over
+seeds) and the wall time.
 
     .venv/bin/python -m pip install -r benchmarks/requirements.txt
-    .venv/bin/python benchmarks/sweep_dask.py                          # 9 x 5 x 10 runs of 600 s
+    .venv/bin/python benchmarks/sweep_dask.py                          # 2 autopilots x 2 spectra x 9 x 5 x 10 runs of 600 s
     .venv/bin/python benchmarks/sweep_dask.py --tiny                   # 2 x 2 x 2 runs of 60 s
     .venv/bin/python benchmarks/sweep_dask.py --scheduler tcp://host:8786
 
@@ -39,23 +41,28 @@ def _local_copy(data):
     return path
 
 
-def one_run(ship_bytes, autopilot_bytes, condition, hs, seed, duration, step, setpoint_deg):
+AUTOPILOTS = ("LadrcAutopilot", "PidAutopilot")
+SPECTRA = {"linear": 1, "jonswap": 2}  # NomotoShip's waveSpectrum items
+
+
+def one_run(ship_bytes, autopilot_bytes, autopilot, spectrum, condition, hs, seed, duration, step, setpoint_deg):
     from shipcosim import closed_loop
 
     setpoint = np.radians(setpoint_deg)
     started = time.perf_counter()
     r = closed_loop(
         _local_copy(ship_bytes), _local_copy(autopilot_bytes), stop_time=duration, step=step, setpoint=setpoint,
-        ship_parameters={"loadingCondition": condition, "significantWaveHeight": hs, "waveSeed": seed},
-        ship_outputs=("heading", "rudderAngle"), autopilot_outputs=("rudderCommand",),
+        ship_parameters={"loadingCondition": condition, "significantWaveHeight": hs, "waveSeed": seed,
+                         "waveSpectrum": SPECTRA[spectrum]},
+        ship_outputs=("lowFrequencyHeading", "rudderAngle"), autopilot_outputs=("rudderCommand",),
     )
-    error = np.angle(np.exp(1j * (r["heading"] - setpoint)))
-    settled = r["time"] >= min(120.0, duration / 2)   # after the setpoint step
+    error = np.angle(np.exp(1j * (r["lowFrequencyHeading"] - setpoint)))
+    settled = r["time"] >= min(300.0, duration / 2)   # after the setpoint step
     return {
-        "condition": condition, "hs": hs, "seed": seed,
+        "autopilot": autopilot, "spectrum": spectrum, "condition": condition, "hs": hs, "seed": seed,
         "error_rms_deg": float(np.degrees(np.sqrt(np.mean(error[settled] ** 2)))),
         "rudder_travel_deg_per_h": float(np.degrees(np.abs(np.diff(r["rudderAngle"])).sum()) * 3600.0 / duration),
-        "finite": bool(np.isfinite(r["heading"]).all() and np.isfinite(r["rudderAngle"]).all()),
+        "finite": bool(np.isfinite(r["lowFrequencyHeading"]).all() and np.isfinite(r["rudderAngle"]).all()),
         "seconds": time.perf_counter() - started,
     }
 
@@ -69,13 +76,16 @@ def package_zip():
 
 
 def summary(results):
-    lines = [f"{'cond':>4} {'Hs [m]':>6} {'runs':>4} {'heading error RMS [deg]':>24} {'rudder travel [deg/h]':>22}"]
-    keys = sorted({(r["condition"], r["hs"]) for r in results})
-    for condition, hs in keys:
-        group = [r for r in results if (r["condition"], r["hs"]) == (condition, hs)]
+    lines = [f"{'autopilot':>14} {'spectrum':>8} {'cond':>4} {'Hs [m]':>6} {'runs':>4} "
+             f"{'LF heading error RMS [deg]':>27} {'rudder travel [deg/h]':>22}"]
+    key = lambda r: (r["autopilot"], r["spectrum"], r["condition"], r["hs"])  # noqa: E731
+    for k in sorted({key(r) for r in results}):
+        group = [r for r in results if key(r) == k]
         e = np.array([r["error_rms_deg"] for r in group])
         t = np.array([r["rudder_travel_deg_per_h"] for r in group])
-        lines.append(f"{condition:>4} {hs:>6g} {len(group):>4} {e.mean():>16.3f} ± {e.std():<6.3f} {t.mean():>14.0f} ± {t.std():<6.0f}")
+        autopilot, spectrum, condition, hs = k
+        lines.append(f"{autopilot:>14} {spectrum:>8} {condition:>4} {hs:>6g} {len(group):>4} "
+                     f"{e.mean():>19.3f} ± {e.std():<6.3f} {t.mean():>14.0f} ± {t.std():<6.0f}")
     return "\n".join(lines)
 
 
@@ -89,6 +99,8 @@ def main():
     p.add_argument("--duration", type=float, default=600.0)
     p.add_argument("--step", type=float, default=0.1)
     p.add_argument("--setpoint", type=float, default=10.0, help="heading setpoint step at t = 0 [deg]")
+    p.add_argument("--autopilots", nargs="+", default=list(AUTOPILOTS), choices=AUTOPILOTS)
+    p.add_argument("--spectra", nargs="+", default=list(SPECTRA), choices=list(SPECTRA))
     p.add_argument("--tiny", action="store_true", help="2 conditions x 2 sea states x 2 seeds x 60 s")
     a = p.parse_args()
     if a.tiny:
@@ -102,14 +114,16 @@ def main():
     else:
         client = Client(LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True, dashboard_address=None))
     client.upload_file(str(package_zip()))
-    ship, autopilot = (client.scatter((FMU_DIR / f"{m}.fmu").read_bytes(), broadcast=True)
-                       for m in ("NomotoShip", "LadrcAutopilot"))
-    runs = [(c, hs, seed) for c in a.conditions for hs in a.sea_states for seed in range(1, a.seeds + 1)]
+    fmus = {m: client.scatter((FMU_DIR / f"{m}.fmu").read_bytes(), broadcast=True)
+            for m in ("NomotoShip", *a.autopilots)}
+    runs = [(ap, sp, c, hs, seed) for ap in a.autopilots for sp in a.spectra for c in a.conditions
+            for hs in a.sea_states for seed in range(1, a.seeds + 1)]
     workers = len(client.scheduler_info()["workers"])
     print(f"{len(runs)} runs of {a.duration:g} s at {a.step:g} s on {workers} workers")
     started = time.perf_counter()
-    futures = [client.submit(one_run, ship, autopilot, c, hs, seed, a.duration, a.step, a.setpoint, pure=False)
-               for c, hs, seed in runs]
+    futures = [client.submit(one_run, fmus["NomotoShip"], fmus[ap], ap, sp, c, hs, seed, a.duration, a.step,
+                             a.setpoint, pure=False)
+               for ap, sp, c, hs, seed in runs]
     results = [f.result() for f in tqdm(as_completed(futures), total=len(futures), unit="run")]
     wall = time.perf_counter() - started
     client.close()
