@@ -281,11 +281,11 @@ def test_holds_heading_against_a_steady_yaw_moment(frigate_fmu, autopilot_fmu, i
 
 def test_no_rudder_chattering_in_a_noisy_heading_hold(frigate_fmu, autopilot_fmu, identified, autopilot_variables):
     """With 0.05 deg (1 sigma) of white gyrocompass noise at 10 Hz, the tuned autopilot
-    keeps the rudder quiet; an observer 20 times as fast (wo = 2 rad/s) chatters, so
-    the measure does tell."""
+    keeps the rudder quiet; the paper's observer (waveFilter off) 20 times as fast
+    (wo = 2 rad/s) chatters, so the measure does tell."""
     hull = dict(initialHeading=0.0, headingNoise=0.05 * DEG, noiseSeed=3)
     rates = {}
-    for name, extra in (("tuned", {}), ("wo = 2 rad/s", dict(autoTune=False, observerBandwidth=2.0))):
+    for name, extra in (("tuned", {}), ("wo = 2 rad/s", dict(autoTune=False, observerBandwidth=2.0, waveFilter=False))):
         parameters = tuned(identified, autopilot_variables, **extra)
         if extra:
             parameters.update(controlGain=identified["nomoto"].control_gain, controlBandwidth=0.1,

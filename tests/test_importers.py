@@ -48,6 +48,10 @@ LIBCOSIM_LIMITATIONS = {
     "FMI 2.0 Enumeration variable type not supported, variable with name loadingCondition will be ignored":
         "libcosim ignores FMI 2.0 Enumeration variables (NomotoShip.loadingCondition); "
         "the system files leave it at its default, the scenario's full load",
+    "FMI 2.0 Enumeration variable type not supported, variable with name waveSpectrum will be ignored":
+        "libcosim ignores NomotoShip.waveSpectrum; the system files leave it at its default, the linear model",
+    "FMI 2.0 Enumeration variable type not supported, variable with name steeringMode will be ignored":
+        "libcosim ignores LadrcAutopilot.steeringMode; the system files leave it at its default, normal",
 }
 
 LIBCOSIM_RUN = r"""

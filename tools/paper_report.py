@@ -34,7 +34,8 @@ LOADING = {6.3: (0.1385, 166.191), 6.8: (0.1663, 202.6424), 8.0: (0.412, 525.118
            9.5: (0.4359, 616.5128), 10.0: (0.2285, 343.1596), 10.5: (0.1567, 248.712),
            10.9: (0.1258, 215.5702), 11.4: (0.1033, 185.6271), 12.8: (0.0702, 141.6738)}
 K_FULL, T_FULL = LOADING[12.8]
-PAPER_GAINS = dict(observerBandwidth=0.3, controlBandwidth=0.04, servoRateLimit=0.05, servoGain=20.0)
+# The paper's controller: LadrcAutopilot with the wave filter off.
+PAPER_GAINS = dict(waveFilter=False, observerBandwidth=0.3, controlBandwidth=0.04, servoRateLimit=0.05, servoGain=20.0)
 BANDWIDTHS = (0.01, 0.1, 1.0, 10.0)
 # The paper's printed numbers.
 PAPER_TABLE1 = {3: 0.725, 4: 0.628, 5: 0.562, 6: 0.513, 7: 0.475}

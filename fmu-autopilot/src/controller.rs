@@ -35,7 +35,7 @@ use crate::alarm::OffHeadingAlarm;
 use crate::angles::{smallest_signed_angle, unwrap_towards, wrap_to_two_pi};
 use crate::control_law::{limit_rudder, PdLaw, ServoLaw};
 use crate::observer::DiscreteObserver;
-use crate::parameters::Parameters;
+use crate::parameters::{Parameters, SteeringMode};
 use crate::reference::{DesiredHeading, ReferenceModel, ReferenceState};
 use crate::signals::{Inputs, Outputs};
 use crate::wave_frequency::{EstimatorDesign, FrequencyEstimator, INITIAL_FREQUENCY};
@@ -116,7 +116,7 @@ impl WaveState {
             estimates: [heading, 0.0, 0.0, 0.0, 0.0, heading, 0.0],
             measurement: [heading, 0.0],
             estimator: FrequencyEstimator::new(start),
-            observer: design.wave_observer(start)?,
+            observer: design.wave_observer(start, false)?,
             seaway: false,
         })
     }
@@ -136,7 +136,7 @@ impl ControllerState {
                     Err("the wave filter's state is not finite".into())
                 } else if !(frequency > 0.0 && frequency <= 3.0 && wave.estimator.frequency > 0.0 && wave.estimator.frequency <= 3.0) {
                     Err(format!("the wave frequency {frequency} rad/s is outside (0, 3]"))
-                } else if design.wave_observer(frequency).as_ref() != Some(&wave.observer) {
+                } else if ![false, true].iter().any(|&turning| design.wave_observer(frequency, turning).as_ref() == Some(&wave.observer)) {
                     Err("the wave observer is not the one the design gives for its frequency".into())
                 } else {
                     Ok(())
@@ -149,23 +149,42 @@ impl ControllerState {
 }
 
 impl Design {
-    fn wave_observer(&self, wave_frequency: f64) -> Option<WaveObserver> {
-        let p = &self.parameters;
-        WaveObserver::new(p.steering_mode.observer_bandwidth(), p.control_gain, wave_frequency, p.sample_period)
+    /// The wave observer's LF bandwidth: the steering mode's, and during a turn at
+    /// least the precise mode's, so that the estimate of the disturbance, which changes
+    /// as the ship turns, keeps up (the turn's overshoot in a seaway). Changing the
+    /// observer's gain moves no estimate: the switch is bumpless by itself.
+    fn wave_observer_bandwidth(&self, turning: bool) -> f64 {
+        let mode = self.parameters.steering_mode.observer_bandwidth();
+        if turning {
+            mode.max(SteeringMode::Precise.observer_bandwidth())
+        } else {
+            mode
+        }
     }
 
-    /// `observer` if it is designed for these parameters and (within
-    /// `REDESIGN_FRACTION`) this wave frequency, else a new one.
-    fn wave_observer_for(&self, observer: &WaveObserver, wave_frequency: f64) -> WaveObserver {
+    fn wave_observer(&self, wave_frequency: f64, turning: bool) -> Option<WaveObserver> {
         let p = &self.parameters;
-        let same = observer.is_for(p.steering_mode.observer_bandwidth(), p.control_gain, p.sample_period)
+        WaveObserver::new(self.wave_observer_bandwidth(turning), p.control_gain, wave_frequency, p.sample_period)
+    }
+
+    /// `observer` if it is designed for these parameters, the turn or its absence and
+    /// (within `REDESIGN_FRACTION`) this wave frequency, else a new one.
+    fn wave_observer_for(&self, observer: &WaveObserver, wave_frequency: f64, turning: bool) -> WaveObserver {
+        let p = &self.parameters;
+        let same = observer.is_for(self.wave_observer_bandwidth(turning), p.control_gain, p.sample_period)
             && (wave_frequency / observer.wave_frequency - 1.0).abs() <= REDESIGN_FRACTION;
         if same {
             observer.clone()
         } else {
-            self.wave_observer(wave_frequency).unwrap_or_else(|| observer.clone())
+            self.wave_observer(wave_frequency, turning).unwrap_or_else(|| observer.clone())
         }
     }
+}
+
+/// A turn, for the wave observer's bandwidth: until the reference model has come to
+/// within 0.2 deg of the setpoint and nearly to rest (0.01 deg/s).
+fn still_turning(reference: &ReferenceState, setpoint: f64) -> bool {
+    reference.rate.abs() > 0.01_f64.to_radians() || (setpoint - reference.heading).abs() > 0.2_f64.to_radians()
 }
 
 /// A turn, for the frequency estimator: the reference model is moving (more than
@@ -258,7 +277,8 @@ fn estimate(design: &Design, previous: Option<&ControllerState>, inputs: &Inputs
         (Some(estimator_design), Some(previous)) => {
             // The wave-filtering observer (wave_observer.rs) on the filtered heading;
             // the heading measured now enters the filter for the next sample.
-            let observer = design.wave_observer_for(&previous.observer, previous.observer.wave_frequency);
+            let turn = still_turning(&state.reference, setpoint);
+            let observer = design.wave_observer_for(&previous.observer, previous.observer.wave_frequency, turn);
             let predicted = observer.predict(&previous.estimates, state.rudder);
             let estimates = observer.correct(&predicted, previous.measurement[0]);
             let mut estimator = previous.estimator.clone();
@@ -274,7 +294,7 @@ fn estimate(design: &Design, previous: Option<&ControllerState>, inputs: &Inputs
             let wave = WaveState {
                 estimates,
                 measurement: observer.filter(&previous.measurement, heading),
-                observer: design.wave_observer_for(&observer, design.wave_frequency(&estimator)),
+                observer: design.wave_observer_for(&observer, design.wave_frequency(&estimator), turn),
                 estimator,
                 seaway,
             };

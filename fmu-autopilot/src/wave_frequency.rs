@@ -7,8 +7,9 @@
 //! - the wave signal (measured heading less the filtered low-frequency heading) is
 //!   averaged over blocks of about one second;
 //! - for each candidate frequency w_i (0.25 .. 1.5 rad/s, 0.01 apart) a complex sum
-//!   X_i <- e^{-D/tau_w} e^{-j w_i D} X_i + x_m is kept (window tau_w = 60 s, frequency
-//!   resolution about 1/tau_w), and its power |X_i|^2 is averaged over tau_p = 200 s;
+//!   X_i <- e^{-D/tau_w} e^{-j w_i D} X_i + x_m is kept and windowed once more the same
+//!   way (Y_i; tau_w = 30 s, two cascaded windows of about 60 s together), and the power
+//!   |Y_i|^2 is averaged over tau_p = 200 s;
 //! - the peak of that spectrum, smoothed over +-0.04 rad/s and refined by a parabola
 //!   through the three bins around it, is the raw estimate; the frequency in use
 //!   follows it with a 60 s time constant, so the notch moves smoothly.
@@ -36,7 +37,7 @@ pub const MINIMUM_WAVE_AMPLITUDE: f64 = 0.01 * std::f64::consts::PI / 180.0;
 /// Block length over which the signal is averaged before the bank [s].
 const BLOCK: f64 = 1.0;
 /// Window of each Fourier sum, averaging of the powers, response of the estimate [s].
-const WINDOW: f64 = 60.0;
+const WINDOW: f64 = 30.0;
 const POWER_AVERAGING: f64 = 200.0;
 const RESPONSE: f64 = 60.0;
 /// Accumulated (unfrozen) time before the first estimate is accepted [s].
@@ -82,8 +83,12 @@ pub struct FrequencyEstimator {
     /// The same block sum of the residual that measures the wave motion's amplitude.
     residual_sum: f64,
     block_count: u32,
-    /// Re and Im of each bin's windowed sum.
+    /// Re and Im of each bin's windowed sum, and of the same sum windowed once more
+    /// (two cascaded exponential windows: spectral leakage falling as 1/dw^4, not as
+    /// 1/dw^2, so the heavy high-frequency tail of a wave spectrum does not pull the
+    /// peak up).
     sums: Vec<[f64; 2]>,
+    smoothed_sums: Vec<[f64; 2]>,
     powers: Vec<f64>,
     /// The previous block mean, and the averaged square of the difference of
     /// successive block means [rad^2]: the wave band's power, with slow heading
@@ -102,6 +107,7 @@ impl FrequencyEstimator {
             residual_sum: 0.0,
             block_count: 0,
             sums: vec![[0.0; 2]; BINS],
+            smoothed_sums: vec![[0.0; 2]; BINS],
             powers: vec![0.0; BINS],
             previous_mean: None,
             variance: 0.0,
@@ -116,7 +122,7 @@ impl FrequencyEstimator {
             && self.variance.is_finite()
             && self.previous_mean.is_none_or(f64::is_finite)
             && self.accumulated.is_finite()
-            && self.sums.iter().flatten().chain(&self.powers).all(|x| x.is_finite())
+            && self.sums.iter().chain(&self.smoothed_sums).flatten().chain(&self.powers).all(|x| x.is_finite())
     }
 
     /// The wave motion's amplitude as seen in the residual [rad]: the RMS of the
@@ -159,12 +165,16 @@ impl FrequencyEstimator {
         let block = design.block;
         let decay = (-block / WINDOW).exp();
         let averaging = block / POWER_AVERAGING;
-        for (bin, (sum, power)) in self.sums.iter_mut().zip(self.powers.iter_mut()).enumerate() {
+        let bins = self.sums.iter_mut().zip(self.smoothed_sums.iter_mut()).zip(self.powers.iter_mut());
+        for (bin, ((sum, smoothed), power)) in bins.enumerate() {
             let (sin, cos) = (frequency_of(bin) * block).sin_cos();
-            // X <- decay e^{-j w D} X + x
-            let [re, im] = *sum;
-            *sum = [decay * (cos * re + sin * im) + mean, decay * (cos * im - sin * re)];
-            *power += averaging * (sum[0] * sum[0] + sum[1] * sum[1] - *power);
+            // X <- decay e^{-j w D} X + x, then Y <- decay e^{-j w D} Y + X
+            let rotate = |[re, im]: [f64; 2]| [decay * (cos * re + sin * im), decay * (cos * im - sin * re)];
+            let [re, im] = rotate(*sum);
+            *sum = [re + mean, im];
+            let [re, im] = rotate(*smoothed);
+            *smoothed = [re + sum[0], im + sum[1]];
+            *power += averaging * (smoothed[0] * smoothed[0] + smoothed[1] * smoothed[1] - *power);
         }
         if let Some(previous) = self.previous_mean.replace(residual) {
             self.variance += averaging * ((residual - previous).powi(2) - self.variance);
