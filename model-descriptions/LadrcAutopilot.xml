@@ -60,16 +60,19 @@
   <DefaultExperiment startTime="0" stopTime="600" stepSize="0.1"/>
 
   <!-- Value references: Reals 0-2 inputs, 3-10 and 53-56 outputs, 11-31 and 57 parameters,
-       32-52 calculated parameters; Booleans 0-1 and 7 outputs, 2 and 8 parameters, 3-6
-       calculated parameters; Integer 0 and Enumeration 1 parameters (each type is a separate namespace).
+       32-52 and 58-63 calculated parameters; Booleans 0-1 and 7 outputs, 2 and 8
+       parameters, 3-6 and 9 calculated parameters; Integer 0 and Enumeration 1 parameters (each type is a separate namespace).
        The calculated parameters are worked out in fmi2ExitInitializationMode (and
        previewed in initialization mode) from the parameters then, and stay fixed: the
-       section 4 analysis is of the gains in use at initialization. Two loops are
+       section 4 analysis is of the gains in use at initialization. Three loops are
        analysed: the paper's eq. 44 loop (observer fed with the demand u, steering
        machine lag 1/(T_E s + 1); closedLoopBandwidth to largestClosedLoopPoleRealPart,
-       the model autoTune designs with), and the loop as implemented (implemented*:
+       the model autoTune designs with), the loop as implemented (implemented*:
        observer fed with the measured rudder, servo-law actuator a/(s + a), a =
-       servoRateLimit servoGain, continuous-time, linearized). The Real outputs are discrete: in Co-Simulation
+       servoRateLimit servoGain, continuous-time, linearized), and with waveFilter on
+       the loop as implemented with the wave filter in it (waveFilter*: the wave observer
+       and its measurement low-pass instead of the paper's observer, what steers in a
+       seaway). The Real outputs are discrete: in Co-Simulation
        that is the standard's convention for a sampled-data system whose values change
        only at its sample instants, and they are held in between. -->
   <ModelVariables>
@@ -178,7 +181,7 @@
       <Integer start="1" min="-1" max="1"/>
     </ScalarVariable>
     <!-- 27 -->
-    <ScalarVariable name="autoTune" valueReference="2" causality="parameter" variability="fixed" description="Set observerBandwidth, controlBandwidth, controlGain, servoRateLimit and servoGain at initialization by the rules of section 5 from the nominal ship and the tuning parameters (see tuned*); fmi2Error at fmi2ExitInitializationMode, with the constraint that failed, if no gains meet them">
+    <ScalarVariable name="autoTune" valueReference="2" causality="parameter" variability="fixed" description="Set observerBandwidth, controlBandwidth, controlGain, servoRateLimit and servoGain at initialization by the rules of section 5 from the nominal ship and the tuning parameters (see tuned*); fmi2Error at fmi2ExitInitializationMode, with the constraint that failed, if no gains meet them; with waveFilter on also if its gains leave the loop with the wave filter (waveFilter*) unstable or below minimumPhaseMargin or minimumGainMargin">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 28 -->
@@ -349,6 +352,34 @@
     <ScalarVariable name="steeringMode" valueReference="1" causality="parameter" variability="tunable" description="economy, normal or precise: the LF observer bandwidth behind the wave filter (no effect with waveFilter off)">
       <Enumeration declaredType="SteeringMode" start="2"/>
     </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="waveFilterPhaseMargin" valueReference="58" causality="calculatedParameter" variability="fixed" initial="calculated" description="Phase margin of the loop as implemented with the wave filter in it (waveFilter on; what steers in a seaway): wave observer with its measurement low-pass, continuous-time with the continuous observer gain at the sampled observer's error poles, fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, linearized, around the nominal ship, for the steering mode at initialization and waveFilterAnalysisFrequency, broken at the rudder demand: the smallest 180 deg + arg L over its gain crossovers (negative or meaningless when waveFilterClosedLoopStable is false; 0 with waveFilter off)">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="waveFilterGainCrossoverFrequency" valueReference="59" causality="calculatedParameter" variability="fixed" initial="calculated" description="Frequency of waveFilterPhaseMargin, where |L| = 1 (0 with waveFilter off)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="waveFilterGainMargin" valueReference="60" causality="calculatedParameter" variability="fixed" initial="calculated" description="Upper gain margin of the loop as implemented with the wave filter in it (waveFilter on; what steers in a seaway): wave observer with its measurement low-pass, continuous-time with the continuous observer gain at the sampled observer's error poles, fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, linearized, around the nominal ship, for the steering mode at initialization and waveFilterAnalysisFrequency, broken at the rudder demand: factor by which the actuator gain (rudder per demand, seen by ship and observer) may grow before instability; 0 when it may grow without bound, when the closed loop is unstable, or with waveFilter off">
+      <Real/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="waveFilterLowerGainMargin" valueReference="61" causality="calculatedParameter" variability="fixed" initial="calculated" description="Lower gain margin (&lt; 1) of the loop as implemented with the wave filter in it (waveFilter on; what steers in a seaway): wave observer with its measurement low-pass, continuous-time with the continuous observer gain at the sampled observer's error poles, fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, linearized, around the nominal ship, for the steering mode at initialization and waveFilterAnalysisFrequency, broken at the rudder demand: factor to which the actuator gain may fall before instability; 0 when it may fall to zero, when the closed loop is unstable, or with waveFilter off">
+      <Real/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="waveFilterClosedLoopStable" valueReference="9" causality="calculatedParameter" variability="fixed" initial="calculated" description="All eigenvalues of the closed-loop state matrix of the loop as implemented with the wave filter in it (waveFilter on; what steers in a seaway): wave observer with its measurement low-pass, continuous-time with the continuous observer gain at the sampled observer's error poles, fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, linearized, around the nominal ship, for the steering mode at initialization and waveFilterAnalysisFrequency lie in the open left half plane, and samplePeriod is short enough for that continuous analysis to hold (as for closedLoopStable, with the filter's extra half sample: 2 samplePeriod of delay); false with waveFilter off">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 75 -->
+    <ScalarVariable name="waveFilterLargestClosedLoopPoleRealPart" valueReference="62" causality="calculatedParameter" variability="fixed" initial="calculated" description="Largest real part of the closed-loop poles of the loop as implemented with the wave filter in it (waveFilter on; what steers in a seaway): wave observer with its measurement low-pass, continuous-time with the continuous observer gain at the sampled observer's error poles, fed with the measured rudder, servo-law actuator a/(s+a), a = k1 k2, linearized, around the nominal ship, for the steering mode at initialization and waveFilterAnalysisFrequency (&lt; 0 when stable; 0 with waveFilter off)">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- 76 -->
+    <ScalarVariable name="waveFilterAnalysisFrequency" valueReference="63" causality="calculatedParameter" variability="fixed" initial="calculated" description="Wave frequency w0 of the wave observer in the waveFilter* analysis: waveFrequency when given, else the online estimator's starting value 0.6 rad/s (the estimate moves while the autopilot runs; the analysis does not follow it); 0 with waveFilter off">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <!-- Outputs are computed only at the controller's sample instants, inside fmi2DoStep,
@@ -416,6 +447,13 @@
       <Unknown index="64"/>
       <Unknown index="65"/>
       <Unknown index="66"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

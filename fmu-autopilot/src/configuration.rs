@@ -1,8 +1,10 @@
 //! What initialization works out from the parameters: the gains in use (chosen by
 //! autoTune, or the parameters' own), the eq. 29 bound, the section 4 analysis of the
 //! paper's loop (eq. 44) those gains close around the nominal ship, and the analysis of
-//! the loop as implemented (`implemented_loop`). These are the calculated parameters
-//! of the FMU, fixed from initialization on.
+//! the loop as implemented (`implemented_loop`), and with waveFilter on the loop as
+//! implemented with the wave filter in it (`wave_loop`), the one that runs in a
+//! seaway. These are the calculated parameters of the FMU, fixed from initialization
+//! on.
 
 use serde::{Deserialize, Serialize};
 
@@ -11,6 +13,8 @@ use crate::implemented_loop::{ImplementedAnalysis, ImplementedLoop};
 use crate::loop_analysis::{max_control_bandwidth, Analysis, LoopModel};
 use crate::parameters::Parameters;
 use crate::tuning_parameters::TuningParameters;
+use crate::wave_frequency::INITIAL_FREQUENCY;
+use crate::wave_loop::{WaveLoop, WaveLoopAnalysis};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Configuration {
@@ -25,6 +29,11 @@ pub struct Configuration {
     /// The same gains in the loop as implemented (observer fed with the measured
     /// rudder, servo-law actuator a/(s + a), continuous-time).
     pub implemented: ImplementedAnalysis,
+    /// With waveFilter on: the same gains in the loop as implemented with the wave
+    /// observer (`wave_loop`), for the steering mode's wo and waveFrequency (or, when
+    /// it is estimated online, the estimator's starting value); `not_computed` (all 0,
+    /// not stable) with waveFilter off.
+    pub wave_loop: WaveLoopAnalysis,
     /// Whether `gains` came from autoTune.
     pub auto_tuned: bool,
 }
@@ -82,6 +91,18 @@ impl Configuration {
             })
         })
         .unwrap_or_else(ImplementedAnalysis::not_computed);
+        let wave_loop = if parameters.wave_filter {
+            // Informational as the implemented loop's, but autoTune's gains must give a
+            // stable wave loop with its margins (`check_wave_loop`).
+            let model = wave_loop_model(parameters, tuning, &gains);
+            let analysis = model.analyse();
+            if tuning.auto_tune {
+                check_wave_loop(&model, &analysis, tuning)?;
+            }
+            analysis.unwrap_or_else(|_| WaveLoopAnalysis::not_computed())
+        } else {
+            WaveLoopAnalysis::not_computed()
+        };
         Ok(Self {
             gains,
             max_control_bandwidth: max_control_bandwidth(
@@ -91,6 +112,7 @@ impl Configuration {
             ),
             analysis,
             implemented,
+            wave_loop,
             auto_tuned: tuning.auto_tune,
         })
     }
@@ -109,6 +131,75 @@ impl Configuration {
             servo_gain: g.servo_gain,
             ..parameters.clone()
         }
+    }
+}
+
+/// The wave frequency the wave loop is analysed for: waveFrequency when given, else the
+/// online estimator's starting value.
+pub fn analysed_wave_frequency(parameters: &Parameters) -> f64 {
+    if parameters.wave_frequency > 0.0 {
+        parameters.wave_frequency
+    } else {
+        INITIAL_FREQUENCY
+    }
+}
+
+/// The loop with the wave filter for `gains` around the nominal ship.
+pub fn wave_loop_model(parameters: &Parameters, tuning: &TuningParameters, gains: &Gains) -> WaveLoop {
+    WaveLoop {
+        ship_gain: parameters.direction() * tuning.ship_gain,
+        ship_time_constant: tuning.ship_time_constant,
+        control_bandwidth: gains.control_bandwidth,
+        control_gain: gains.control_gain,
+        observer_bandwidth: parameters.steering_mode.observer_bandwidth(),
+        wave_frequency: analysed_wave_frequency(parameters),
+        servo_rate_limit: gains.servo_rate_limit,
+        servo_gain: gains.servo_gain,
+    }
+}
+
+/// autoTune designs on the paper's loop (it runs in calm water); with waveFilter on its
+/// gains must also give a stable wave loop with at least minimumPhaseMargin and
+/// minimumGainMargin both ways, else autoTune fails naming the constraint (it does not
+/// search for other gains).
+fn check_wave_loop(model: &WaveLoop, analysis: &Result<WaveLoopAnalysis, String>, tuning: &TuningParameters) -> Result<(), String> {
+    let a = analysis.as_ref().map_err(|e| format!("autoTune: {e}"))?;
+    let m = &a.margins;
+    let mut failed = Vec::new();
+    if !m.stable {
+        failed.push(format!(
+            "the closed loop is unstable (a pole at real part {:.3e} 1/s)",
+            m.largest_pole_real_part
+        ));
+    } else {
+        if m.phase_margin.value < tuning.minimum_phase_margin {
+            failed.push(format!(
+                "phase margin {:.2} deg < minimumPhaseMargin {:.2} deg",
+                m.phase_margin.value.to_degrees(),
+                tuning.minimum_phase_margin.to_degrees()
+            ));
+        }
+        if let Some(g) = m.gain_margin.filter(|g| g.value < tuning.minimum_gain_margin) {
+            failed.push(format!("gain margin {:.3} < minimumGainMargin {}", g.value, tuning.minimum_gain_margin));
+        }
+        if let Some(g) = m.lower_gain_margin.filter(|g| g.value * tuning.minimum_gain_margin > 1.0) {
+            failed.push(format!(
+                "lower gain margin {:.3} > 1/minimumGainMargin {:.3}",
+                g.value,
+                1.0 / tuning.minimum_gain_margin
+            ));
+        }
+    }
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "autoTune: the gains it designed on the paper's loop do not keep the loop with the wave filter \
+             (waveFilter on, wave frequency {} rad/s, wave observer LF bandwidth {} rad/s) within the constraints: {}",
+            model.wave_frequency,
+            model.observer_bandwidth,
+            failed.join("; ")
+        ))
     }
 }
 

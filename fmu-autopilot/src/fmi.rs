@@ -7,7 +7,7 @@ use fmi2_export::model::{Model, Restored};
 use crate::autopilot::Autopilot;
 use crate::configuration::Configuration;
 use crate::parameters::{check_rudder_direction, Parameters, Rule, SteeringMode};
-use crate::sampling_bound::{stable_when_sampled, warning};
+use crate::sampling_bound::{stable_when_sampled, stable_when_sampled_with, warning, warning_with, WAVE_FILTER_DELAY_SAMPLES};
 use crate::tuning_parameters::TuningParameters;
 use crate::vr;
 
@@ -64,13 +64,16 @@ fn tuned_name(value_reference: u32) -> Option<&'static str> {
 /// A calculated Real parameter (all 0 before initialization; a margin that does not
 /// exist is 0, see the model description). closedLoopBandwidth..largestClosedLoopPoleRealPart
 /// are the paper's eq. 44 loop (`Configuration::analysis`), implemented* the loop as
-/// implemented (`Configuration::implemented`).
+/// implemented (`Configuration::implemented`), waveFilter* the loop as implemented
+/// with the wave filter (`Configuration::wave_loop`; all 0 with the filter off).
 fn calculated_real(c: Option<&Configuration>, value_reference: u32) -> Option<f64> {
     let Some(c) = c else {
-        return (vr::CLOSED_LOOP_BANDWIDTH..=vr::IMPLEMENTED_LARGEST_CLOSED_LOOP_POLE_REAL_PART)
+        let calculated = (vr::CLOSED_LOOP_BANDWIDTH..=vr::IMPLEMENTED_LARGEST_CLOSED_LOOP_POLE_REAL_PART)
             .contains(&value_reference)
-            .then_some(0.0);
+            || (vr::WAVE_FILTER_PHASE_MARGIN..=vr::WAVE_FILTER_ANALYSIS_FREQUENCY).contains(&value_reference);
+        return calculated.then_some(0.0);
     };
+    let w = &c.wave_loop.margins;
     let a = &c.analysis;
     let (iu, iy) = (&c.implemented.at_rudder_demand, &c.implemented.at_heading);
     let value = |m: Option<crate::loop_analysis::Margin>| m.map_or(0.0, |m| m.value);
@@ -97,6 +100,12 @@ fn calculated_real(c: Option<&Configuration>, value_reference: u32) -> Option<f6
         vr::IMPLEMENTED_SHIP_GAIN_MARGIN => value(iy.gain_margin),
         vr::IMPLEMENTED_LOWER_SHIP_GAIN_MARGIN => value(iy.lower_gain_margin),
         vr::IMPLEMENTED_LARGEST_CLOSED_LOOP_POLE_REAL_PART => iu.largest_pole_real_part,
+        vr::WAVE_FILTER_PHASE_MARGIN => w.phase_margin.value,
+        vr::WAVE_FILTER_GAIN_CROSSOVER_FREQUENCY => w.phase_margin.frequency,
+        vr::WAVE_FILTER_GAIN_MARGIN => value(w.gain_margin),
+        vr::WAVE_FILTER_LOWER_GAIN_MARGIN => value(w.lower_gain_margin),
+        vr::WAVE_FILTER_LARGEST_CLOSED_LOOP_POLE_REAL_PART => w.largest_pole_real_part,
+        vr::WAVE_FILTER_ANALYSIS_FREQUENCY => c.wave_loop.wave_frequency,
         _ => return None,
     })
 }
@@ -186,6 +195,9 @@ impl Model for Autopilot {
                 let i = &c.implemented;
                 stable_when_sampled(&i.at_rudder_demand, h) && stable_when_sampled(&i.at_heading, h)
             })),
+            vr::WAVE_FILTER_CLOSED_LOOP_STABLE => Some(self.configuration().is_some_and(|c| {
+                stable_when_sampled_with(&c.wave_loop.margins, h, WAVE_FILTER_DELAY_SAMPLES)
+            })),
             vr::IMPLEMENTED_GAIN_MARGIN_EXISTS => Some(
                 self.configuration()
                     .is_some_and(|c| c.implemented.at_rudder_demand.gain_margin.is_some()),
@@ -246,6 +258,12 @@ impl Model for Autopilot {
         ]
         .into_iter()
         .filter_map(|(which, margins)| warning(which, margins, h))
+        .chain(warning_with(
+            "the loop with the wave filter (waveFilterClosedLoopStable)",
+            &c.wave_loop.margins,
+            h,
+            WAVE_FILTER_DELAY_SAMPLES,
+        ))
         .collect()
     }
 

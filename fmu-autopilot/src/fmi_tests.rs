@@ -65,7 +65,7 @@ fn every_variable_of_the_model_description_is_answered() {
         count(BaseType::Boolean),
         count(BaseType::Integer) + count(BaseType::Enumeration),
     );
-    assert_eq!((reals, booleans, integers), (58, 9, 2));
+    assert_eq!((reals, booleans, integers), (64, 10, 2));
     assert!(model.get_real(reals).is_none() && model.get_boolean(booleans).is_none());
     assert!(model.get_integer(integers).is_none());
     // Value references 0.. without gaps in each namespace (Integer and Enumeration
@@ -294,6 +294,81 @@ fn auto_tune_gains_are_in_use_and_held() {
     impossible.set_real(vr::MINIMUM_PHASE_MARGIN, 1.2).unwrap();
     let error = Model::initialize(&mut impossible, 0.0).unwrap_err();
     assert!(error.contains("minimumPhaseMargin"), "{error}");
+}
+
+/// The waveFilter* calculated parameters: 0 before initialization, the wave loop's
+/// analysis (`wave_loop`) for the steering mode and the wave frequency at
+/// initialization after it, 0 and false with the filter off.
+#[test]
+fn wave_filter_loop_parameters_come_from_initialization() {
+    const REALS: [u32; 6] = [
+        vr::WAVE_FILTER_PHASE_MARGIN,
+        vr::WAVE_FILTER_GAIN_CROSSOVER_FREQUENCY,
+        vr::WAVE_FILTER_GAIN_MARGIN,
+        vr::WAVE_FILTER_LOWER_GAIN_MARGIN,
+        vr::WAVE_FILTER_LARGEST_CLOSED_LOOP_POLE_REAL_PART,
+        vr::WAVE_FILTER_ANALYSIS_FREQUENCY,
+    ];
+    let before = with_start_values();
+    assert!(REALS.iter().all(|&r| before.get_real(r) == Some(0.0)));
+    assert_eq!(before.get_boolean(vr::WAVE_FILTER_CLOSED_LOOP_STABLE), Some(false));
+
+    let mut model = with_start_values();
+    Model::initialize(&mut model, 0.0).unwrap();
+    let w = model.configuration().unwrap().wave_loop.clone();
+    let get = |r| model.get_real(r).unwrap();
+    assert_eq!(get(vr::WAVE_FILTER_PHASE_MARGIN), w.margins.phase_margin.value);
+    assert_eq!(get(vr::WAVE_FILTER_GAIN_CROSSOVER_FREQUENCY), w.margins.phase_margin.frequency);
+    assert_eq!(get(vr::WAVE_FILTER_GAIN_MARGIN), w.margins.gain_margin.map_or(0.0, |m| m.value));
+    assert_eq!(get(vr::WAVE_FILTER_LOWER_GAIN_MARGIN), w.margins.lower_gain_margin.map_or(0.0, |m| m.value));
+    assert_eq!(get(vr::WAVE_FILTER_LARGEST_CLOSED_LOOP_POLE_REAL_PART), w.margins.largest_pole_real_part);
+    // waveFrequency 0 (estimated online): the estimator's starting value.
+    assert_eq!(get(vr::WAVE_FILTER_ANALYSIS_FREQUENCY), crate::wave_frequency::INITIAL_FREQUENCY);
+    assert_eq!(model.get_boolean(vr::WAVE_FILTER_CLOSED_LOOP_STABLE), Some(true));
+    // The default loop around the full-load ship (normal mode, w0 0.6 rad/s): about
+    // 76 deg at 0.109 rad/s, less than the same gains and wo without the filter.
+    let pm = get(vr::WAVE_FILTER_PHASE_MARGIN).to_degrees();
+    assert!((70.0..80.0).contains(&pm), "{pm}");
+    assert!(get(vr::WAVE_FILTER_LARGEST_CLOSED_LOOP_POLE_REAL_PART) < 0.0);
+
+    // A given wave frequency and another steering mode are what is analysed.
+    let mut given = with_start_values();
+    given.set_real(vr::WAVE_FREQUENCY, 0.475).unwrap();
+    given.set_integer(vr::STEERING_MODE, 1).unwrap();
+    Model::initialize(&mut given, 0.0).unwrap();
+    assert_eq!(given.get_real(vr::WAVE_FILTER_ANALYSIS_FREQUENCY), Some(0.475));
+    let economy = crate::wave_loop::WaveLoop {
+        ship_gain: 0.0702,
+        ship_time_constant: 141.6738,
+        control_bandwidth: 0.04,
+        control_gain: 0.00065,
+        observer_bandwidth: 0.06,
+        wave_frequency: 0.475,
+        servo_rate_limit: 0.05,
+        servo_gain: 20.0,
+    }
+    .analyse()
+    .unwrap();
+    assert_eq!(given.get_real(vr::WAVE_FILTER_PHASE_MARGIN), Some(economy.margins.phase_margin.value));
+    assert_ne!(given.get_real(vr::WAVE_FILTER_PHASE_MARGIN), model.get_real(vr::WAVE_FILTER_PHASE_MARGIN));
+
+    // Filter off: nothing to analyse.
+    let mut off = with_start_values();
+    off.set_boolean(vr::WAVE_FILTER, false).unwrap();
+    Model::initialize(&mut off, 0.0).unwrap();
+    assert!(REALS.iter().all(|&r| off.get_real(r) == Some(0.0)));
+    assert_eq!(off.get_boolean(vr::WAVE_FILTER_CLOSED_LOOP_STABLE), Some(false));
+    assert_eq!(off.get_boolean(vr::IMPLEMENTED_CLOSED_LOOP_STABLE), Some(true));
+
+    // A nominal ship 4 x the gain the controller expects: the wave loop is unstable
+    // too, and says so.
+    let mut unstable = with_start_values();
+    unstable.set_real(vr::SHIP_GAIN, 4.0 * 0.0702).unwrap();
+    unstable.set_real(vr::CONTROL_GAIN, 0.0702 / 141.6738).unwrap();
+    Model::initialize(&mut unstable, 0.0).unwrap();
+    assert_eq!(unstable.get_boolean(vr::WAVE_FILTER_CLOSED_LOOP_STABLE), Some(false));
+    assert!(unstable.get_real(vr::WAVE_FILTER_LARGEST_CLOSED_LOOP_POLE_REAL_PART).unwrap() > 0.0);
+    assert_eq!(unstable.get_real(vr::WAVE_FILTER_GAIN_MARGIN), Some(0.0));
 }
 
 #[test]
@@ -539,8 +614,10 @@ fn resealed_states_with_edited_content_are_refused_by_their_rules() {
 
 /// The "also" of issue 12: at a 30 or 60 s sample period the continuous loop figures
 /// do not describe the sampled autopilot; closedLoopStable and
-/// implementedClosedLoopStable say false and initialization warns, saying the bound.
-/// At the default 0.1 s they say true without a warning.
+/// implementedClosedLoopStable say false and initialization warns, saying the bound;
+/// so does waveFilterClosedLoopStable (its bound, with the filter's extra half sample,
+/// 76 deg / (2 x 0.1086 rad/s) = 6.1 s). At the default 0.1 s they say true without a
+/// warning.
 #[test]
 fn stability_flags_account_for_the_sample_period() {
     for (h, stable) in [(0.1, true), (3.0, true), (30.0, false), (60.0, false)] {
@@ -548,6 +625,8 @@ fn stability_flags_account_for_the_sample_period() {
         model.set_real(vr::SAMPLE_PERIOD, h).unwrap();
         Model::initialize(&mut model, 0.0).unwrap();
         let implemented_stable = h < 4.9;
+        let wave_stable = h < 6.1;
+        assert_eq!(model.get_boolean(vr::WAVE_FILTER_CLOSED_LOOP_STABLE), Some(wave_stable), "{h}");
         assert_eq!(
             model.get_boolean(vr::CLOSED_LOOP_STABLE),
             Some(stable),
@@ -561,7 +640,7 @@ fn stability_flags_account_for_the_sample_period() {
         let warnings = model.initialization_warnings();
         assert_eq!(
             warnings.len(),
-            [!stable, !implemented_stable, !implemented_stable]
+            [!stable, !implemented_stable, !implemented_stable, !wave_stable]
                 .iter()
                 .filter(|w| **w)
                 .count(),

@@ -39,6 +39,7 @@ pub mod sampling_bound;
 pub mod signals;
 pub mod tuning_parameters;
 pub mod wave_frequency;
+pub mod wave_loop;
 pub mod wave_observer;
 
 #[cfg(test)]

@@ -12,6 +12,10 @@
 //! crossover) and only a bound: past it the figures say nothing, which is what
 //! `closedLoopStable` then reports (false), with a warning.
 //!
+//! The loop with the wave filter (`wave_loop`) has half a sample more: the heading
+//! measured at a sample enters the measurement low-pass for the next one, held over
+//! the period (h/2 on average), so tau = 2 h there (`WAVE_FILTER_DELAY_SAMPLES`).
+//!
 //! For the paper's gains (wc = 0.04, wo = 0.3 rad/s) around the full-load ship the
 //! bound is 3.5 s for the eq. 44 loop (PM 33 deg at 0.11 rad/s) and 5.0 s for the loop
 //! as implemented (PM 45 deg at 0.11 rad/s broken at the heading); the default sample
@@ -19,57 +23,82 @@
 
 use crate::loop_analysis::LoopMargins;
 
+/// The delay the sampled controller adds to the continuous loop, in sample periods:
+/// ZOH h/2 plus one sample h.
+pub const DELAY_SAMPLES: f64 = 1.5;
+
+/// The same with the wave filter: its measurement low-pass adds a held sample, h/2.
+pub const WAVE_FILTER_DELAY_SAMPLES: f64 = 2.0;
+
 /// The delay the sampled controller adds to the continuous loop [s]: ZOH h/2 plus one
 /// sample h.
 pub fn sampling_delay(sample_period: f64) -> f64 {
-    1.5 * sample_period
+    DELAY_SAMPLES * sample_period
 }
 
-/// The longest sample period for which the continuous figures of `margins` hold
-/// (infinite when the loop has no gain crossover to lag; 0 when it is not stable).
-pub fn largest_sample_period(margins: &LoopMargins) -> f64 {
-    if !margins.stable {
-        return 0.0;
-    }
-    let highest_crossover = margins
+/// The highest gain crossover of `margins` (0 when there is none).
+fn highest_crossover(margins: &LoopMargins) -> f64 {
+    margins
         .gain_crossovers
         .iter()
         .copied()
-        .fold(margins.phase_margin.frequency, f64::max);
+        .fold(margins.phase_margin.frequency, f64::max)
+}
+
+/// The longest sample period for which the continuous figures of `margins` hold when
+/// the sampling delays the loop by `delay_samples` sample periods (infinite when the
+/// loop has no gain crossover to lag; 0 when it is not stable).
+pub fn largest_sample_period_with(margins: &LoopMargins, delay_samples: f64) -> f64 {
+    if !margins.stable {
+        return 0.0;
+    }
+    let highest_crossover = highest_crossover(margins);
     if highest_crossover > 0.0 {
-        margins.phase_margin.value.max(0.0) / (sampling_delay(1.0) * highest_crossover)
+        margins.phase_margin.value.max(0.0) / (delay_samples * highest_crossover)
     } else {
         f64::INFINITY
     }
 }
 
+/// `largest_sample_period_with` the delay of the 3-state loops, 1.5 samples.
+pub fn largest_sample_period(margins: &LoopMargins) -> f64 {
+    largest_sample_period_with(margins, DELAY_SAMPLES)
+}
+
 /// Whether the loop of `margins` is stable and its continuous figures hold at
-/// `sample_period`.
+/// `sample_period` with a delay of `delay_samples` sample periods.
+pub fn stable_when_sampled_with(margins: &LoopMargins, sample_period: f64, delay_samples: f64) -> bool {
+    margins.stable && sample_period < largest_sample_period_with(margins, delay_samples)
+}
+
+/// `stable_when_sampled_with` the delay of the 3-state loops, 1.5 samples.
 pub fn stable_when_sampled(margins: &LoopMargins, sample_period: f64) -> bool {
-    margins.stable && sample_period < largest_sample_period(margins)
+    stable_when_sampled_with(margins, sample_period, DELAY_SAMPLES)
 }
 
 /// The warning for a stable continuous loop whose figures do not hold at
-/// `sample_period`, `None` otherwise. `which` names the loop.
-pub fn warning(which: &str, margins: &LoopMargins, sample_period: f64) -> Option<String> {
-    if !margins.stable || stable_when_sampled(margins, sample_period) {
+/// `sample_period` with a delay of `delay_samples` sample periods, `None` otherwise.
+/// `which` names the loop.
+pub fn warning_with(which: &str, margins: &LoopMargins, sample_period: f64, delay_samples: f64) -> Option<String> {
+    if !margins.stable || stable_when_sampled_with(margins, sample_period, delay_samples) {
         return None;
     }
-    let tau = sampling_delay(sample_period);
-    let w = margins
-        .gain_crossovers
-        .iter()
-        .copied()
-        .fold(margins.phase_margin.frequency, f64::max);
+    let tau = delay_samples * sample_period;
+    let w = highest_crossover(margins);
     Some(format!(
-        "samplePeriod {sample_period} s is too long for the continuous analysis of {which}: the hold and one \
-         sample of delay (1.5 samplePeriod = {tau} s) lag the phase by {:.0} deg at the gain crossover \
+        "samplePeriod {sample_period} s is too long for the continuous analysis of {which}: the hold and the \
+         sampling delay ({delay_samples} samplePeriod = {tau} s) lag the phase by {:.0} deg at the gain crossover \
          {w:.4} rad/s, more than the phase margin of {:.0} deg, so it reports the loop as not stable \
          (the figures hold for samplePeriod < {:.3} s)",
         (w * tau).to_degrees(),
         margins.phase_margin.value.to_degrees(),
-        largest_sample_period(margins)
+        largest_sample_period_with(margins, delay_samples)
     ))
+}
+
+/// `warning_with` the delay of the 3-state loops, 1.5 samples.
+pub fn warning(which: &str, margins: &LoopMargins, sample_period: f64) -> Option<String> {
+    warning_with(which, margins, sample_period, DELAY_SAMPLES)
 }
 
 #[cfg(test)]
