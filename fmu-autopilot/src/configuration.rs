@@ -211,3 +211,105 @@ pub const TUNED_PARAMETERS: [&str; 5] = [
     "servoRateLimit",
     "servoGain",
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::parameters::SteeringMode;
+
+    fn tuned(ship: (f64, f64), convergence_time: f64) -> TuningParameters {
+        TuningParameters {
+            ship_gain: ship.0,
+            ship_time_constant: ship.1,
+            auto_tune: true,
+            convergence_time,
+            ..TuningParameters::default()
+        }
+    }
+
+    /// Full load, the paper's gains: the wave loop's figures for the steering mode and
+    /// waveFrequency (or the estimator's starting value), none with the filter off.
+    #[test]
+    fn the_wave_loop_is_analysed_for_the_mode_and_frequency_in_use() {
+        let c = Configuration::new(&Parameters::default(), &TuningParameters::default()).unwrap();
+        assert_eq!(c.wave_loop.wave_frequency, INITIAL_FREQUENCY);
+        let expected = wave_loop_model(&Parameters::default(), &TuningParameters::default(), &c.gains).analyse().unwrap();
+        assert_eq!(c.wave_loop, expected);
+        assert_eq!(expected.wave_frequency, INITIAL_FREQUENCY);
+        let precise = Parameters { steering_mode: SteeringMode::Precise, wave_frequency: 0.475, ..Parameters::default() };
+        let p = Configuration::new(&precise, &TuningParameters::default()).unwrap();
+        assert_eq!(p.wave_loop.wave_frequency, 0.475);
+        assert_ne!(p.wave_loop.margins.phase_margin, c.wave_loop.margins.phase_margin);
+        // rudderDirection -1 with a hull K < 0 is the same loop.
+        let mirrored = Configuration::new(
+            &Parameters { rudder_direction: -1, ..Parameters::default() },
+            &TuningParameters { ship_gain: -0.0702, ..TuningParameters::default() },
+        )
+        .unwrap();
+        assert_eq!(mirrored.wave_loop, c.wave_loop);
+        let off = Configuration::new(&Parameters { wave_filter: false, ..Parameters::default() }, &TuningParameters::default()).unwrap();
+        assert_eq!(off.wave_loop, WaveLoopAnalysis::not_computed());
+    }
+
+    /// autoTune designs on the paper's loop; its gains keep the wave loop within the
+    /// constraints for the nine loading conditions (as nominal ships), in every mode,
+    /// at the starting and at a low wave frequency: with the filter on it tunes
+    /// whatever it tunes with the filter off, to the same gains.
+    #[test]
+    fn auto_tune_gains_keep_the_wave_loop_within_the_constraints() {
+        const LOADING: [(f64, f64); 9] = [
+            (0.1385, 166.191),
+            (0.1663, 202.6424),
+            (0.412, 525.1182),
+            (0.4359, 616.5128),
+            (0.2285, 343.1596),
+            (0.1567, 248.712),
+            (0.1258, 215.5702),
+            (0.1033, 185.6271),
+            (0.0702, 141.6738),
+        ];
+        let mut tuned_count = 0;
+        for ship in LOADING {
+            for convergence_time in [100.0, 200.0, 400.0] {
+                let tuning = tuned(ship, convergence_time);
+                let off = Configuration::new(&Parameters { wave_filter: false, ..Parameters::default() }, &tuning);
+                for mode in [SteeringMode::Economy, SteeringMode::Normal, SteeringMode::Precise] {
+                    for wave_frequency in [0.0, 0.3] {
+                        let parameters = Parameters { steering_mode: mode, wave_frequency, ..Parameters::default() };
+                        let on = Configuration::new(&parameters, &tuning);
+                        match (&off, &on) {
+                            (Ok(off), Ok(on)) => {
+                                assert_eq!(off.gains, on.gains);
+                                let m = &on.wave_loop.margins;
+                                assert!(m.stable && m.phase_margin.value >= tuning.minimum_phase_margin);
+                                tuned_count += 1;
+                            }
+                            (Err(a), Err(b)) => assert_eq!(a, b),
+                            _ => panic!("{ship:?} {convergence_time} {mode:?}: {off:?} vs {on:?}"),
+                        }
+                    }
+                }
+            }
+        }
+        assert!(tuned_count >= 6 * 9, "{tuned_count}");
+    }
+
+    /// The wave loop check names the loop and the constraint it breaks.
+    #[test]
+    fn a_wave_loop_outside_the_constraints_fails_auto_tune_naming_it() {
+        let c = Configuration::new(&Parameters::default(), &TuningParameters::default()).unwrap();
+        let model = wave_loop_model(&Parameters::default(), &TuningParameters::default(), &c.gains);
+        let pm = c.wave_loop.margins.phase_margin.value;
+        let strict = TuningParameters { minimum_phase_margin: pm + 0.01, ..TuningParameters::default() };
+        let error = check_wave_loop(&model, &Ok(c.wave_loop.clone()), &strict).unwrap_err();
+        assert!(error.starts_with("autoTune: ") && error.contains("wave filter") && error.contains("minimumPhaseMargin"), "{error}");
+        let loose = TuningParameters { minimum_phase_margin: pm - 0.01, ..TuningParameters::default() };
+        check_wave_loop(&model, &Ok(c.wave_loop.clone()), &loose).unwrap();
+        // The ship 4 x the gain b0 expects: unstable.
+        let unstable = WaveLoop { ship_gain: 4.0 * model.ship_gain, control_gain: model.ship_gain / model.ship_time_constant, ..model };
+        let error = check_wave_loop(&unstable, &unstable.analyse(), &loose).unwrap_err();
+        assert!(error.contains("unstable"), "{error}");
+        let error = check_wave_loop(&model, &Err("wave loop analysis: x".into()), &loose).unwrap_err();
+        assert!(error.starts_with("autoTune: wave loop analysis"), "{error}");
+    }
+}
