@@ -335,3 +335,65 @@ fn bad_numbers_are_errors_not_panics() {
         let _ = m.analyse();
     }
 }
+
+/// The analysis predicts the sampled autopilot: the factor on the ship's K at which
+/// the wave loop goes unstable (bisection on the closed-loop eigenvalues, with the
+/// paper's gains and normal mode at w0 = 0.6 rad/s) separates, in a closed-loop run of
+/// the shipped controller (sampled at 0.1 s, servo law with its tanh, wave filter on
+/// in a seaway: 0.3 deg of wave heading at 0.6 rad/s on the measurement) around a test
+/// ship with that K, a 1 deg course change that settles from one that grows into a
+/// rudder limit cycle. Both factors are below the limit of the paper's LESO loop
+/// (3.67 x K, `implemented_loop`), so it is the wave loop that decides.
+#[test]
+fn the_sampled_autopilot_is_stable_where_the_wave_loop_is() {
+    use crate::test_ship::TestShip;
+    use crate::{Autopilot, Parameters};
+    let (k, t) = LOADING[8];
+    let base = default_loop((k, t), SteeringMode::Normal.observer_bandwidth(), 0.6);
+    let pole = |f: f64| WaveLoop { ship_gain: k * f, ..base }.analyse().unwrap().margins.largest_pole_real_part;
+    let (mut lo, mut hi) = (1.0, 10.0);
+    assert!(pole(lo) < 0.0 && pole(hi) > 0.0);
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if pole(mid) < 0.0 { lo = mid } else { hi = mid }
+    }
+    let limit = lo;
+    assert!((1.5..3.5).contains(&limit), "{limit}");
+    let h = 0.1;
+    for (factor, stable) in [(0.8, true), (1.25, false)] {
+        let mut ship = TestShip::full_load(0.0);
+        ship.nomoto_gain = k * limit * factor;
+        ship.nomoto_time_constant = t;
+        let mut autopilot = Autopilot::new();
+        autopilot.set_parameters(Parameters { wave_frequency: 0.6, ..Parameters::default() }).unwrap();
+        let setpoint = 1f64.to_radians();
+        let mut worst_late = 0.0_f64;
+        let duration = 3000.0;
+        for n in 0..(duration / h) as usize {
+            let time = n as f64 * h;
+            let wave = 0.3f64.to_radians() * (0.6 * time).sin();
+            autopilot.inputs.heading_setpoint = setpoint;
+            autopilot.inputs.heading = crate::angles::wrap_to_two_pi(ship.heading + wave);
+            autopilot.inputs.rudder_angle = ship.rudder;
+            if n == 0 {
+                autopilot.initialize(0.0).unwrap();
+            }
+            autopilot.step(time, h).unwrap();
+            ship.advance(autopilot.outputs().rudder_command, h);
+            if time > duration - 600.0 {
+                worst_late = worst_late.max((ship.heading - setpoint).abs());
+            }
+        }
+        println!(
+            "K x {:.3} ({factor} x the wave loop's limit {limit:.3}, pole {:.4}): largest |error| over the last 600 s {:.3} deg",
+            limit * factor,
+            pole(limit * factor),
+            worst_late.to_degrees()
+        );
+        if stable {
+            assert!(worst_late < 0.1f64.to_radians(), "{}", worst_late.to_degrees());
+        } else {
+            assert!(worst_late > 1f64.to_radians(), "{}", worst_late.to_degrees());
+        }
+    }
+}
