@@ -12,8 +12,10 @@
 //! At initialization: the frequency analysis of section 4 (`loop_analysis`: bandwidth,
 //! margins, poles of the paper's linear loop around the nominal ship), the same for the
 //! loop as implemented (`implemented_loop`: observer fed with the measured rudder,
-//! servo-law actuator) and, when asked for, the parameter configuration rules of
-//! section 5 (`auto_tune`, on the paper's loop).
+//! servo-law actuator), with the wave filter on the same for the loop with the wave
+//! observer in it (`wave_loop`), and, when asked for, the parameter configuration rules
+//! of section 5 (`auto_tune`, on the paper's loop; its gains must also keep the wave
+//! loop within the constraints).
 
 mod interface {
     include!(concat!(env!("OUT_DIR"), "/interface.rs"));

@@ -18,8 +18,9 @@
 //!
 //! For the paper's gains (wc = 0.04, wo = 0.3 rad/s) around the full-load ship the
 //! bound is 3.5 s for the eq. 44 loop (PM 33 deg at 0.11 rad/s) and 5.0 s for the loop
-//! as implemented (PM 45 deg at 0.11 rad/s broken at the heading); the default sample
-//! period is 0.1 s.
+//! as implemented (PM 45 deg at 0.11 rad/s broken at the heading), 6.1 s for the loop
+//! with the wave filter (normal mode, w0 0.6 rad/s: PM 76 deg at 0.109 rad/s, 2 h of
+//! delay); the default sample period is 0.1 s.
 
 use crate::loop_analysis::LoopMargins;
 
@@ -142,6 +143,22 @@ mod tests {
         println!("largest sample periods: paper {expected} s, implemented {implemented:?} s");
         let bound = largest_sample_period(paper);
         assert!(stable_when_sampled(paper, bound * 0.99) && !stable_when_sampled(paper, bound));
+    }
+
+    /// The wave loop's bound has the filter's extra half sample: PM / (2 w_c).
+    #[test]
+    fn the_wave_loop_bound_counts_two_samples_of_delay() {
+        let c = configuration();
+        let wave = &c.wave_loop.margins;
+        let bound = largest_sample_period_with(wave, WAVE_FILTER_DELAY_SAMPLES);
+        assert_eq!(bound, wave.phase_margin.value / (2.0 * wave.phase_margin.frequency));
+        assert!((5.5..7.0).contains(&bound), "{bound}");
+        assert!(bound < largest_sample_period(wave));
+        assert!(stable_when_sampled_with(wave, bound * 0.99, WAVE_FILTER_DELAY_SAMPLES));
+        assert!(!stable_when_sampled_with(wave, bound, WAVE_FILTER_DELAY_SAMPLES));
+        let text = warning_with("the wave loop", wave, 10.0, WAVE_FILTER_DELAY_SAMPLES).unwrap();
+        assert!(text.contains("(2 samplePeriod = 20 s)"), "{text}");
+        assert!(warning_with("the wave loop", wave, 0.1, WAVE_FILTER_DELAY_SAMPLES).is_none());
     }
 
     #[test]
