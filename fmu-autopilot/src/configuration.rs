@@ -1,8 +1,10 @@
 //! What initialization works out from the parameters: the gains in use (chosen by
 //! autoTune, or the parameters' own), the eq. 29 bound, the section 4 analysis of the
 //! paper's loop (eq. 44) those gains close around the nominal ship, and the analysis of
-//! the loop as implemented (`implemented_loop`). These are the calculated parameters
-//! of the FMU, fixed from initialization on.
+//! the loop as implemented (`implemented_loop`), and with waveFilter on the loop as
+//! implemented with the wave filter in it (`wave_loop`), the one that runs in a
+//! seaway. These are the calculated parameters of the FMU, fixed from initialization
+//! on.
 
 use serde::{Deserialize, Serialize};
 
@@ -11,6 +13,8 @@ use crate::implemented_loop::{ImplementedAnalysis, ImplementedLoop};
 use crate::loop_analysis::{max_control_bandwidth, Analysis, LoopModel};
 use crate::parameters::Parameters;
 use crate::tuning_parameters::TuningParameters;
+use crate::wave_frequency::INITIAL_FREQUENCY;
+use crate::wave_loop::{WaveLoop, WaveLoopAnalysis};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Configuration {
@@ -25,6 +29,11 @@ pub struct Configuration {
     /// The same gains in the loop as implemented (observer fed with the measured
     /// rudder, servo-law actuator a/(s + a), continuous-time).
     pub implemented: ImplementedAnalysis,
+    /// With waveFilter on: the same gains in the loop as implemented with the wave
+    /// observer (`wave_loop`), for the steering mode's wo and waveFrequency (or, when
+    /// it is estimated online, the estimator's starting value); `not_computed` (all 0,
+    /// not stable) with waveFilter off.
+    pub wave_loop: WaveLoopAnalysis,
     /// Whether `gains` came from autoTune.
     pub auto_tuned: bool,
 }
@@ -82,6 +91,18 @@ impl Configuration {
             })
         })
         .unwrap_or_else(ImplementedAnalysis::not_computed);
+        let wave_loop = if parameters.wave_filter {
+            // Informational as the implemented loop's, but autoTune's gains must give a
+            // stable wave loop with its margins (`check_wave_loop`).
+            let model = wave_loop_model(parameters, tuning, &gains);
+            let analysis = model.analyse();
+            if tuning.auto_tune {
+                check_wave_loop(&model, &analysis, tuning)?;
+            }
+            analysis.unwrap_or_else(|_| WaveLoopAnalysis::not_computed())
+        } else {
+            WaveLoopAnalysis::not_computed()
+        };
         Ok(Self {
             gains,
             max_control_bandwidth: max_control_bandwidth(
@@ -91,6 +112,7 @@ impl Configuration {
             ),
             analysis,
             implemented,
+            wave_loop,
             auto_tuned: tuning.auto_tune,
         })
     }
@@ -112,6 +134,75 @@ impl Configuration {
     }
 }
 
+/// The wave frequency the wave loop is analysed for: waveFrequency when given, else the
+/// online estimator's starting value.
+pub fn analysed_wave_frequency(parameters: &Parameters) -> f64 {
+    if parameters.wave_frequency > 0.0 {
+        parameters.wave_frequency
+    } else {
+        INITIAL_FREQUENCY
+    }
+}
+
+/// The loop with the wave filter for `gains` around the nominal ship.
+pub fn wave_loop_model(parameters: &Parameters, tuning: &TuningParameters, gains: &Gains) -> WaveLoop {
+    WaveLoop {
+        ship_gain: parameters.direction() * tuning.ship_gain,
+        ship_time_constant: tuning.ship_time_constant,
+        control_bandwidth: gains.control_bandwidth,
+        control_gain: gains.control_gain,
+        observer_bandwidth: parameters.steering_mode.observer_bandwidth(),
+        wave_frequency: analysed_wave_frequency(parameters),
+        servo_rate_limit: gains.servo_rate_limit,
+        servo_gain: gains.servo_gain,
+    }
+}
+
+/// autoTune designs on the paper's loop (it runs in calm water); with waveFilter on its
+/// gains must also give a stable wave loop with at least minimumPhaseMargin and
+/// minimumGainMargin both ways, else autoTune fails naming the constraint (it does not
+/// search for other gains).
+fn check_wave_loop(model: &WaveLoop, analysis: &Result<WaveLoopAnalysis, String>, tuning: &TuningParameters) -> Result<(), String> {
+    let a = analysis.as_ref().map_err(|e| format!("autoTune: {e}"))?;
+    let m = &a.margins;
+    let mut failed = Vec::new();
+    if !m.stable {
+        failed.push(format!(
+            "the closed loop is unstable (a pole at real part {:.3e} 1/s)",
+            m.largest_pole_real_part
+        ));
+    } else {
+        if m.phase_margin.value < tuning.minimum_phase_margin {
+            failed.push(format!(
+                "phase margin {:.2} deg < minimumPhaseMargin {:.2} deg",
+                m.phase_margin.value.to_degrees(),
+                tuning.minimum_phase_margin.to_degrees()
+            ));
+        }
+        if let Some(g) = m.gain_margin.filter(|g| g.value < tuning.minimum_gain_margin) {
+            failed.push(format!("gain margin {:.3} < minimumGainMargin {}", g.value, tuning.minimum_gain_margin));
+        }
+        if let Some(g) = m.lower_gain_margin.filter(|g| g.value * tuning.minimum_gain_margin > 1.0) {
+            failed.push(format!(
+                "lower gain margin {:.3} > 1/minimumGainMargin {:.3}",
+                g.value,
+                1.0 / tuning.minimum_gain_margin
+            ));
+        }
+    }
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "autoTune: the gains it designed on the paper's loop do not keep the loop with the wave filter \
+             (waveFilter on, wave frequency {} rad/s, wave observer LF bandwidth {} rad/s) within the constraints: {}",
+            model.wave_frequency,
+            model.observer_bandwidth,
+            failed.join("; ")
+        ))
+    }
+}
+
 /// The parameters autoTune sets, by model-description name.
 pub const TUNED_PARAMETERS: [&str; 5] = [
     "observerBandwidth",
@@ -120,3 +211,105 @@ pub const TUNED_PARAMETERS: [&str; 5] = [
     "servoRateLimit",
     "servoGain",
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::parameters::SteeringMode;
+
+    fn tuned(ship: (f64, f64), convergence_time: f64) -> TuningParameters {
+        TuningParameters {
+            ship_gain: ship.0,
+            ship_time_constant: ship.1,
+            auto_tune: true,
+            convergence_time,
+            ..TuningParameters::default()
+        }
+    }
+
+    /// Full load, the paper's gains: the wave loop's figures for the steering mode and
+    /// waveFrequency (or the estimator's starting value), none with the filter off.
+    #[test]
+    fn the_wave_loop_is_analysed_for_the_mode_and_frequency_in_use() {
+        let c = Configuration::new(&Parameters::default(), &TuningParameters::default()).unwrap();
+        assert_eq!(c.wave_loop.wave_frequency, INITIAL_FREQUENCY);
+        let expected = wave_loop_model(&Parameters::default(), &TuningParameters::default(), &c.gains).analyse().unwrap();
+        assert_eq!(c.wave_loop, expected);
+        assert_eq!(expected.wave_frequency, INITIAL_FREQUENCY);
+        let precise = Parameters { steering_mode: SteeringMode::Precise, wave_frequency: 0.475, ..Parameters::default() };
+        let p = Configuration::new(&precise, &TuningParameters::default()).unwrap();
+        assert_eq!(p.wave_loop.wave_frequency, 0.475);
+        assert_ne!(p.wave_loop.margins.phase_margin, c.wave_loop.margins.phase_margin);
+        // rudderDirection -1 with a hull K < 0 is the same loop.
+        let mirrored = Configuration::new(
+            &Parameters { rudder_direction: -1, ..Parameters::default() },
+            &TuningParameters { ship_gain: -0.0702, ..TuningParameters::default() },
+        )
+        .unwrap();
+        assert_eq!(mirrored.wave_loop, c.wave_loop);
+        let off = Configuration::new(&Parameters { wave_filter: false, ..Parameters::default() }, &TuningParameters::default()).unwrap();
+        assert_eq!(off.wave_loop, WaveLoopAnalysis::not_computed());
+    }
+
+    /// autoTune designs on the paper's loop; its gains keep the wave loop within the
+    /// constraints for the nine loading conditions (as nominal ships), in every mode,
+    /// at the starting and at a low wave frequency: with the filter on it tunes
+    /// whatever it tunes with the filter off, to the same gains.
+    #[test]
+    fn auto_tune_gains_keep_the_wave_loop_within_the_constraints() {
+        const LOADING: [(f64, f64); 9] = [
+            (0.1385, 166.191),
+            (0.1663, 202.6424),
+            (0.412, 525.1182),
+            (0.4359, 616.5128),
+            (0.2285, 343.1596),
+            (0.1567, 248.712),
+            (0.1258, 215.5702),
+            (0.1033, 185.6271),
+            (0.0702, 141.6738),
+        ];
+        let mut tuned_count = 0;
+        for ship in LOADING {
+            for convergence_time in [100.0, 200.0, 400.0] {
+                let tuning = tuned(ship, convergence_time);
+                let off = Configuration::new(&Parameters { wave_filter: false, ..Parameters::default() }, &tuning);
+                for mode in [SteeringMode::Economy, SteeringMode::Normal, SteeringMode::Precise] {
+                    for wave_frequency in [0.0, 0.3] {
+                        let parameters = Parameters { steering_mode: mode, wave_frequency, ..Parameters::default() };
+                        let on = Configuration::new(&parameters, &tuning);
+                        match (&off, &on) {
+                            (Ok(off), Ok(on)) => {
+                                assert_eq!(off.gains, on.gains);
+                                let m = &on.wave_loop.margins;
+                                assert!(m.stable && m.phase_margin.value >= tuning.minimum_phase_margin);
+                                tuned_count += 1;
+                            }
+                            (Err(a), Err(b)) => assert_eq!(a, b),
+                            _ => panic!("{ship:?} {convergence_time} {mode:?}: {off:?} vs {on:?}"),
+                        }
+                    }
+                }
+            }
+        }
+        assert!(tuned_count >= 6 * 9, "{tuned_count}");
+    }
+
+    /// The wave loop check names the loop and the constraint it breaks.
+    #[test]
+    fn a_wave_loop_outside_the_constraints_fails_auto_tune_naming_it() {
+        let c = Configuration::new(&Parameters::default(), &TuningParameters::default()).unwrap();
+        let model = wave_loop_model(&Parameters::default(), &TuningParameters::default(), &c.gains);
+        let pm = c.wave_loop.margins.phase_margin.value;
+        let strict = TuningParameters { minimum_phase_margin: pm + 0.01, ..TuningParameters::default() };
+        let error = check_wave_loop(&model, &Ok(c.wave_loop.clone()), &strict).unwrap_err();
+        assert!(error.starts_with("autoTune: ") && error.contains("wave filter") && error.contains("minimumPhaseMargin"), "{error}");
+        let loose = TuningParameters { minimum_phase_margin: pm - 0.01, ..TuningParameters::default() };
+        check_wave_loop(&model, &Ok(c.wave_loop.clone()), &loose).unwrap();
+        // The ship 4 x the gain b0 expects: unstable.
+        let unstable = WaveLoop { ship_gain: 4.0 * model.ship_gain, control_gain: model.ship_gain / model.ship_time_constant, ..model };
+        let error = check_wave_loop(&unstable, &unstable.analyse(), &loose).unwrap_err();
+        assert!(error.contains("unstable"), "{error}");
+        let error = check_wave_loop(&model, &Err("wave loop analysis: x".into()), &loose).unwrap_err();
+        assert!(error.starts_with("autoTune: wave loop analysis"), "{error}");
+    }
+}
