@@ -14,8 +14,9 @@
 //!   through the three bins around it, is the raw estimate; the frequency in use
 //!   follows it with a 60 s time constant, so the notch moves smoothly.
 //!
-//! Guards: nothing is accumulated during turns (the reference model moving, when the
-//! heading change is not wave motion), nor in calm water (wave motion below
+//! Guards: the spectrum takes nothing during turns (the reference model moving, when the
+//! heading change is not wave motion; the amplitude is measured on through them), nor
+//! in calm water (wave motion below
 //! `MINIMUM_WAVE_AMPLITUDE` RMS), and no raw estimate outside `FREQUENCY_RANGE` (the
 //! encounter peak of wind seas for a ship under way) is taken; until the first
 //! accepted estimate, and whenever the guards hold it, the frequency stays as it was
@@ -83,6 +84,8 @@ pub struct FrequencyEstimator {
     /// The same block sum of the residual that measures the wave motion's amplitude.
     residual_sum: f64,
     block_count: u32,
+    /// A turn during the present block (its wave signal is not used).
+    turned: bool,
     /// Re and Im of each bin's windowed sum, and of the same sum windowed once more
     /// (two cascaded exponential windows: spectral leakage falling as 1/dw^4, not as
     /// 1/dw^2, so the heavy high-frequency tail of a wave spectrum does not pull the
@@ -106,6 +109,7 @@ impl FrequencyEstimator {
             block_sum: 0.0,
             residual_sum: 0.0,
             block_count: 0,
+            turned: false,
             sums: vec![[0.0; 2]; BINS],
             smoothed_sums: vec![[0.0; 2]; BINS],
             powers: vec![0.0; BINS],
@@ -138,15 +142,13 @@ impl FrequencyEstimator {
     /// wave motion, or part of it, and nothing slow that lasts: the paper's LESO's
     /// heading residual); `hold` freezes the estimate (a turn).
     pub fn update(&mut self, design: &EstimatorDesign, wave: f64, residual: f64, hold: bool) {
-        if hold || !design.can_estimate() {
-            // A turn: what was accumulated in the present block is dropped too, and the
-            // next difference starts afresh.
-            self.block_sum = 0.0;
-            self.residual_sum = 0.0;
-            self.block_count = 0;
-            self.previous_mean = None;
+        if !design.can_estimate() {
             return;
         }
+        // The residual's block runs on through turns (the LESO follows a turn, so its
+        // residual holds the waves and little else: the amplitude stays known); the
+        // wave signal's block is spoilt by a turn and dropped.
+        self.turned |= hold;
         self.block_sum += wave;
         self.residual_sum += residual;
         self.block_count += 1;
@@ -155,13 +157,20 @@ impl FrequencyEstimator {
         }
         let count = f64::from(self.block_count);
         let (mean, residual) = (self.block_sum / count, self.residual_sum / count);
+        let turned = std::mem::take(&mut self.turned);
         self.block_sum = 0.0;
         self.residual_sum = 0.0;
         self.block_count = 0;
-        self.add_block(design, mean, residual);
+        let averaging = design.block / POWER_AVERAGING;
+        if let Some(previous) = self.previous_mean.replace(residual) {
+            self.variance += averaging * ((residual - previous).powi(2) - self.variance);
+        }
+        if !turned {
+            self.add_block(design, mean);
+        }
     }
 
-    fn add_block(&mut self, design: &EstimatorDesign, mean: f64, residual: f64) {
+    fn add_block(&mut self, design: &EstimatorDesign, mean: f64) {
         let block = design.block;
         let decay = (-block / WINDOW).exp();
         let averaging = block / POWER_AVERAGING;
@@ -175,9 +184,6 @@ impl FrequencyEstimator {
             let [re, im] = rotate(*smoothed);
             *smoothed = [re + sum[0], im + sum[1]];
             *power += averaging * (smoothed[0] * smoothed[0] + smoothed[1] * smoothed[1] - *power);
-        }
-        if let Some(previous) = self.previous_mean.replace(residual) {
-            self.variance += averaging * ((residual - previous).powi(2) - self.variance);
         }
         self.accumulated += block;
         if self.accumulated < WARM_UP || self.wave_amplitude(design) < MINIMUM_WAVE_AMPLITUDE {
