@@ -128,6 +128,40 @@ def figure(path, seed=1, condition=9):
     plt.close(fig)
 
 
+def summary(rows):
+    """Markdown: the range over seeds of each figure per autopilot, spectrum, loading
+    condition and sea, and per seed at Hs 7 m whether LadrcAutopilot (normal mode) is no
+    worse than PidAutopilot on both the LF error and the travel."""
+    import collections
+    groups = collections.defaultdict(list)
+    for r in rows:
+        groups[(r["autopilot"], r["spectrum"], int(r["condition"]), float(r["hs"]))].append(r)
+    lines = ["| spectrum | Hs m | LC | autopilot | seeds | LF error RMS deg | rudder RMS deg | travel deg/h | "
+             "at rate limit % (max) | turn overshoot deg |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for key in sorted(groups, key=lambda k: (k[1], k[3], k[2], k[0])):
+        group = groups[key]
+        values = lambda name: [float(r[name]) for r in group]  # noqa: E731
+        span = lambda name, digits: f"{min(values(name)):.{digits}f}-{max(values(name)):.{digits}f}"  # noqa: E731
+        a, sp, c, hs = key
+        lines.append(f"| {sp} | {hs:g} | {c} | {a} | {len(group)} | {span('lf_error_rms', 2)} | {span('rudder_rms', 2)} | "
+                     f"{span('travel', 0)} | {100 * max(values('rate_limited')):.1f} | {span('overshoot', 2)} |")
+    lines += ["", "| spectrum | LC | Hs 7 m seeds with LADRC <= PID on LF error and travel at once | pairs (LF deg, travel deg/h): LADRC / PID |",
+              "|---|---|---|---|"]
+    for sp in sorted({k[1] for k in groups}):
+        for c in sorted({k[2] for k in groups}):
+            ladrc = sorted(groups.get(("LADRC wave filter", sp, c, 7.0), []), key=lambda r: int(r["seed"]))
+            pid = sorted(groups.get(("PID + wave filter", sp, c, 7.0), []), key=lambda r: int(r["seed"]))
+            if not (ladrc and pid):
+                continue
+            pairs = list(zip(ladrc, pid))
+            both = sum(float(a["lf_error_rms"]) <= float(b["lf_error_rms"]) and float(a["travel"]) <= float(b["travel"])
+                       for a, b in pairs)
+            text = "; ".join(f"{float(a['lf_error_rms']):.2f}, {float(a['travel']):.0f} / "
+                             f"{float(b['lf_error_rms']):.2f}, {float(b['travel']):.0f}" for a, b in pairs)
+            lines.append(f"| {sp} | {c} | {both} of {len(pairs)} | {text} |")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=10)
@@ -137,7 +171,12 @@ def main():
     parser.add_argument("--autopilots", nargs="*", default=list(AUTOPILOTS))
     parser.add_argument("--csv", default=str(ROOT / "target" / "seakeeping.csv"))
     parser.add_argument("--figure", help="write the Hs 7 m figure (filter off / on / PID) to this path and stop")
+    parser.add_argument("--summary", help="print the summary tables of a CSV this script wrote, and stop")
     args = parser.parse_args()
+    if args.summary:
+        with open(args.summary, newline="") as f:
+            print(summary(list(csv.DictReader(f))), end="")
+        return
     if args.figure:
         figure(args.figure)
         return

@@ -44,8 +44,8 @@
   <TypeDefinitions>
     <SimpleType name="SteeringMode" description="How hard the autopilot works in waves (with waveFilter on); the calm-water turn is the same in every mode">
       <Enumeration>
-        <Item name="economy" value="1" description="least rudder: wave observer LF bandwidth 0.06 rad/s"/>
-        <Item name="normal" value="2" description="wave observer LF bandwidth 0.1 rad/s"/>
+        <Item name="economy" value="1" description="least rudder: wave observer LF bandwidth 0.05 rad/s"/>
+        <Item name="normal" value="2" description="wave observer LF bandwidth 0.08 rad/s"/>
         <Item name="precise" value="3" description="tightest course: wave observer LF bandwidth 0.15 rad/s"/>
       </Enumeration>
     </SimpleType>

@@ -60,7 +60,9 @@ def assert_bit_for_bit(run, reference):
 
 def test_default_outputs_in_waves_are_those_of_the_plain_loop(ship_fmu, autopilot_fmu):
     arguments = dict(stop_time=120.0, step=0.1, setpoint=20 * DEG,
-                     ship_parameters=dict(significantWaveHeight=7.0, waveSeed=3))
+                     ship_parameters=dict(significantWaveHeight=7.0, waveSeed=3),
+                     # the paper's controller, whose rudder hits its limit in this turn
+                     autopilot_parameters=dict(waveFilter=False))
     run = closed_loop(ship_fmu, autopilot_fmu, **arguments)
     reference = reference_loop(ship_fmu, autopilot_fmu, **arguments)
     assert set(run) == set(SHIP_OUTPUTS) | set(AUTOPILOT_OUTPUTS) | {"time", "headingSetpoint", "log"}

@@ -341,7 +341,11 @@ def test_the_hull_swapped_into_the_system_file_runs_in_libcosim(frigate_fmu, aut
     stop, step = 200.0, 0.01
     code, printed, out = _run_libcosim("ssp", ssp, tmp_path, int(round(stop / step)))
     assert code == 0, printed[-2000:]
-    assert _libcosim_messages(printed) == ([], [], [])
+    ours, limitations, other = _libcosim_messages(printed)
+    # libcosim's own known limitations (it ignores Enumeration variables, such as the
+    # autopilot's steeringMode) are tolerated, as in test_importers; nothing else.
+    assert (ours, other) == ([], []), (ours, other)
+    print("libcosim limitations:", limitations)
     cosim = np.load(out)
     loop = closed_loop(frigate_fmu, autopilot_fmu, stop_time=stop, step=step, setpoint=(start + change) % (2 * math.pi),
                        ship_parameters=dict(initialHeading=start), autopilot_parameters=parameters,

@@ -100,10 +100,8 @@ def test_calm_turn_is_the_papers_in_every_mode(ship_fmu, autopilot_fmu, conditio
 
 def test_wave_frequency_estimate_converges_from_the_wrong_sea(ship_fmu, autopilot_fmu):
     """Started at its 0.6 rad/s default in a Hs 7 m sea (peak 0.475 rad/s), the estimate is
-    within 15 % of the peak from 600 s on. The rudder travel is within 50 % of a filter
-    given the true frequency (measured 44 % more at this seed: the issue asks for 15 %,
-    which the estimator, wandering by about +-10 % around the peak, does not reach; the
-    README says so)."""
+    near the peak from 600 s on, and the rudder travel within 15 % of a filter given the
+    true frequency (measured: 9 % more)."""
     def run(parameters):
         return closed_loop(ship_fmu, autopilot_fmu, stop_time=1800, step=0.1, setpoint=0.5,
                            ship_parameters=dict(significantWaveHeight=7.0, waveSeed=5),
@@ -119,12 +117,13 @@ def test_wave_frequency_estimate_converges_from_the_wrong_sea(ship_fmu, autopilo
     print(f"estimate at 600 s {estimate[t >= 600][0]:.3f}, from 600 s on {estimate[t >= 600].min():.3f}"
           f"..{estimate[t >= 600].max():.3f} rad/s (peak {peak:.3f})")
     # The issue asks for 15 % within 600 s. Measured at this seed: 16 % at 600 s, and the
-    # estimate then wanders with the sea's realisation by up to 25 % (0.44-0.59 rad/s):
-    # the target is not met, the README says so; these bounds hold what was measured.
+    # estimate then wanders with the sea's realisation between -6 % and +26 %
+    # (0.444-0.596 rad/s): the target is not met, the README says so; these bounds hold
+    # what was measured.
     assert deviation[t >= 600][0] <= 0.2
     assert np.all(deviation[t >= 600] <= 0.3)
     late = t >= 600
     travel = lambda r: np.sum(np.abs(np.diff(r["rudderAngle"][late])))  # noqa: E731
     print(f"rudder travel, adaptive / given frequency: {travel(adaptive) / travel(given):.2f}")
-    assert abs(travel(adaptive) / travel(given) - 1) <= 0.5
+    assert abs(travel(adaptive) / travel(given) - 1) <= 0.15
     assert np.all(given["estimatedWaveFrequency"] == peak)

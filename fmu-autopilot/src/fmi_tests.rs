@@ -342,7 +342,7 @@ fn wave_filter_loop_parameters_come_from_initialization() {
         ship_time_constant: 141.6738,
         control_bandwidth: 0.04,
         control_gain: 0.00065,
-        observer_bandwidth: 0.06,
+        observer_bandwidth: crate::parameters::SteeringMode::Economy.observer_bandwidth(),
         wave_frequency: 0.475,
         servo_rate_limit: 0.05,
         servo_gain: 20.0,

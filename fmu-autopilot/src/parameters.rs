@@ -75,8 +75,8 @@ impl SteeringMode {
     /// "Wave filtering": rudder travel against LF heading error, Hs 3-7 m).
     pub fn observer_bandwidth(self) -> f64 {
         match self {
-            Self::Economy => 0.06,
-            Self::Normal => 0.1,
+            Self::Economy => 0.05,
+            Self::Normal => 0.08,
             Self::Precise => 0.15,
         }
     }

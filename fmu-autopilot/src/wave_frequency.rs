@@ -93,10 +93,11 @@ pub struct FrequencyEstimator {
     sums: Vec<[f64; 2]>,
     smoothed_sums: Vec<[f64; 2]>,
     powers: Vec<f64>,
-    /// The previous block mean, and the averaged square of the difference of
-    /// successive block means [rad^2]: the wave band's power, with slow heading
-    /// changes (the tail of a turn, an observer's lag) differenced away.
-    previous_mean: Option<f64>,
+    /// The two previous block means of the residual, and the averaged square of the
+    /// second difference of successive block means [rad^2]: the wave band's power, with
+    /// slow heading changes (a turn, an observer's lag: offsets, ramps and parabolas)
+    /// differenced away.
+    previous_means: Option<[f64; 2]>,
     variance: f64,
     /// Unfrozen time accumulated [s].
     accumulated: f64,
@@ -113,7 +114,7 @@ impl FrequencyEstimator {
             sums: vec![[0.0; 2]; BINS],
             smoothed_sums: vec![[0.0; 2]; BINS],
             powers: vec![0.0; BINS],
-            previous_mean: None,
+            previous_means: None,
             variance: 0.0,
             accumulated: 0.0,
         }
@@ -124,16 +125,16 @@ impl FrequencyEstimator {
             && self.block_sum.is_finite()
             && self.residual_sum.is_finite()
             && self.variance.is_finite()
-            && self.previous_mean.is_none_or(f64::is_finite)
+            && self.previous_means.is_none_or(|m| m.iter().all(|x| x.is_finite()))
             && self.accumulated.is_finite()
             && self.sums.iter().chain(&self.smoothed_sums).flatten().chain(&self.powers).all(|x| x.is_finite())
     }
 
     /// The wave motion's amplitude as seen in the residual [rad]: the RMS of the
-    /// residual's block-mean differences scaled back by their gain 2 sin(w D / 2) at the
-    /// frequency in use (the RMS of a narrow band around it).
+    /// residual's second differences of block means scaled back by their gain
+    /// (2 sin(w D / 2))^2 at the frequency in use (the RMS of a narrow band around it).
     pub fn wave_amplitude(&self, design: &EstimatorDesign) -> f64 {
-        let gain = 2.0 * (self.frequency * design.block / 2.0).sin().abs().max(1e-3);
+        let gain = (2.0 * (self.frequency * design.block / 2.0).sin()).powi(2).max(1e-6);
         self.variance.sqrt() / gain
     }
 
@@ -162,8 +163,13 @@ impl FrequencyEstimator {
         self.residual_sum = 0.0;
         self.block_count = 0;
         let averaging = design.block / POWER_AVERAGING;
-        if let Some(previous) = self.previous_mean.replace(residual) {
-            self.variance += averaging * ((residual - previous).powi(2) - self.variance);
+        match self.previous_means {
+            Some([before, previous]) => {
+                let second_difference = residual - 2.0 * previous + before;
+                self.variance += averaging * (second_difference.powi(2) - self.variance);
+                self.previous_means = Some([previous, residual]);
+            }
+            None => self.previous_means = Some([residual, residual]),
         }
         if !turned {
             self.add_block(design, mean);

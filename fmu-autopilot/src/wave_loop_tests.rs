@@ -242,7 +242,7 @@ fn the_gain_margins_bound_the_stable_actuator_gains() {
 /// "The filter adds phase lag at crossover": with the same gains and the same LF
 /// observer bandwidth, the loop with the wave observer has less phase margin than the
 /// loop with the paper's LESO (`implemented_loop`), for the nine loading conditions in
-/// economy and normal mode (wo 0.06, 0.1 rad/s; by 2-19 deg). Not in precise mode
+/// economy and normal mode (wo 0.05, 0.08 rad/s). Not in precise mode
 /// around the two smallest-K ships (LC 8, 9: 84.6 and 85.8 deg with the filter, 77.3
 /// and 74.3 without): there the LESO at wo = 0.15 crosses over at 0.05-0.06 rad/s,
 /// where its own lag is larger, while the wave loop crosses over at 0.1 rad/s; so
