@@ -105,15 +105,15 @@
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- 8 -->
-    <ScalarVariable name="estimatedHeading" valueReference="7" causality="output" variability="discrete" initial="calculated" description="Observer state z1 (eqs. 14-15), wrapped to [0, 2 pi)">
+    <ScalarVariable name="estimatedHeading" valueReference="7" causality="output" variability="discrete" initial="calculated" description="Heading estimate z1 the control law uses, wrapped to [0, 2 pi): the paper's observer (eqs. 14-15), or in a seaway with waveFilter on the wave observer's">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 9 -->
-    <ScalarVariable name="estimatedYawRate" valueReference="8" causality="output" variability="discrete" initial="calculated" description="Observer state z2, estimated yaw rate">
+    <ScalarVariable name="estimatedYawRate" valueReference="8" causality="output" variability="discrete" initial="calculated" description="Yaw-rate estimate z2 the control law uses (the paper's observer, or in a seaway with waveFilter on the wave observer's)">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- 10 -->
-    <ScalarVariable name="estimatedDisturbance" valueReference="9" causality="output" variability="discrete" initial="calculated" description="Observer state z3, estimated total disturbance f of eq. 13 (includes (b - b0) delta)">
+    <ScalarVariable name="estimatedDisturbance" valueReference="9" causality="output" variability="discrete" initial="calculated" description="Estimate z3 of the total disturbance f of eq. 13 (includes (b - b0) delta) the control law uses (the paper's observer, or in a seaway with waveFilter on the wave observer's)">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- 11 -->
@@ -329,7 +329,7 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="estimatedLowFrequencyHeading" valueReference="55" causality="output" variability="discrete" initial="calculated" description="Low-frequency heading estimate z1 of the observer, wrapped to [0, 2 pi): without the first-order wave motion when waveFilter is on">
+    <ScalarVariable name="estimatedLowFrequencyHeading" valueReference="55" causality="output" variability="discrete" initial="calculated" description="Low-frequency heading estimate z1 the control law uses, wrapped to [0, 2 pi): without the first-order wave motion in a seaway with waveFilter on (in calm water, and with waveFilter off, the paper's observer's, which follows part of any wave motion)">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 65 -->
@@ -341,7 +341,7 @@
       <Boolean/>
     </ScalarVariable>
     <!-- 67 -->
-    <ScalarVariable name="waveFilter" valueReference="8" causality="parameter" variability="fixed" description="Wave filter on: the extended state observer also models the first-order wave heading (at estimatedWaveFrequency) and sees the heading through a 0.12 rad/s low-pass it models too, with the steering mode's LF bandwidth; off: the paper's controller (observerBandwidth, no filter)">
+    <ScalarVariable name="waveFilter" valueReference="8" causality="parameter" variability="fixed" description="Wave filter on: the extended state observer also models the first-order wave heading (at estimatedWaveFrequency) and sees the heading through a 0.12 rad/s low-pass it models too, with the steering mode's LF bandwidth; off: the paper's controller (observerBandwidth, no filter). Needs samplePeriod of at most about 2 s (the wave band must be below the Nyquist frequency of 1 s blocks): with a longer period the filter never engages and the paper's controller steers">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 68 -->

@@ -142,6 +142,9 @@ impl ControllerState {
                     Ok(())
                 }
             }
+            // No wave observer can be designed for these parameters (WaveState::new): the
+            // paper's LESO steers alone.
+            (None, true) if design.wave_observer(INITIAL_FREQUENCY, false).is_none() => Ok(()),
             (None, true) => Err("waveFilter is on, but the controller has no wave state".into()),
             (Some(_), false) => Err("waveFilter is off, but the controller has a wave state".into()),
         }

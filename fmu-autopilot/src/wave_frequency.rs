@@ -120,8 +120,11 @@ impl FrequencyEstimator {
         }
     }
 
+    /// Whether every number is finite and the bank has its `BINS` bins (for a state
+    /// read back from outside).
     pub fn is_finite(&self) -> bool {
-        self.frequency.is_finite()
+        [self.sums.len(), self.smoothed_sums.len(), self.powers.len()] == [BINS; 3]
+            && self.frequency.is_finite()
             && self.block_sum.is_finite()
             && self.residual_sum.is_finite()
             && self.variance.is_finite()
