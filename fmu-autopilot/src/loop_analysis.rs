@@ -273,7 +273,7 @@ pub fn loop_margins(n: &[f64], d: &[f64]) -> Result<LoopMargins, String> {
 }
 
 /// An angle wrapped to (-pi, pi].
-fn wrap_phase(angle: f64) -> f64 {
+pub(crate) fn wrap_phase(angle: f64) -> f64 {
     let wrapped = (angle + PI).rem_euclid(2.0 * PI) - PI;
     if wrapped <= -PI {
         wrapped + 2.0 * PI

@@ -1,6 +1,7 @@
 //! The autopilot's parameters, their defaults (the paper's section 6.3 set) and the
 //! rules their values must keep.
 
+pub use heading_control::rules::{check_rudder_direction, Rule};
 use serde::{Deserialize, Serialize};
 
 /// All parameters, in SI units (angles in rad). The defaults equal the start values of
@@ -107,37 +108,6 @@ impl Default for Parameters {
     }
 }
 
-/// What a parameter's value must satisfy (besides being finite).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Rule {
-    Positive,
-    NonNegative,
-    NonZero,
-    AtLeastOne,
-}
-
-impl Rule {
-    /// `Err` with the rule's text when `value` breaks it.
-    pub fn check(self, value: f64) -> Result<(), String> {
-        let ok = match self {
-            Rule::Positive => value > 0.0,
-            Rule::NonNegative => value >= 0.0,
-            Rule::NonZero => value != 0.0,
-            Rule::AtLeastOne => value >= 1.0,
-        };
-        if ok && value.is_finite() {
-            Ok(())
-        } else {
-            Err(match self {
-                Rule::Positive => format!("must be > 0 and finite, got {value}"),
-                Rule::NonNegative => format!("must be >= 0 and finite, got {value}"),
-                Rule::NonZero => format!("must be != 0 and finite, got {value}"),
-                Rule::AtLeastOne => format!("must be >= 1 and finite, got {value}"),
-            })
-        }
-    }
-}
-
 impl Parameters {
     /// Every parameter as (model-description name, value, rule).
     pub fn table(&self) -> [(&'static str, f64, Rule); 13] {
@@ -179,17 +149,6 @@ impl Parameters {
     /// rudderDirection as a factor.
     pub fn direction(&self) -> f64 {
         f64::from(self.rudder_direction)
-    }
-}
-
-/// rudderDirection must be +1 or -1.
-pub fn check_rudder_direction(direction: i32) -> Result<(), String> {
-    if direction == 1 || direction == -1 {
-        Ok(())
-    } else {
-        Err(format!(
-            "rudderDirection: must be +1 or -1, got {direction}"
-        ))
     }
 }
 

@@ -53,7 +53,7 @@ use nalgebra::{Complex, DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-use crate::loop_analysis::{LoopMargins, Margin};
+use crate::loop_analysis::{wrap_phase, LoopMargins, Margin};
 use crate::wave_observer::{MEASUREMENT_LOW_PASS, STATES, WAVE_MODEL_DAMPING};
 
 /// Frequency range and density of the sweep [rad/s].
@@ -352,16 +352,6 @@ impl WaveLoop {
                 phase_crossovers,
             },
         })
-    }
-}
-
-/// An angle wrapped to (-pi, pi].
-fn wrap_phase(angle: f64) -> f64 {
-    let wrapped = (angle + PI).rem_euclid(2.0 * PI) - PI;
-    if wrapped <= -PI {
-        wrapped + 2.0 * PI
-    } else {
-        wrapped
     }
 }
 

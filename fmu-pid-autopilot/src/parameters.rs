@@ -1,5 +1,6 @@
 //! The autopilot's parameters, their defaults and the rules their values must keep.
 
+pub use heading_control::rules::{check_rudder_direction, Rule};
 use serde::{Deserialize, Serialize};
 
 /// All parameters, in SI units (angles in rad). The defaults equal the start values of
@@ -73,35 +74,6 @@ impl Default for Parameters {
     }
 }
 
-/// What a parameter's value must satisfy (besides being finite).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Rule {
-    Positive,
-    NonNegative,
-    UnitInterval,
-}
-
-impl Rule {
-    /// `Err` with the rule's text when `value` breaks it.
-    pub fn check(self, value: f64) -> Result<(), String> {
-        let ok = value.is_finite()
-            && match self {
-                Rule::Positive => value > 0.0,
-                Rule::NonNegative => value >= 0.0,
-                Rule::UnitInterval => (0.0..=1.0).contains(&value),
-            };
-        if ok {
-            Ok(())
-        } else {
-            Err(match self {
-                Rule::Positive => format!("must be > 0 and finite, got {value}"),
-                Rule::NonNegative => format!("must be >= 0 and finite, got {value}"),
-                Rule::UnitInterval => format!("must be in [0, 1], got {value}"),
-            })
-        }
-    }
-}
-
 impl Parameters {
     /// Every Real parameter as (model-description name, value, rule); rudderDirection
     /// and waveFilter are not Reals.
@@ -162,17 +134,6 @@ impl Parameters {
     /// rudderDirection as a factor.
     pub fn direction(&self) -> f64 {
         f64::from(self.rudder_direction)
-    }
-}
-
-/// rudderDirection must be +1 or -1.
-pub fn check_rudder_direction(direction: i32) -> Result<(), String> {
-    if direction == 1 || direction == -1 {
-        Ok(())
-    } else {
-        Err(format!(
-            "rudderDirection: must be +1 or -1, got {direction}"
-        ))
     }
 }
 

@@ -8,10 +8,12 @@
 //!   phi_d''), discretized exactly;
 //! - `zoh`: the exact zero-order-hold discretization and a small matrix exponential;
 //! - `alarm`: the off-heading alarm of IMO A.342(IX);
-//! - `clock`: the integer sample clock of a sampled-data controller inside doStep.
+//! - `clock`: the integer sample clock of a sampled-data controller inside doStep;
+//! - `rules`: the rules parameter values keep, and their error texts.
 
 pub mod alarm;
 pub mod angles;
 pub mod clock;
 pub mod reference;
+pub mod rules;
 pub mod zoh;
