@@ -21,7 +21,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::configuration::{Configuration, TUNED_PARAMETERS};
-use crate::controller::{sample, ControllerState, Design};
+use crate::sampled::{sample, ControllerState, Design};
 use crate::parameters::Parameters;
 use crate::signals::{Inputs, Outputs};
 use crate::tuning_parameters::TuningParameters;

@@ -8,13 +8,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::auto_tune::{auto_tune, Gains, Request};
-use crate::implemented_loop::{ImplementedAnalysis, ImplementedLoop};
-use crate::loop_analysis::{max_control_bandwidth, Analysis, LoopModel};
+use crate::design::auto_tune::{auto_tune, Gains, Request};
+use crate::design::implemented_loop::{ImplementedAnalysis, ImplementedLoop};
+use crate::design::loop_analysis::{max_control_bandwidth, Analysis, LoopModel};
 use crate::parameters::Parameters;
 use crate::tuning_parameters::TuningParameters;
-use crate::wave_frequency::INITIAL_FREQUENCY;
-use crate::wave_loop::{WaveLoop, WaveLoopAnalysis};
+use crate::sampled::wave_frequency::INITIAL_FREQUENCY;
+use crate::design::wave_loop::{WaveLoop, WaveLoopAnalysis};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Configuration {

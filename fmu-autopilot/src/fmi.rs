@@ -7,7 +7,7 @@ use fmi2_export::model::{Model, Restored};
 use crate::autopilot::Autopilot;
 use crate::configuration::Configuration;
 use crate::parameters::{check_real, check_rudder_direction, Parameters, SteeringMode};
-use crate::sampling_bound::{stable_when_sampled, stable_when_sampled_with, warning, warning_with, WAVE_FILTER_DELAY_SAMPLES};
+use crate::design::sampling_bound::{stable_when_sampled, stable_when_sampled_with, warning, warning_with, WAVE_FILTER_DELAY_SAMPLES};
 use crate::tuning_parameters::TuningParameters;
 use crate::vr;
 
@@ -74,8 +74,8 @@ fn calculated_real(c: Option<&Configuration>, value_reference: u32) -> Option<f6
     let w = &c.wave_loop.margins;
     let a = &c.analysis;
     let (iu, iy) = (&c.implemented.at_rudder_demand, &c.implemented.at_heading);
-    let value = |m: Option<crate::loop_analysis::Margin>| m.map_or(0.0, |m| m.value);
-    let frequency = |m: Option<crate::loop_analysis::Margin>| m.map_or(0.0, |m| m.frequency);
+    let value = |m: Option<crate::design::loop_analysis::Margin>| m.map_or(0.0, |m| m.value);
+    let frequency = |m: Option<crate::design::loop_analysis::Margin>| m.map_or(0.0, |m| m.frequency);
     Some(match value_reference {
         vr::CLOSED_LOOP_BANDWIDTH => a.bandwidth,
         vr::GAIN_MARGIN => value(a.margins.gain_margin),
@@ -278,5 +278,4 @@ impl Model for Autopilot {
 }
 
 #[cfg(test)]
-#[path = "fmi_tests.rs"]
 mod tests;

@@ -26,40 +26,17 @@ pub use interface::{GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
 // Shared with PidAutopilot (crate heading-control); re-exported under their old paths.
 pub use heading_control::{alarm, angles, reference, zoh};
 
-pub mod auto_tune;
 pub mod autopilot;
 pub mod configuration;
-pub mod control_law;
-mod controller;
+pub mod design;
 mod fmi;
-pub mod implemented_loop;
-pub mod loop_analysis;
-pub mod observer;
 pub mod parameters;
-#[cfg(test)]
-mod parameter_tests;
-pub mod polynomial;
-pub mod sampling_bound;
+pub mod sampled;
 pub mod signals;
 pub mod tuning_parameters;
-pub mod wave_frequency;
-pub mod wave_loop;
-pub mod wave_observer;
 
 #[cfg(test)]
-mod analysis_tests;
-#[cfg(test)]
-mod auto_tune_tests;
-#[cfg(test)]
-mod bumpless_tests;
-#[cfg(test)]
-mod closed_loop_tests;
-#[cfg(test)]
-mod robustness_tests;
-#[cfg(test)]
-mod sampling_tests;
-#[cfg(test)]
-mod test_ship;
+mod tests;
 
 pub use autopilot::Autopilot;
 pub use parameters::Parameters;

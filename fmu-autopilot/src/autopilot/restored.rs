@@ -8,7 +8,7 @@ use fmi2_export::time_tolerance;
 use fmi2_export::Restored;
 
 use super::Autopilot;
-use crate::controller::Design;
+use crate::sampled::Design;
 use crate::signals::Outputs;
 
 impl Autopilot {

@@ -7,8 +7,8 @@
 use nalgebra::{Complex, DMatrix, DVector};
 
 use super::*;
-use crate::implemented_loop::ImplementedLoop;
-use crate::loop_analysis::LoopModel;
+use crate::design::implemented_loop::ImplementedLoop;
+use crate::design::loop_analysis::LoopModel;
 use crate::parameters::SteeringMode;
 
 /// Table 5: (K, T) of the nine loading conditions (fmu-ship/src/loading.rs).
@@ -346,7 +346,7 @@ fn bad_numbers_are_errors_not_panics() {
 /// (3.67 x K, `implemented_loop`), so it is the wave loop that decides.
 #[test]
 fn the_sampled_autopilot_is_stable_where_the_wave_loop_is() {
-    use crate::test_ship::TestShip;
+    use crate::tests::test_ship::TestShip;
     use crate::{Autopilot, Parameters};
     let (k, t) = LOADING[8];
     let base = default_loop((k, t), SteeringMode::Normal.observer_bandwidth(), 0.6);

@@ -3,7 +3,7 @@
 
 use crate::autopilot::Autopilot;
 use crate::signals::Outputs;
-use crate::test_ship::{closed_loop, started_autopilot, TestShip};
+use crate::tests::test_ship::{closed_loop, started_autopilot, TestShip};
 
 fn open_loop_autopilot() -> Autopilot {
     let mut autopilot = Autopilot::new();

@@ -34,8 +34,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::loop_analysis::{loop_margins, LoopMargins, LoopModel, Margin};
-use crate::polynomial as poly;
+use crate::design::loop_analysis::{loop_margins, LoopMargins, LoopModel, Margin};
+use crate::design::polynomial as poly;
 
 /// The implemented loop: the paper's `LoopModel` numbers (its T_E is not used: it
 /// cancels) and the servo law gains.
@@ -159,5 +159,4 @@ impl ImplementedLoop {
 }
 
 #[cfg(test)]
-#[path = "implemented_loop_tests.rs"]
 mod tests;

@@ -22,7 +22,7 @@
 //! with the wave filter (normal mode, w0 0.6 rad/s: PM 76 deg at 0.109 rad/s, 2 h of
 //! delay); the default sample period is 0.1 s.
 
-use crate::loop_analysis::LoopMargins;
+use crate::design::loop_analysis::LoopMargins;
 
 /// The delay the sampled controller adds to the continuous loop, in sample periods:
 /// ZOH h/2 plus one sample h.

@@ -8,7 +8,7 @@
 use nalgebra::{Complex, DMatrix, DVector};
 
 use super::*;
-use crate::loop_analysis::LoopModel;
+use crate::design::loop_analysis::LoopModel;
 
 const FULL_LOAD: (f64, f64) = (0.0702, 141.6738);
 
@@ -149,7 +149,7 @@ fn stable(a: &DMatrix<f64>) -> bool {
 fn characteristic_polynomial_roots_are_the_state_space_eigenvalues() {
     for m in cases() {
         let key = |z: &Complex<f64>| (z.re, z.im);
-        let mut ours = crate::polynomial::roots(&m.characteristic_polynomial());
+        let mut ours = crate::design::polynomial::roots(&m.characteristic_polynomial());
         let mut theirs: Vec<_> = closed_loop_matrix(&m, 1.0)
             .complex_eigenvalues()
             .iter()
@@ -182,13 +182,13 @@ fn open_loops_are_the_state_space_transfers() {
         let mut phi = DVector::<f64>::zeros(6);
         phi[2] = 1.0;
         for w in [1e-4, 0.003, 0.05, 0.3, 2.0, 30.0] {
-            let ours = crate::loop_analysis::ratio_at(&nu, &du, w);
+            let ours = crate::design::loop_analysis::ratio_at(&nu, &du, w);
             let theirs = transfer(&ss.a_open_u, &ss.b, &ss.c, w);
             assert!(
                 (ours - theirs).norm() <= 1e-8 * theirs.norm(),
                 "{m:?} at {w}: {ours} vs {theirs}"
             );
-            let ours = crate::loop_analysis::ratio_at(&ny, &dy, w);
+            let ours = crate::design::loop_analysis::ratio_at(&ny, &dy, w);
             let theirs = transfer(&ss.a_open_y, &ss.e, &phi, w);
             assert!(
                 (ours - theirs).norm() <= 1e-8 * theirs.norm(),

@@ -1,6 +1,9 @@
-//! One sample of the LADRC autopilot: observer (eqs. 14-15), reference model (eq. 45),
-//! control law (eq. 16), rudder limit, servo law (eqs. 30-33) and off-heading alarm,
-//! as a function of the previous sample's state, the parameters and the inputs.
+//! The sampled controller: one sample of the LADRC autopilot, observer (eqs. 14-15,
+//! `observer`), reference model (eq. 45, heading-control), control law (eq. 16) and
+//! servo law (eqs. 30-33, `control_law`), rudder limit and off-heading alarm, with the
+//! wave filter beyond the paper (`wave_observer`, `wave_frequency`), as a function of
+//! the previous sample's state, the parameters and the inputs. The loop design that
+//! initialization does once is in `design`.
 //!
 //! Bumpless start: at the first sample phi_d and z1 start at the measured heading, with
 //! phi_d' = z2 = z3 = 0, so the controller starts from the ship's present heading and
@@ -28,18 +31,23 @@
 //!   demand; a lower rudder limit clips the demand at once, and the rudder then
 //!   follows at no more than k1.
 
+pub mod control_law;
+pub mod observer;
+pub mod wave_frequency;
+pub mod wave_observer;
+
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
 use crate::alarm::OffHeadingAlarm;
 use crate::angles::{smallest_signed_angle, unwrap_towards, wrap_to_two_pi};
-use crate::control_law::{limit_rudder, PdLaw, ServoLaw};
-use crate::observer::DiscreteObserver;
+use crate::sampled::control_law::{limit_rudder, PdLaw, ServoLaw};
+use crate::sampled::observer::DiscreteObserver;
 use crate::parameters::{Parameters, SteeringMode};
 use crate::reference::{DesiredHeading, ReferenceModel, ReferenceState};
 use crate::signals::{Inputs, Outputs};
-use crate::wave_frequency::{EstimatorDesign, FrequencyEstimator, INITIAL_FREQUENCY};
-use crate::wave_observer::{WaveObserver, STATES};
+use crate::sampled::wave_frequency::{EstimatorDesign, FrequencyEstimator, INITIAL_FREQUENCY};
+use crate::sampled::wave_observer::{WaveObserver, STATES};
 
 /// The parameters of one sample and everything derived from them.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -2,7 +2,7 @@
 //! absurd heading, a ship circling for days.
 
 use crate::autopilot::{Autopilot, MAX_SAMPLES_PER_STEP};
-use crate::test_ship::{closed_loop, started_autopilot, TestShip};
+use crate::tests::test_ship::{closed_loop, started_autopilot, TestShip};
 use std::f64::consts::TAU;
 
 #[test]

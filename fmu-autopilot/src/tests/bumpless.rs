@@ -1,9 +1,9 @@
 //! Bumpless start and bumpless parameter changes.
 
 use crate::autopilot::Autopilot;
-use crate::controller::{sample, Design};
+use crate::sampled::{sample, Design};
 use crate::parameters::Parameters;
-use crate::test_ship::{closed_loop, started_autopilot, TestShip};
+use crate::tests::test_ship::{closed_loop, started_autopilot, TestShip};
 
 fn deg(x: f64) -> f64 {
     x.to_radians()
@@ -81,8 +81,8 @@ fn run_with_change(
     disturbance: f64,
     change: fn(&mut Parameters),
 ) -> (
-    Vec<crate::test_ship::Record>,
-    Vec<crate::test_ship::Record>,
+    Vec<crate::tests::test_ship::Record>,
+    Vec<crate::tests::test_ship::Record>,
     f64,
 ) {
     let mut ship = TestShip::full_load(0.0);
@@ -115,7 +115,7 @@ fn run_with_change(
 
 /// Largest change of `signal` from one sample to the next.
 fn largest_step(
-    records: &[crate::test_ship::Record],
+    records: &[crate::tests::test_ship::Record],
     signal: fn(&crate::signals::Outputs) -> f64,
 ) -> f64 {
     records

@@ -323,7 +323,7 @@ fn wave_filter_loop_parameters_come_from_initialization() {
     assert_eq!(get(vr::WAVE_FILTER_LOWER_GAIN_MARGIN), w.margins.lower_gain_margin.map_or(0.0, |m| m.value));
     assert_eq!(get(vr::WAVE_FILTER_LARGEST_CLOSED_LOOP_POLE_REAL_PART), w.margins.largest_pole_real_part);
     // waveFrequency 0 (estimated online): the estimator's starting value.
-    assert_eq!(get(vr::WAVE_FILTER_ANALYSIS_FREQUENCY), crate::wave_frequency::INITIAL_FREQUENCY);
+    assert_eq!(get(vr::WAVE_FILTER_ANALYSIS_FREQUENCY), crate::sampled::wave_frequency::INITIAL_FREQUENCY);
     assert_eq!(model.get_boolean(vr::WAVE_FILTER_CLOSED_LOOP_STABLE), Some(true));
     // The default loop around the full-load ship (normal mode, w0 0.6 rad/s): about
     // 76 deg at 0.109 rad/s, less than the same gains and wo without the filter.
@@ -337,7 +337,7 @@ fn wave_filter_loop_parameters_come_from_initialization() {
     given.set_integer(vr::STEERING_MODE, 1).unwrap();
     Model::initialize(&mut given, 0.0).unwrap();
     assert_eq!(given.get_real(vr::WAVE_FILTER_ANALYSIS_FREQUENCY), Some(0.475));
-    let economy = crate::wave_loop::WaveLoop {
+    let economy = crate::design::wave_loop::WaveLoop {
         ship_gain: 0.0702,
         ship_time_constant: 141.6738,
         control_bandwidth: 0.04,

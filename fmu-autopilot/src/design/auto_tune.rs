@@ -20,7 +20,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::loop_analysis::{max_control_bandwidth, Analysis, LoopModel};
+use crate::design::loop_analysis::{max_control_bandwidth, Analysis, LoopModel};
 use crate::tuning_parameters::TuningParameters;
 
 /// The largest observer bandwidth searched [rad/s] (the max of observerBandwidth).

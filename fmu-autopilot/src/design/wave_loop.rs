@@ -53,8 +53,8 @@ use nalgebra::{Complex, DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-use crate::loop_analysis::{wrap_phase, LoopMargins, Margin};
-use crate::wave_observer::{MEASUREMENT_LOW_PASS, STATES, WAVE_MODEL_DAMPING};
+use crate::design::loop_analysis::{wrap_phase, LoopMargins, Margin};
+use crate::sampled::wave_observer::{MEASUREMENT_LOW_PASS, STATES, WAVE_MODEL_DAMPING};
 
 /// Frequency range and density of the sweep [rad/s].
 pub const LOWEST_FREQUENCY: f64 = 1e-6;
@@ -356,5 +356,4 @@ impl WaveLoop {
 }
 
 #[cfg(test)]
-#[path = "wave_loop_tests.rs"]
 mod tests;

@@ -2,11 +2,11 @@
 //! claim and are the largest wo that does; a request that cannot be met says which
 //! constraint failed; a hull with negative K is steered with rudderDirection = -1.
 
-use crate::auto_tune::{auto_tune, control_bandwidth, Request};
+use crate::design::auto_tune::{auto_tune, control_bandwidth, Request};
 use crate::autopilot::Autopilot;
-use crate::loop_analysis::{max_control_bandwidth, LoopModel};
+use crate::design::loop_analysis::{max_control_bandwidth, LoopModel};
 use crate::parameters::Parameters;
-use crate::test_ship::{closed_loop, TestShip};
+use crate::tests::test_ship::{closed_loop, TestShip};
 use crate::tuning_parameters::TuningParameters;
 
 /// Table 5: (draft m, K 1/s, T s).

@@ -11,7 +11,7 @@
 
 use nalgebra::{Complex, DMatrix, Matrix3, Vector3};
 
-use crate::loop_analysis::LoopModel;
+use super::*;
 
 const FULL_LOAD: (f64, f64) = (0.0702, 141.6738);
 
@@ -156,8 +156,8 @@ fn corrected_eq_40_is_the_observer_and_law() {
         let (num, den) = m.controller();
         for w in [1e-4, 0.003, 0.05, 0.3, 2.0, 30.0] {
             let s = Complex::new(0.0, w);
-            let ours = crate::polynomial::evaluate_complex(&num, s)
-                / crate::polynomial::evaluate_complex(&den, s);
+            let ours = crate::design::polynomial::evaluate_complex(&num, s)
+                / crate::design::polynomial::evaluate_complex(&den, s);
             let theirs = controller_by_state_space(&m, w);
             assert!(
                 (ours - theirs).norm() <= 1e-9 * theirs.norm(),
@@ -261,4 +261,25 @@ fn section_4_1_minus_3_db_figures_are_reproduced() {
         let a = model(k, t, wc, 0.3, k / t).analyse().unwrap();
         assert_close(a.bandwidth, paper, 0.01, "-3 dB frequency");
     }
+}
+
+// Phase wrapping and eq. 29.
+#[test]
+fn phase_wrap_is_half_open() {
+    assert!((wrap_phase(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
+    assert_eq!(wrap_phase(PI), PI);
+    assert_eq!(wrap_phase(-PI), PI);
+    assert!((wrap_phase(-0.3) + 0.3).abs() < 1e-15);
+}
+
+#[test]
+fn eq_29_uses_0_09_rad_for_small_changes() {
+    assert!((max_control_bandwidth(0.0702, 0.35, 1.0) - 2.0 * 0.0702 * 0.35).abs() < 1e-15);
+    let small = max_control_bandwidth(0.0702, 0.35, 3f64.to_radians());
+    assert!((small - 2.0 * 0.0702 * 0.35 / 0.09).abs() < 1e-15);
+    assert_eq!(
+        max_control_bandwidth(-0.1, 0.3, -1.0),
+        max_control_bandwidth(0.1, 0.3, 1.0)
+    );
+    assert!(max_control_bandwidth(0.1, 0.3, 0.0).is_finite());
 }

@@ -5,7 +5,7 @@ use std::f64::consts::TAU;
 
 use crate::angles::smallest_signed_angle;
 use crate::autopilot::Autopilot;
-use crate::test_ship::{closed_loop, started_autopilot, TestShip};
+use crate::tests::test_ship::{closed_loop, started_autopilot, TestShip};
 
 fn deg(x: f64) -> f64 {
     x.to_radians()

@@ -40,7 +40,7 @@ use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-use crate::polynomial as poly;
+use crate::design::polynomial as poly;
 
 /// The linear loop of section 4 (the paper's eq. 44: observer fed with u, T_E lag):
 /// nominal ship, steering machine and controller gains.
@@ -302,26 +302,4 @@ pub fn max_control_bandwidth(ship_gain: f64, turn_rudder_limit: f64, heading_cha
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn phase_wrap_is_half_open() {
-        assert!((wrap_phase(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
-        assert_eq!(wrap_phase(PI), PI);
-        assert_eq!(wrap_phase(-PI), PI);
-        assert!((wrap_phase(-0.3) + 0.3).abs() < 1e-15);
-    }
-
-    #[test]
-    fn eq_29_uses_0_09_rad_for_small_changes() {
-        assert!((max_control_bandwidth(0.0702, 0.35, 1.0) - 2.0 * 0.0702 * 0.35).abs() < 1e-15);
-        let small = max_control_bandwidth(0.0702, 0.35, 3f64.to_radians());
-        assert!((small - 2.0 * 0.0702 * 0.35 / 0.09).abs() < 1e-15);
-        assert_eq!(
-            max_control_bandwidth(-0.1, 0.3, -1.0),
-            max_control_bandwidth(0.1, 0.3, 1.0)
-        );
-        assert!(max_control_bandwidth(0.1, 0.3, 0.0).is_finite());
-    }
-}
+mod tests;
