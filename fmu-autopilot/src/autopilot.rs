@@ -8,7 +8,7 @@
 //! held between samples. Trajectories are therefore the same for any communication
 //! step sizes that see the same inputs at the sample instants.
 //!
-//! `initialize` takes no sample: it works out the `Configuration` (autoTune's gains,
+//! `initialize` takes no sample: it works out the `CalculatedParameters` (autoTune's gains,
 //! the loop analysis of section 4) and computes the outputs the first sample would
 //! give with the inputs and parameters as they are then (a preview); the first sample
 //! proper is taken by the first `step`, with the inputs as set at that time.
@@ -20,11 +20,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::configuration::{Configuration, TUNED_PARAMETERS};
+use crate::calculated::CalculatedParameters;
+use crate::parameters::{Parameters, TUNABLE, TUNED_PARAMETERS};
 use crate::sampled::{sample, ControllerState, Design};
-use crate::parameters::Parameters;
 use crate::signals::{Inputs, Outputs};
-use crate::tuning_parameters::TuningParameters;
 
 mod restored;
 
@@ -36,9 +35,8 @@ pub const MAX_SAMPLES_PER_STEP: u64 = 100_000_000;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Autopilot {
     parameters: Parameters,
-    tuning: TuningParameters,
     /// From `initialize` on.
-    configuration: Option<Configuration>,
+    calculated: Option<CalculatedParameters>,
     /// The inputs, read at each sample; set them freely between steps.
     pub inputs: Inputs,
     outputs: Outputs,
@@ -70,8 +68,7 @@ impl Autopilot {
     pub fn new() -> Self {
         Self {
             parameters: Parameters::default(),
-            tuning: TuningParameters::default(),
-            configuration: None,
+            calculated: None,
             inputs: Inputs::default(),
             outputs: Outputs::default(),
             run: None,
@@ -90,24 +87,17 @@ impl Autopilot {
     }
 
     /// Replaces all parameters; they take effect at the next sample. `Err` (and nothing
-    /// changed) if one breaks its rule, or if the sample period changes after
-    /// `initialize`.
+    /// changed) if one breaks its rule, or, after `initialize`, if one of variability
+    /// "fixed" changes (the sample period, rudderDirection, waveFilter, waveFrequency
+    /// and the loop-design parameters) or one autoTune chose and holds. The FMI path
+    /// sets parameters through here too.
     pub fn set_parameters(&mut self, parameters: Parameters) -> Result<(), String> {
         parameters.validate()?;
-        if self.run.is_some() && parameters.sample_period != self.parameters.sample_period {
-            return Err("samplePeriod: is fixed after initialization".into());
-        }
-        if self.run.is_some() && parameters.rudder_direction != self.parameters.rudder_direction {
-            return Err("rudderDirection: is fixed after initialization".into());
-        }
-        if self.run.is_some() && parameters.wave_filter != self.parameters.wave_filter {
-            return Err("waveFilter: is fixed after initialization".into());
-        }
-        let (old, new) = (self.parameters.table(), parameters.table());
-        for ((name, before, _), (_, after, _)) in old.iter().zip(new.iter()) {
-            if before != after {
-                self.check_tunable(name)?;
+        for name in self.parameters.changed(&parameters) {
+            if self.run.is_some() && !TUNABLE.contains(&name) {
+                return Err(format!("{name}: is fixed after initialization"));
             }
+            self.check_tunable(name)?;
         }
         let previous = std::mem::replace(&mut self.parameters, parameters);
         if let Err(rule) = self.check_rudder_limit_against_the_tuning() {
@@ -119,7 +109,7 @@ impl Autopilot {
 
     /// `Err` if the parameter `name` is one that autoTune chose and holds.
     pub(crate) fn check_tunable(&self, name: &str) -> Result<(), String> {
-        let held = self.configuration.as_ref().is_some_and(|c| c.auto_tuned);
+        let held = self.calculated.as_ref().is_some_and(|c| c.auto_tuned);
         if held && TUNED_PARAMETERS.contains(&name) {
             Err(format!(
                 "{name}: is chosen by autoTune and held after initialization (its value in use: the tuned* calculated parameters)"
@@ -129,42 +119,17 @@ impl Autopilot {
         }
     }
 
-    pub fn tuning_parameters(&self) -> &TuningParameters {
-        &self.tuning
-    }
-
-    /// Replaces the tuning parameters (before `initialize` only).
-    pub fn set_tuning_parameters(&mut self, tuning: TuningParameters) -> Result<(), String> {
-        if self.run.is_some() {
-            return Err("the tuning parameters are fixed after initialization".into());
-        }
-        tuning.validate()?;
-        self.tuning = tuning;
-        Ok(())
-    }
-
-    /// For the FMI mapping (the layer keeps fixed parameters fixed).
-    pub(crate) fn tuning_parameters_mut(&mut self) -> &mut TuningParameters {
-        &mut self.tuning
-    }
-
     /// The gains in use and the loop analysis, from `initialize` on.
-    pub fn configuration(&self) -> Option<&Configuration> {
-        self.configuration.as_ref()
+    pub fn calculated(&self) -> Option<&CalculatedParameters> {
+        self.calculated.as_ref()
     }
 
     /// The parameters the controller uses: with autoTune's gains when it is on.
     pub fn parameters_in_use(&self) -> Parameters {
-        match &self.configuration {
+        match &self.calculated {
             Some(c) => c.apply(&self.parameters),
             None => self.parameters.clone(),
         }
-    }
-
-    /// For the FMI mapping: the export layer has already checked the variable's
-    /// variability, range and rule.
-    pub(crate) fn parameters_mut(&mut self) -> &mut Parameters {
-        &mut self.parameters
     }
 
     /// The outputs of the last sample (of the preview after `initialize`; all zero
@@ -176,12 +141,12 @@ impl Autopilot {
     /// During the run, autoTune's design rule turnRudderLimit <= rudderLimit (checked
     /// across parameters at initialization) also holds for a retuned rudderLimit.
     pub(crate) fn check_rudder_limit_against_the_tuning(&self) -> Result<(), String> {
-        let tuning = self.tuning_parameters();
-        let limit = self.parameters().rudder_limit;
-        if self.is_initialized() && tuning.auto_tune && limit < tuning.turn_rudder_limit {
+        let p = self.parameters();
+        let limit = p.rudder_limit;
+        if self.is_initialized() && p.auto_tune && limit < p.turn_rudder_limit {
             return Err(format!(
                 "must not go below turnRudderLimit {:.2} deg while autoTune is on (got {:.2} deg)",
-                tuning.turn_rudder_limit.to_degrees(),
+                p.turn_rudder_limit.to_degrees(),
                 limit.to_degrees()
             ));
         }
@@ -212,14 +177,14 @@ impl Autopilot {
             return Err(format!("start time must be finite, got {start_time}"));
         }
         self.check_inputs()?;
-        let configuration = Configuration::new(&self.parameters, &self.tuning)?;
-        let design = Design::new(&configuration.apply(&self.parameters));
+        let calculated = CalculatedParameters::new(&self.parameters)?;
+        let design = Design::new(&calculated.apply(&self.parameters));
         let (_, preview) = sample(&design, None, None, &self.inputs, 0);
         if !preview.all_finite() {
             return Err("the initial outputs are not finite".into());
         }
         self.outputs = preview;
-        self.configuration = Some(configuration);
+        self.calculated = Some(calculated);
         self.run = Some(Run {
             start_time,
             sample_period: self.parameters.sample_period,

@@ -5,66 +5,16 @@
 use fmi2_export::model::{Model, Restored};
 
 use crate::autopilot::Autopilot;
-use crate::configuration::Configuration;
-use crate::parameters::{check_real, check_rudder_direction, Parameters, SteeringMode};
+use crate::calculated::CalculatedParameters;
 use crate::design::sampling_bound::{stable_when_sampled, stable_when_sampled_with, warning, warning_with, WAVE_FILTER_DELAY_SAMPLES};
-use crate::tuning_parameters::TuningParameters;
 use crate::vr;
-
-/// The parameter field behind a value reference (its rule is the XML's: `check_real`).
-fn parameter_field(p: &mut Parameters, value_reference: u32) -> Option<&mut f64> {
-    Some(match value_reference {
-        vr::OBSERVER_BANDWIDTH => &mut p.observer_bandwidth,
-        vr::CONTROL_BANDWIDTH => &mut p.control_bandwidth,
-        vr::CONTROL_GAIN => &mut p.control_gain,
-        vr::SERVO_RATE_LIMIT => &mut p.servo_rate_limit,
-        vr::SERVO_GAIN => &mut p.servo_gain,
-        vr::STEERING_TIME_CONSTANT => &mut p.steering_time_constant,
-        vr::REFERENCE_DAMPING => &mut p.reference_damping,
-        vr::REFERENCE_NATURAL_FREQUENCY => &mut p.reference_natural_frequency,
-        vr::RUDDER_LIMIT => &mut p.rudder_limit,
-        vr::SAMPLE_PERIOD => &mut p.sample_period,
-        vr::OFF_HEADING_LIMIT => &mut p.off_heading_limit,
-        vr::OFF_HEADING_DELAY => &mut p.off_heading_delay,
-        vr::WAVE_FREQUENCY => &mut p.wave_frequency,
-        _ => return None,
-    })
-}
-
-/// The tuning parameter field behind a value reference.
-fn tuning_field(t: &mut TuningParameters, value_reference: u32) -> Option<&mut f64> {
-    Some(match value_reference {
-        vr::SHIP_GAIN => &mut t.ship_gain,
-        vr::SHIP_TIME_CONSTANT => &mut t.ship_time_constant,
-        vr::CONVERGENCE_TIME => &mut t.convergence_time,
-        vr::WANTED_RUDDER_RATE => &mut t.wanted_rudder_rate,
-        vr::TURN_RUDDER_LIMIT => &mut t.turn_rudder_limit,
-        vr::DESIGN_HEADING_CHANGE => &mut t.design_heading_change,
-        vr::WAVE_BAND_EDGE => &mut t.wave_band_edge,
-        vr::MINIMUM_GAIN_MARGIN => &mut t.minimum_gain_margin,
-        vr::MINIMUM_PHASE_MARGIN => &mut t.minimum_phase_margin,
-        _ => return None,
-    })
-}
-
-/// The model-description name of a gain that autoTune sets.
-fn tuned_name(value_reference: u32) -> Option<&'static str> {
-    Some(match value_reference {
-        vr::OBSERVER_BANDWIDTH => "observerBandwidth",
-        vr::CONTROL_BANDWIDTH => "controlBandwidth",
-        vr::CONTROL_GAIN => "controlGain",
-        vr::SERVO_RATE_LIMIT => "servoRateLimit",
-        vr::SERVO_GAIN => "servoGain",
-        _ => return None,
-    })
-}
 
 /// A calculated Real parameter (all 0 before initialization; a margin that does not
 /// exist is 0, see the model description). closedLoopBandwidth..largestClosedLoopPoleRealPart
-/// are the paper's eq. 44 loop (`Configuration::analysis`), implemented* the loop as
-/// implemented (`Configuration::implemented`), waveFilter* the loop as implemented
-/// with the wave filter (`Configuration::wave_loop`; all 0 with the filter off).
-fn calculated_real(c: Option<&Configuration>, value_reference: u32) -> Option<f64> {
+/// are the paper's eq. 44 loop (`CalculatedParameters::analysis`), implemented* the loop as
+/// implemented (`CalculatedParameters::implemented`), waveFilter* the loop as implemented
+/// with the wave filter (`CalculatedParameters::wave_loop`; all 0 with the filter off).
+fn calculated_real(c: Option<&CalculatedParameters>, value_reference: u32) -> Option<f64> {
     let Some(c) = c else {
         let calculated = (vr::CLOSED_LOOP_BANDWIDTH..=vr::IMPLEMENTED_LARGEST_CLOSED_LOOP_POLE_REAL_PART)
             .contains(&value_reference)
@@ -135,38 +85,22 @@ impl Model for Autopilot {
             vr::ESTIMATED_LOW_FREQUENCY_HEADING => o.estimated_low_frequency_heading,
             vr::RUDDER_TRAVEL => o.rudder_travel,
             other => {
-                let mut parameters = self.parameters().clone();
-                let mut tuning = self.tuning_parameters().clone();
-                return parameter_field(&mut parameters, other)
-                    .or_else(|| tuning_field(&mut tuning, other))
-                    .map(|value| *value)
-                    .or_else(|| calculated_real(self.configuration(), other));
+                return self.parameters().get_real(other).or_else(|| calculated_real(self.calculated(), other))
             }
         })
     }
 
     fn get_integer(&self, value_reference: u32) -> Option<i32> {
-        match value_reference {
-            vr::RUDDER_DIRECTION => Some(self.parameters().rudder_direction),
-            vr::STEERING_MODE => Some(self.parameters().steering_mode as i32),
-            _ => None,
-        }
+        self.parameters().get_integer(value_reference)
     }
 
+    /// Parameters are set through `set_parameters`, which keeps the rules across
+    /// parameters (autoTune's held gains, its rudder limit) for the FMI path as for Rust.
     fn set_integer(&mut self, value_reference: u32, value: i32) -> Result<(), String> {
-        match value_reference {
-            vr::RUDDER_DIRECTION => {
-                check_rudder_direction(value)?;
-                self.parameters_mut().rudder_direction = value;
-            }
-            vr::STEERING_MODE => self.parameters_mut().steering_mode = SteeringMode::from_value(value)?,
-            _ => {
-                return Err(format!(
-                    "value reference {value_reference} is not a settable Integer"
-                ))
-            }
-        }
-        Ok(())
+        let mut p = self.parameters().clone();
+        p.set_integer(value_reference, value)
+            .unwrap_or_else(|| Err(format!("value reference {value_reference} is not a settable Integer")))?;
+        self.set_parameters(p)
     }
 
     fn get_boolean(&self, value_reference: u32) -> Option<bool> {
@@ -178,42 +112,34 @@ impl Model for Autopilot {
             vr::RUDDER_LIMIT_REACHED => Some(o.rudder_limit_reached),
             vr::OFF_HEADING_ALARM => Some(o.off_heading_alarm),
             vr::RUDDER_RATE_LIMITED => Some(o.rudder_rate_limited),
-            vr::WAVE_FILTER => Some(self.parameters().wave_filter),
-            vr::AUTO_TUNE => Some(self.tuning_parameters().auto_tune),
             vr::CLOSED_LOOP_STABLE => Some(
-                self.configuration()
+                self.calculated()
                     .is_some_and(|c| stable_when_sampled(&c.analysis.margins, h)),
             ),
             vr::GAIN_MARGIN_EXISTS => Some(
-                self.configuration()
+                self.calculated()
                     .is_some_and(|c| c.analysis.margins.gain_margin.is_some()),
             ),
-            vr::IMPLEMENTED_CLOSED_LOOP_STABLE => Some(self.configuration().is_some_and(|c| {
+            vr::IMPLEMENTED_CLOSED_LOOP_STABLE => Some(self.calculated().is_some_and(|c| {
                 let i = &c.implemented;
                 stable_when_sampled(&i.at_rudder_demand, h) && stable_when_sampled(&i.at_heading, h)
             })),
-            vr::WAVE_FILTER_CLOSED_LOOP_STABLE => Some(self.configuration().is_some_and(|c| {
+            vr::WAVE_FILTER_CLOSED_LOOP_STABLE => Some(self.calculated().is_some_and(|c| {
                 stable_when_sampled_with(&c.wave_loop.margins, h, WAVE_FILTER_DELAY_SAMPLES)
             })),
             vr::IMPLEMENTED_GAIN_MARGIN_EXISTS => Some(
-                self.configuration()
+                self.calculated()
                     .is_some_and(|c| c.implemented.at_rudder_demand.gain_margin.is_some()),
             ),
-            _ => None,
+            other => self.parameters().get_boolean(other),
         }
     }
 
     fn set_boolean(&mut self, value_reference: u32, value: bool) -> Result<(), String> {
-        match value_reference {
-            vr::AUTO_TUNE => self.tuning_parameters_mut().auto_tune = value,
-            vr::WAVE_FILTER => self.parameters_mut().wave_filter = value,
-            _ => {
-                return Err(format!(
-                    "value reference {value_reference} is not a settable Boolean"
-                ))
-            }
-        }
-        Ok(())
+        let mut p = self.parameters().clone();
+        p.set_boolean(value_reference, value)
+            .unwrap_or_else(|| Err(format!("value reference {value_reference} is not a settable Boolean")))?;
+        self.set_parameters(p)
     }
 
     fn set_real(&mut self, value_reference: u32, value: f64) -> Result<(), String> {
@@ -222,19 +148,10 @@ impl Model for Autopilot {
             vr::HEADING => self.inputs.heading = value,
             vr::RUDDER_ANGLE => self.inputs.rudder_angle = value,
             other => {
-                if let Some(name) = tuned_name(other) {
-                    self.check_tunable(name)?;
-                }
-                check_real(other, value)?;
-                let field = match parameter_field(self.parameters_mut(), other) {
-                    Some(found) => found,
-                    None => tuning_field(self.tuning_parameters_mut(), other)
-                        .ok_or_else(|| format!("value reference {other} is not a settable Real"))?,
-                };
-                *field = value;
-                if other == vr::RUDDER_LIMIT {
-                    self.check_rudder_limit_against_the_tuning()?;
-                }
+                let mut p = self.parameters().clone();
+                p.set_real(other, value)
+                    .unwrap_or_else(|| Err(format!("value reference {other} is not a settable Real")))?;
+                return self.set_parameters(p);
             }
         }
         Ok(())
@@ -246,7 +163,7 @@ impl Model for Autopilot {
 
     /// A warning for each loop whose continuous figures do not hold at samplePeriod.
     fn initialization_warnings(&self) -> Vec<String> {
-        let Some(c) = self.configuration() else { return Vec::new() };
+        let Some(c) = self.calculated() else { return Vec::new() };
         let h = self.parameters().sample_period;
         [
             ("the paper's loop (closedLoopStable)", &c.analysis.margins),

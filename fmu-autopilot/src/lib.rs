@@ -27,13 +27,12 @@ pub use interface::{GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
 pub use heading_control::{alarm, angles, reference, zoh};
 
 pub mod autopilot;
-pub mod configuration;
+pub mod calculated;
 pub mod design;
 mod fmi;
 pub mod parameters;
 pub mod sampled;
 pub mod signals;
-pub mod tuning_parameters;
 
 #[cfg(test)]
 mod tests;
@@ -41,7 +40,6 @@ mod tests;
 pub use autopilot::Autopilot;
 pub use parameters::Parameters;
 pub use signals::{Inputs, Outputs};
-pub use tuning_parameters::TuningParameters;
 
 // The FMI 2.0 Co-Simulation C API of LadrcAutopilot.
 fmi2_export::export_fmi2!(crate::Autopilot);

@@ -165,7 +165,7 @@ impl Design {
     /// as the ship turns, keeps up (the turn's overshoot in a seaway). Changing the
     /// observer's gain moves no estimate: the switch is bumpless by itself.
     fn wave_observer_bandwidth(&self, turning: bool) -> f64 {
-        let mode = self.parameters.steering_mode.observer_bandwidth();
+        let mode = self.parameters.mode().observer_bandwidth();
         if turning {
             mode.max(SteeringMode::Precise.observer_bandwidth())
         } else {

@@ -16,10 +16,9 @@ impl Autopilot {
     /// produce in the FMI state that `restored` describes.
     pub(crate) fn check_restored(&self, restored: Restored) -> Result<(), String> {
         self.parameters.validate()?;
-        self.tuning.validate()?;
         let initialized = self.run.is_some();
         match restored {
-            Restored::BeforeInitialization if initialized || self.configuration.is_some() => {
+            Restored::BeforeInitialization if initialized || self.calculated.is_some() => {
                 return Err(
                     "the autopilot is initialized, but its FMI state says it is not".into(),
                 );
@@ -35,13 +34,13 @@ impl Autopilot {
             _ => {}
         }
         let Some(run) = self.run.as_ref() else {
-            return match self.configuration {
-                Some(_) => Err("a configuration without a sample clock".into()),
+            return match self.calculated {
+                Some(_) => Err("calculated parameters without a sample clock".into()),
                 None => Ok(()),
             };
         };
-        let Some(configuration) = self.configuration.as_ref() else {
-            return Err("a sample clock without a configuration".into());
+        let Some(calculated) = self.calculated.as_ref() else {
+            return Err("a sample clock without calculated parameters".into());
         };
         if run.sample_period != self.parameters.sample_period {
             return Err(format!(
@@ -49,8 +48,8 @@ impl Autopilot {
                 run.sample_period, self.parameters.sample_period
             ));
         }
-        if configuration.auto_tuned != self.tuning.auto_tune {
-            return Err("the configuration does not follow autoTune".into());
+        if calculated.auto_tuned != self.parameters.auto_tune {
+            return Err("the calculated parameters do not follow autoTune".into());
         }
         self.parameters_in_use()
             .validate()
@@ -61,21 +60,6 @@ impl Autopilot {
             .parameters
             .validate()
             .map_err(|rule| format!("the design of the last sample: {rule}"))?;
-        // Its parameters were in use, so they keep the min/max of the model
-        // description too (and a design far outside them cannot even be computed).
-        let description = fmi2_export::description_of::<Autopilot>()?;
-        for (name, value, _) in run.design.parameters.table() {
-            let variable = description
-                .by_name(name)
-                .ok_or_else(|| format!("the model description has no '{name}'"))?;
-            if variable.min.is_some_and(|min| value < min)
-                || variable.max.is_some_and(|max| value > max)
-            {
-                return Err(format!(
-                    "the design of the last sample: '{name}' {value} is outside the min/max of the model description"
-                ));
-            }
-        }
         if run.design.parameters.sample_period != run.sample_period
             || run.design != Design::new(&run.design.parameters)
         {

@@ -21,7 +21,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::design::loop_analysis::{max_control_bandwidth, Analysis, LoopModel};
-use crate::tuning_parameters::TuningParameters;
+use crate::parameters::Parameters;
 
 /// The largest observer bandwidth searched [rad/s] (the max of observerBandwidth).
 pub const MAX_OBSERVER_BANDWIDTH: f64 = 100.0;
@@ -40,7 +40,7 @@ pub struct Gains {
 /// sees it (rudderDirection K) and the steering machine time constant.
 #[derive(Debug, Clone, Copy)]
 pub struct Request<'a> {
-    pub tuning: &'a TuningParameters,
+    pub parameters: &'a Parameters,
     pub turning_ship_gain: f64,
     pub steering_time_constant: f64,
 }
@@ -49,17 +49,17 @@ impl Request<'_> {
     fn loop_model(&self, control_bandwidth: f64, observer_bandwidth: f64) -> LoopModel {
         LoopModel {
             ship_gain: self.turning_ship_gain,
-            ship_time_constant: self.tuning.ship_time_constant,
+            ship_time_constant: self.parameters.ship_time_constant,
             steering_time_constant: self.steering_time_constant,
             control_bandwidth,
             observer_bandwidth,
-            control_gain: self.turning_ship_gain / self.tuning.ship_time_constant,
+            control_gain: self.turning_ship_gain / self.parameters.ship_time_constant,
         }
     }
 
     /// The constraints of rule 4 that `analysis` breaks, in words.
     pub fn failed_constraints(&self, analysis: &Analysis) -> Vec<String> {
-        let t = self.tuning;
+        let t = self.parameters;
         let mut failed = Vec::new();
         if !analysis.margins.stable {
             failed.push(format!(
@@ -118,7 +118,7 @@ impl Request<'_> {
 
 /// The control bandwidth of rule 3: 8/convergenceTime, at most (wc)max of eq. 29.
 pub fn control_bandwidth(request: &Request) -> f64 {
-    let t = request.tuning;
+    let t = request.parameters;
     let wanted = 8.0 / t.convergence_time;
     wanted.min(max_control_bandwidth(
         request.turning_ship_gain,
@@ -129,7 +129,7 @@ pub fn control_bandwidth(request: &Request) -> f64 {
 
 /// The gains of section 5 for `request`, or which rule cannot be met.
 pub fn auto_tune(request: &Request) -> Result<Gains, String> {
-    let t = request.tuning;
+    let t = request.parameters;
     if request.turning_ship_gain.is_nan() || request.turning_ship_gain <= 0.0 {
         return Err(format!(
             "autoTune: shipGain times rudderDirection must be > 0 (b0 = K/T > 0), got {}",

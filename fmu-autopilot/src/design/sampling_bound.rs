@@ -105,17 +105,17 @@ pub fn warning(which: &str, margins: &LoopMargins, sample_period: f64) -> Option
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::configuration::Configuration;
-    use crate::{Parameters, TuningParameters};
+    use crate::calculated::CalculatedParameters;
+    use crate::Parameters;
 
-    fn configuration() -> Configuration {
-        Configuration::new(&Parameters::default(), &TuningParameters::default()).unwrap()
+    fn calculated() -> CalculatedParameters {
+        CalculatedParameters::new(&Parameters::default()).unwrap()
     }
 
     /// The bound for the paper's gains: PM / (1.5 w_c) of each loop.
     #[test]
     fn the_bound_is_the_phase_margin_over_the_delay_lag_at_crossover() {
-        let c = configuration();
+        let c = calculated();
         let paper = &c.analysis.margins;
         let expected = paper.phase_margin.value
             / (1.5 * paper.gain_crossovers.iter().copied().fold(0.0, f64::max));
@@ -148,7 +148,7 @@ mod tests {
     /// The wave loop's bound has the filter's extra half sample: PM / (2 w_c).
     #[test]
     fn the_wave_loop_bound_counts_two_samples_of_delay() {
-        let c = configuration();
+        let c = calculated();
         let wave = &c.wave_loop.margins;
         let bound = largest_sample_period_with(wave, WAVE_FILTER_DELAY_SAMPLES);
         assert_eq!(bound, wave.phase_margin.value / (2.0 * wave.phase_margin.frequency));
@@ -163,7 +163,7 @@ mod tests {
 
     #[test]
     fn an_unstable_loop_has_no_sample_period_and_no_warning() {
-        let mut margins = configuration().analysis.margins;
+        let mut margins = calculated().analysis.margins;
         margins.stable = false;
         assert_eq!(largest_sample_period(&margins), 0.0);
         assert!(!stable_when_sampled(&margins, 1e-3));

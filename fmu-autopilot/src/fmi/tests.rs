@@ -5,7 +5,7 @@
 use fmi2_description::{BaseType, Causality, StartValue, Variability};
 use fmi2_export::model::Model;
 
-use crate::{vr, Autopilot, Parameters, TuningParameters};
+use crate::{vr, Autopilot, Parameters};
 
 fn description() -> fmi2_description::ModelDescription {
     fmi2_description::parse(<Autopilot as Model>::MODEL_DESCRIPTION).unwrap()
@@ -90,7 +90,6 @@ fn every_variable_of_the_model_description_is_answered() {
 fn start_values_are_the_rust_defaults_and_obey_the_rules() {
     let model = with_start_values();
     assert_eq!(model.parameters(), &Parameters::default());
-    assert_eq!(model.tuning_parameters(), &TuningParameters::default());
     for v in description()
         .variables
         .iter()
@@ -171,10 +170,10 @@ fn invalid_parameter_values_are_rejected_and_change_nothing() {
     model.set_integer(vr::RUDDER_DIRECTION, -1).unwrap();
     assert_eq!(model.get_integer(vr::RUDDER_DIRECTION), Some(-1));
     let error = model.set_integer(vr::STEERING_MODE, 4).unwrap_err();
-    assert!(error.starts_with("steeringMode: ") && error.contains("precise"), "{error}");
+    assert!(error.contains("<= 3"), "{error}");
     assert_eq!(model.get_integer(vr::STEERING_MODE), Some(2));
     model.set_integer(vr::STEERING_MODE, 1).unwrap();
-    assert_eq!(model.parameters().steering_mode, crate::parameters::SteeringMode::Economy);
+    assert_eq!(model.parameters().mode(), crate::parameters::SteeringMode::Economy);
     model.set_boolean(vr::WAVE_FILTER, false).unwrap();
     assert!(!model.parameters().wave_filter);
     assert!(model.set_boolean(vr::CLOSED_LOOP_STABLE, true).is_err());
@@ -218,7 +217,7 @@ fn runs_through_the_model_trait() {
 fn calculated_parameters_come_from_initialization() {
     let mut model = with_start_values();
     Model::initialize(&mut model, 0.0).unwrap();
-    let a = model.configuration().unwrap().analysis.clone();
+    let a = model.calculated().unwrap().analysis.clone();
     let get = |r| model.get_real(r).unwrap();
     assert_eq!(get(vr::CLOSED_LOOP_BANDWIDTH), a.bandwidth);
     assert_eq!(get(vr::GAIN_MARGIN), a.margins.gain_margin.unwrap().value);
@@ -315,7 +314,7 @@ fn wave_filter_loop_parameters_come_from_initialization() {
 
     let mut model = with_start_values();
     Model::initialize(&mut model, 0.0).unwrap();
-    let w = model.configuration().unwrap().wave_loop.clone();
+    let w = model.calculated().unwrap().wave_loop.clone();
     let get = |r| model.get_real(r).unwrap();
     assert_eq!(get(vr::WAVE_FILTER_PHASE_MARGIN), w.margins.phase_margin.value);
     assert_eq!(get(vr::WAVE_FILTER_GAIN_CROSSOVER_FREQUENCY), w.margins.phase_margin.frequency);
@@ -375,7 +374,7 @@ fn wave_filter_loop_parameters_come_from_initialization() {
 fn implemented_loop_parameters_come_from_initialization() {
     let mut model = with_start_values();
     Model::initialize(&mut model, 0.0).unwrap();
-    let c = model.configuration().unwrap().clone();
+    let c = model.calculated().unwrap().clone();
     let (u, y) = (&c.implemented.at_rudder_demand, &c.implemented.at_heading);
     let get = |r| model.get_real(r).unwrap();
     assert_eq!(get(vr::IMPLEMENTED_PHASE_MARGIN), u.phase_margin.value);
@@ -583,7 +582,7 @@ fn resealed_states_with_edited_content_are_refused_by_their_rules() {
             "the controller state does not match",
         ),
         (
-            |j| j["model"]["tuning"]["minimum_gain_margin"] = json!(0.5),
+            |j| j["model"]["parameters"]["minimum_gain_margin"] = json!(0.5),
             "'minimumGainMargin' must be >= 1",
         ),
         (

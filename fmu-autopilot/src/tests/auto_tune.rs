@@ -7,7 +7,6 @@ use crate::autopilot::Autopilot;
 use crate::design::loop_analysis::{max_control_bandwidth, LoopModel};
 use crate::parameters::Parameters;
 use crate::tests::test_ship::{closed_loop, TestShip};
-use crate::tuning_parameters::TuningParameters;
 
 /// Table 5: (draft m, K 1/s, T s).
 pub const LOADING_CONDITIONS: [(f64, f64, f64); 9] = [
@@ -22,8 +21,8 @@ pub const LOADING_CONDITIONS: [(f64, f64, f64); 9] = [
     (12.8, 0.0702, 141.6738),
 ];
 
-fn tuning(k: f64, t: f64) -> TuningParameters {
-    TuningParameters {
+fn tuning(k: f64, t: f64) -> Parameters {
+    Parameters {
         ship_gain: k,
         ship_time_constant: t,
         auto_tune: true,
@@ -31,9 +30,9 @@ fn tuning(k: f64, t: f64) -> TuningParameters {
     }
 }
 
-fn request(tuning: &TuningParameters) -> Request<'_> {
+fn request(tuning: &Parameters) -> Request<'_> {
     Request {
-        tuning,
+        parameters: tuning,
         turning_ship_gain: tuning.ship_gain,
         steering_time_constant: 2.5,
     }
@@ -86,7 +85,7 @@ fn the_nine_loading_conditions_are_tuned_within_every_constraint() {
 #[test]
 fn a_request_that_cannot_be_met_says_which_constraint_failed() {
     let (_, k, t) = LOADING_CONDITIONS[8];
-    type Change = fn(&mut TuningParameters);
+    type Change = fn(&mut Parameters);
     let cases: [(Change, &str); 4] = [
         (
             |p| p.minimum_phase_margin = 60f64.to_radians(),
@@ -113,14 +112,14 @@ fn a_request_that_cannot_be_met_says_which_constraint_failed() {
     let mut autopilot = Autopilot::new();
     let mut p = tuning(k, t);
     p.wave_band_edge = 0.05;
-    autopilot.set_tuning_parameters(p).unwrap();
+    autopilot.set_parameters(p).unwrap();
     assert!(autopilot
         .initialize(0.0)
         .unwrap_err()
         .contains("waveBandEdge"));
     let mut autopilot = Autopilot::new();
     autopilot
-        .set_tuning_parameters(TuningParameters {
+        .set_parameters(Parameters {
             turn_rudder_limit: 0.7,
             ..tuning(k, t)
         })
@@ -135,7 +134,7 @@ fn a_request_that_cannot_be_met_says_which_constraint_failed() {
 fn wc_is_kept_below_the_eq_29_bound() {
     let (_, k, t) = LOADING_CONDITIONS[8];
     // 60 s to 98 % asks for wc = 0.133; eq. 29 allows 2 K 20 deg / 1 rad = 0.049.
-    let p = TuningParameters {
+    let p = Parameters {
         convergence_time: 60.0,
         ..tuning(k, t)
     };
@@ -147,20 +146,20 @@ fn wc_is_kept_below_the_eq_29_bound() {
 fn autopilot_uses_and_holds_the_tuned_gains() {
     let (_, k, t) = LOADING_CONDITIONS[3];
     let mut autopilot = Autopilot::new();
-    autopilot.set_tuning_parameters(tuning(k, t)).unwrap();
+    autopilot.set_parameters(tuning(k, t)).unwrap();
     autopilot.initialize(0.0).unwrap();
-    let c = autopilot.configuration().unwrap().clone();
+    let c = autopilot.calculated().unwrap().clone();
     let in_use = autopilot.parameters_in_use();
     assert_eq!(in_use.observer_bandwidth, c.gains.observer_bandwidth);
     assert_eq!(in_use.control_gain, k / t);
     assert_eq!(
         autopilot.parameters(),
-        &Parameters::default(),
+        &tuning(k, t),
         "the parameters stay as set"
     );
     let retuned = Parameters {
         control_bandwidth: 0.05,
-        ..Parameters::default()
+        ..tuning(k, t)
     };
     let error = autopilot.set_parameters(retuned).unwrap_err();
     assert!(
@@ -170,13 +169,13 @@ fn autopilot_uses_and_holds_the_tuned_gains() {
     autopilot
         .set_parameters(Parameters {
             rudder_limit: 0.5,
-            ..Parameters::default()
+            ..tuning(k, t)
         })
         .unwrap();
     // Without autoTune the gains are the parameters' and may be retuned.
     let mut manual = Autopilot::new();
     manual.initialize(0.0).unwrap();
-    assert!(!manual.configuration().unwrap().auto_tuned);
+    assert!(!manual.calculated().unwrap().auto_tuned);
     manual
         .set_parameters(Parameters {
             control_bandwidth: 0.05,
@@ -192,18 +191,13 @@ fn a_hull_with_negative_k_is_steered_with_rudder_direction_minus_one() {
         ship.nomoto_gain = nomoto_gain;
         let mut autopilot = Autopilot::with_parameters(Parameters {
             rudder_direction,
+            ship_gain: nomoto_gain,
             ..Parameters::default()
         })
         .unwrap();
-        autopilot
-            .set_tuning_parameters(TuningParameters {
-                ship_gain: nomoto_gain,
-                ..Default::default()
-            })
-            .unwrap();
         autopilot.inputs.heading_setpoint = 1.0;
         autopilot.initialize(0.0).unwrap();
-        let analysed_stable = autopilot.configuration().unwrap().analysis.margins.stable;
+        let analysed_stable = autopilot.calculated().unwrap().analysis.margins.stable;
         (
             closed_loop(&mut autopilot, &mut ship, 1.0, 0.0, 400.0, 0.1),
             analysed_stable,

@@ -2,6 +2,7 @@
 //! absurd heading, a ship circling for days.
 
 use crate::autopilot::{Autopilot, MAX_SAMPLES_PER_STEP};
+use crate::parameters::Parameters;
 use crate::tests::test_ship::{closed_loop, started_autopilot, TestShip};
 use std::f64::consts::TAU;
 
@@ -101,10 +102,10 @@ fn extreme_parameters_initialize_in_bounded_time() {
 #[test]
 fn the_rust_api_keeps_the_auto_tune_rudder_rule_too() {
     let mut autopilot = Autopilot::new();
-    autopilot.tuning_parameters_mut().auto_tune = true;
+    autopilot.set_parameters(Parameters { auto_tune: true, ..Parameters::default() }).unwrap();
     autopilot.initialize(0.0).unwrap();
     let mut lowered = autopilot.parameters().clone();
-    lowered.rudder_limit = autopilot.tuning_parameters().turn_rudder_limit * 0.5;
+    lowered.rudder_limit = autopilot.parameters().turn_rudder_limit * 0.5;
     let error = autopilot.set_parameters(lowered).unwrap_err();
     assert!(error.contains("turnRudderLimit"), "{error}");
     assert_eq!(autopilot.parameters().rudder_limit, crate::parameters::Parameters::default().rudder_limit);

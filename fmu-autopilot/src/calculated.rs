@@ -12,12 +12,11 @@ use crate::design::auto_tune::{auto_tune, Gains, Request};
 use crate::design::implemented_loop::{ImplementedAnalysis, ImplementedLoop};
 use crate::design::loop_analysis::{max_control_bandwidth, Analysis, LoopModel};
 use crate::parameters::Parameters;
-use crate::tuning_parameters::TuningParameters;
 use crate::sampled::wave_frequency::INITIAL_FREQUENCY;
 use crate::design::wave_loop::{WaveLoop, WaveLoopAnalysis};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Configuration {
+pub struct CalculatedParameters {
     /// The gains in use: autoTune's when it is on, else the parameters' at
     /// initialization.
     pub gains: Gains,
@@ -38,11 +37,12 @@ pub struct Configuration {
     pub auto_tuned: bool,
 }
 
-impl Configuration {
-    /// The configuration of `parameters` and `tuning`, or why there is none (a rule
+impl CalculatedParameters {
+    /// The calculated parameters of `parameters`, or why there are none (a rule
     /// across parameters, or a constraint autoTune cannot meet).
-    pub fn new(parameters: &Parameters, tuning: &TuningParameters) -> Result<Self, String> {
-        tuning.validate()?;
+    pub fn new(parameters: &Parameters) -> Result<Self, String> {
+        parameters.validate()?;
+        let tuning = parameters;
         // The controller's view of the hull: turning rudder u = rudderDirection delta.
         let turning_ship_gain = parameters.direction() * tuning.ship_gain;
         let gains = if tuning.auto_tune {
@@ -54,7 +54,7 @@ impl Configuration {
                 ));
             }
             auto_tune(&Request {
-                tuning,
+                parameters,
                 turning_ship_gain,
                 steering_time_constant: parameters.steering_time_constant,
             })?
@@ -94,7 +94,7 @@ impl Configuration {
         let wave_loop = if parameters.wave_filter {
             // Informational as the implemented loop's, but autoTune's gains must give a
             // stable wave loop with its margins (`check_wave_loop`).
-            let model = wave_loop_model(parameters, tuning, &gains);
+            let model = wave_loop_model(parameters, &gains);
             let analysis = model.analyse();
             if tuning.auto_tune {
                 check_wave_loop(&model, &analysis, tuning)?;
@@ -145,13 +145,14 @@ pub fn analysed_wave_frequency(parameters: &Parameters) -> f64 {
 }
 
 /// The loop with the wave filter for `gains` around the nominal ship.
-pub fn wave_loop_model(parameters: &Parameters, tuning: &TuningParameters, gains: &Gains) -> WaveLoop {
+pub fn wave_loop_model(parameters: &Parameters, gains: &Gains) -> WaveLoop {
+    let tuning = parameters;
     WaveLoop {
         ship_gain: parameters.direction() * tuning.ship_gain,
         ship_time_constant: tuning.ship_time_constant,
         control_bandwidth: gains.control_bandwidth,
         control_gain: gains.control_gain,
-        observer_bandwidth: parameters.steering_mode.observer_bandwidth(),
+        observer_bandwidth: parameters.mode().observer_bandwidth(),
         wave_frequency: analysed_wave_frequency(parameters),
         servo_rate_limit: gains.servo_rate_limit,
         servo_gain: gains.servo_gain,
@@ -162,7 +163,7 @@ pub fn wave_loop_model(parameters: &Parameters, tuning: &TuningParameters, gains
 /// gains must also give a stable wave loop with at least minimumPhaseMargin and
 /// minimumGainMargin both ways, else autoTune fails naming the constraint (it does not
 /// search for other gains).
-fn check_wave_loop(model: &WaveLoop, analysis: &Result<WaveLoopAnalysis, String>, tuning: &TuningParameters) -> Result<(), String> {
+fn check_wave_loop(model: &WaveLoop, analysis: &Result<WaveLoopAnalysis, String>, tuning: &Parameters) -> Result<(), String> {
     let a = analysis.as_ref().map_err(|e| format!("autoTune: {e}"))?;
     let m = &a.margins;
     let mut failed = Vec::new();
@@ -203,27 +204,19 @@ fn check_wave_loop(model: &WaveLoop, analysis: &Result<WaveLoopAnalysis, String>
     }
 }
 
-/// The parameters autoTune sets, by model-description name.
-pub const TUNED_PARAMETERS: [&str; 5] = [
-    "observerBandwidth",
-    "controlBandwidth",
-    "controlGain",
-    "servoRateLimit",
-    "servoGain",
-];
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::parameters::SteeringMode;
 
-    fn tuned(ship: (f64, f64), convergence_time: f64) -> TuningParameters {
-        TuningParameters {
+    fn tuned(ship: (f64, f64), convergence_time: f64) -> Parameters {
+        Parameters {
             ship_gain: ship.0,
             ship_time_constant: ship.1,
             auto_tune: true,
             convergence_time,
-            ..TuningParameters::default()
+            ..Parameters::default()
         }
     }
 
@@ -231,23 +224,22 @@ mod tests {
     /// waveFrequency (or the estimator's starting value), none with the filter off.
     #[test]
     fn the_wave_loop_is_analysed_for_the_mode_and_frequency_in_use() {
-        let c = Configuration::new(&Parameters::default(), &TuningParameters::default()).unwrap();
+        let c = CalculatedParameters::new(&Parameters::default()).unwrap();
         assert_eq!(c.wave_loop.wave_frequency, INITIAL_FREQUENCY);
-        let expected = wave_loop_model(&Parameters::default(), &TuningParameters::default(), &c.gains).analyse().unwrap();
+        let expected = wave_loop_model(&Parameters::default(), &c.gains).analyse().unwrap();
         assert_eq!(c.wave_loop, expected);
         assert_eq!(expected.wave_frequency, INITIAL_FREQUENCY);
-        let precise = Parameters { steering_mode: SteeringMode::Precise, wave_frequency: 0.475, ..Parameters::default() };
-        let p = Configuration::new(&precise, &TuningParameters::default()).unwrap();
+        let precise = Parameters { steering_mode: SteeringMode::Precise as i32, wave_frequency: 0.475, ..Parameters::default() };
+        let p = CalculatedParameters::new(&precise).unwrap();
         assert_eq!(p.wave_loop.wave_frequency, 0.475);
         assert_ne!(p.wave_loop.margins.phase_margin, c.wave_loop.margins.phase_margin);
         // rudderDirection -1 with a hull K < 0 is the same loop.
-        let mirrored = Configuration::new(
-            &Parameters { rudder_direction: -1, ..Parameters::default() },
-            &TuningParameters { ship_gain: -0.0702, ..TuningParameters::default() },
+        let mirrored = CalculatedParameters::new(
+            &Parameters { rudder_direction: -1, ship_gain: -0.0702, ..Parameters::default() },
         )
         .unwrap();
         assert_eq!(mirrored.wave_loop, c.wave_loop);
-        let off = Configuration::new(&Parameters { wave_filter: false, ..Parameters::default() }, &TuningParameters::default()).unwrap();
+        let off = CalculatedParameters::new(&Parameters { wave_filter: false, ..Parameters::default() }).unwrap();
         assert_eq!(off.wave_loop, WaveLoopAnalysis::not_computed());
     }
 
@@ -272,11 +264,11 @@ mod tests {
         for ship in LOADING {
             for convergence_time in [100.0, 200.0, 400.0] {
                 let tuning = tuned(ship, convergence_time);
-                let off = Configuration::new(&Parameters { wave_filter: false, ..Parameters::default() }, &tuning);
+                let off = CalculatedParameters::new(&Parameters { wave_filter: false, ..tuning.clone() });
                 for mode in [SteeringMode::Economy, SteeringMode::Normal, SteeringMode::Precise] {
                     for wave_frequency in [0.0, 0.3] {
-                        let parameters = Parameters { steering_mode: mode, wave_frequency, ..Parameters::default() };
-                        let on = Configuration::new(&parameters, &tuning);
+                        let parameters = Parameters { steering_mode: mode as i32, wave_frequency, ..tuning.clone() };
+                        let on = CalculatedParameters::new(&parameters);
                         match (&off, &on) {
                             (Ok(off), Ok(on)) => {
                                 assert_eq!(off.gains, on.gains);
@@ -297,13 +289,13 @@ mod tests {
     /// The wave loop check names the loop and the constraint it breaks.
     #[test]
     fn a_wave_loop_outside_the_constraints_fails_auto_tune_naming_it() {
-        let c = Configuration::new(&Parameters::default(), &TuningParameters::default()).unwrap();
-        let model = wave_loop_model(&Parameters::default(), &TuningParameters::default(), &c.gains);
+        let c = CalculatedParameters::new(&Parameters::default()).unwrap();
+        let model = wave_loop_model(&Parameters::default(), &c.gains);
         let pm = c.wave_loop.margins.phase_margin.value;
-        let strict = TuningParameters { minimum_phase_margin: pm + 0.01, ..TuningParameters::default() };
+        let strict = Parameters { minimum_phase_margin: pm + 0.01, ..Parameters::default() };
         let error = check_wave_loop(&model, &Ok(c.wave_loop.clone()), &strict).unwrap_err();
         assert!(error.starts_with("autoTune: ") && error.contains("wave filter") && error.contains("minimumPhaseMargin"), "{error}");
-        let loose = TuningParameters { minimum_phase_margin: pm - 0.01, ..TuningParameters::default() };
+        let loose = Parameters { minimum_phase_margin: pm - 0.01, ..Parameters::default() };
         check_wave_loop(&model, &Ok(c.wave_loop.clone()), &loose).unwrap();
         // The ship 4 x the gain b0 expects: unstable.
         let unstable = WaveLoop { ship_gain: 4.0 * model.ship_gain, control_gain: model.ship_gain / model.ship_time_constant, ..model };
