@@ -14,10 +14,12 @@ use serde::{Deserialize, Serialize};
 
 use heading_control::clock::SampleClock;
 
-use crate::controller::{sample, ControllerState, Design};
+use crate::sampled::{sample, ControllerState, Design};
 use crate::gains::Gains;
 use crate::parameters::{Parameters, TUNABLE};
 use crate::signals::{Inputs, Outputs};
+
+mod restored;
 
 /// Fossen's PID heading autopilot with reference feed-forward and wave filter.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -98,5 +98,4 @@ impl Model for PidAutopilot {
 }
 
 #[cfg(test)]
-#[path = "fmi_tests.rs"]
 mod tests;

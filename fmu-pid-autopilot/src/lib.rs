@@ -4,7 +4,7 @@
 //! Rust library (`PidAutopilot`). It is the baseline that LadrcAutopilot is measured
 //! against, and a user's alternative with the same connection contract.
 //!
-//! Per sample (`controller`):
+//! Per sample (`sampled`):
 //! - setpoint reference model of Li, Cao, Li 2018 eq. 45 (as LadrcAutopilot):
 //!   psi_d, r_d = psi_d', r_d' = psi_d'';
 //! - heading error e = psi - psi_d on the continuous (unwrapped) heading, through the
@@ -23,20 +23,15 @@ pub use interface::vr;
 pub use interface::{GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
 
 pub mod autopilot;
-pub mod controller;
 mod fmi;
-mod restored;
 pub mod gains;
 pub mod parameters;
-#[cfg(test)]
-mod parameter_tests;
+pub mod sampled;
 pub mod signals;
 pub mod wave_filter;
 
 #[cfg(test)]
-mod closed_loop_tests;
-#[cfg(test)]
-mod test_ship;
+mod tests;
 
 pub use autopilot::PidAutopilot;
 pub use gains::Gains;

@@ -1,8 +1,8 @@
 //! The autopilot steering the independent test ship (`test_ship`): turns, wrap, waves,
 //! anti-windup, rudderDirection, bumpless start, sampling and serialization.
 
-use crate::controller::{sample, Design};
-use crate::test_ship::{closed_loop, started_autopilot, Record, TestShip};
+use crate::sampled::{sample, Design};
+use crate::tests::test_ship::{closed_loop, started_autopilot, Record, TestShip};
 use crate::{Inputs, Parameters, PidAutopilot};
 
 const DEG: f64 = std::f64::consts::PI / 180.0;

@@ -6,7 +6,7 @@
 use fmi2_export::time_tolerance;
 use fmi2_export::Restored;
 
-use crate::autopilot::PidAutopilot;
+use super::PidAutopilot;
 
 impl PidAutopilot {
     /// `Err` with the broken rule unless this autopilot is one the normal path can
