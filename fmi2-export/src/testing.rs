@@ -12,7 +12,7 @@
 use fmi2_description::{BaseType, Causality, ModelDescription, StartValue};
 
 use crate::model::Model;
-use crate::values::{apply_start_values, get_one, Value};
+use crate::values::{apply_start_values, get_one, set_one, Value};
 
 /// The model description of `M`, parsed.
 pub fn description<M: Model>() -> ModelDescription {
@@ -120,9 +120,64 @@ pub fn check_steps_and_serializes<M: Model>(step_size: f64, steps: usize) {
     }
 }
 
+/// Values of a numeric parameter that break the rules of its model description
+/// (`min`, `max`, `Rule`): NaN, just outside each bound (the bound itself where it is
+/// exclusive), and the excluded value; for an Integer only those it can hold.
+fn breaking_values(variable: &fmi2_description::Variable) -> Vec<f64> {
+    let bounds = variable.bounds();
+    let mut values = Vec::new();
+    if variable.base_type == BaseType::Real {
+        values.push(f64::NAN);
+    }
+    let step = |bound: f64| if variable.base_type == BaseType::Real { bound.abs().max(1.0) * 1e-3 } else { 1.0 };
+    if let Some(min) = bounds.min {
+        values.push(if bounds.rule.min_exclusive { min } else { min - step(min) });
+    }
+    if let Some(max) = bounds.max {
+        values.push(if bounds.rule.max_exclusive { max } else { max + step(max) });
+    }
+    values.extend(bounds.rule.excluded);
+    values.retain(|&x| variable.base_type == BaseType::Real || (x >= f64::from(i32::MIN) && x <= f64::from(i32::MAX)));
+    values
+}
+
+/// Every numeric parameter's start value keeps its rules, and the model's own setter
+/// refuses each value that breaks them (`breaking_values`) and keeps the value it had:
+/// the rules of the XML are the model's rules, on the Rust path as on the FMI path.
+pub fn check_parameter_rules<M: Model>() {
+    for variable in description::<M>().variables.iter().filter(|v| v.causality == Causality::Parameter) {
+        let access = variable.access_type();
+        if access == BaseType::Boolean {
+            continue;
+        }
+        let start = match start_of(&variable.start) {
+            Some(Value::Real(x)) => Some(x),
+            Some(Value::Integer(i)) => Some(f64::from(i)),
+            _ => None,
+        };
+        if let Some(start) = start {
+            variable.check_number(start).unwrap_or_else(|e| panic!("{}: the start value {start} {e}", variable.name));
+        }
+        for bad in breaking_values(variable) {
+            let mut model = with_start_values::<M>();
+            let before = get_one(&model, variable.value_reference, access);
+            let value = if access == BaseType::Real { Value::Real(bad) } else { Value::Integer(bad as i32) };
+            let result = set_one(&mut model, variable.value_reference, value);
+            assert!(result.is_err(), "{}: the model accepts {value:?}, which breaks its rule", variable.name);
+            let after = get_one(&model, variable.value_reference, access);
+            assert!(
+                matches!((before, after), (Some(a), Some(b)) if same(a, b)),
+                "{}: refusing {value:?} changed it from {before:?} to {after:?}",
+                variable.name
+            );
+        }
+    }
+}
+
 /// All of the above.
 pub fn check_model<M: Model>(step_size: f64) {
     check_every_variable_is_answered::<M>();
     check_start_values_read_back::<M>();
+    check_parameter_rules::<M>();
     check_steps_and_serializes::<M>(step_size, 100);
 }

@@ -22,10 +22,11 @@ fn a_model_whose_defaults_are_not_the_start_values_fails() {
     testing::check_start_values_read_back::<Counter>();
 }
 
-/// A model of an Integer and a Boolean parameter and a Real output, with one fault
-/// chosen by `FAULT`: 0 none, 1 a wrong Integer default, 2 a wrong Boolean default, 3 an
-/// Integer it does not answer, 4 an Integer it answers but does not declare, 5 a NaN
-/// output after a step. It steps only from the time it has reached, so a checker that
+/// A model of an Integer parameter (1..9), a Boolean parameter and a Real output, with
+/// one fault chosen by `FAULT`: 0 none, 1 a wrong Integer default, 2 a wrong Boolean
+/// default, 3 an Integer it does not answer, 4 an Integer it answers but does not
+/// declare, 5 a NaN output after a step, 6 an Integer outside its bounds accepted, 7
+/// one refused but kept. It steps only from the time it has reached, so a checker that
 /// gets the time wrong fails too.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 struct Faulty<const FAULT: u8> {
@@ -40,7 +41,7 @@ impl<const FAULT: u8> fmi2_export::Model for Faulty<FAULT> {
   <CoSimulation modelIdentifier="Faulty"/>
   <LogCategories><Category name="logStatusError"/><Category name="logStatusWarning"/><Category name="logCalls"/></LogCategories>
   <ModelVariables>
-    <ScalarVariable name="count" valueReference="0" causality="parameter" variability="fixed"><Integer start="3"/></ScalarVariable>
+    <ScalarVariable name="count" valueReference="0" causality="parameter" variability="fixed"><Integer start="3" min="1" max="9"/></ScalarVariable>
     <ScalarVariable name="enabled" valueReference="0" causality="parameter" variability="fixed"><Boolean start="true"/></ScalarVariable>
     <ScalarVariable name="level" valueReference="0" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
   </ModelVariables>
@@ -66,8 +67,14 @@ impl<const FAULT: u8> fmi2_export::Model for Faulty<FAULT> {
         Err(format!("no settable Real {vr}"))
     }
     fn set_integer(&mut self, _vr: u32, value: i32) -> Result<(), String> {
-        self.count = value;
-        Ok(())
+        let keeps_rule = (1..=9).contains(&value);
+        if FAULT == 7 || keeps_rule || FAULT == 6 {
+            self.count = value;
+        }
+        match (keeps_rule, FAULT) {
+            (true, _) | (false, 6) => Ok(()),
+            (false, _) => Err(format!("must be >= 1 and <= 9, got {value}")),
+        }
     }
     fn set_boolean(&mut self, _vr: u32, value: bool) -> Result<(), String> {
         self.enabled = value;
@@ -123,4 +130,16 @@ fn an_undeclared_answer_fails() {
 #[should_panic(expected = "level is NaN after 100 steps")]
 fn a_non_finite_output_fails() {
     testing::check_model::<Faulty<5>>(0.1);
+}
+
+#[test]
+#[should_panic(expected = "count: the model accepts Integer(0), which breaks its rule")]
+fn a_value_outside_the_bounds_accepted_fails() {
+    testing::check_model::<Faulty<6>>(0.1);
+}
+
+#[test]
+#[should_panic(expected = "count: refusing Integer(0) changed it from Some(Integer(3)) to Some(Integer(0))")]
+fn a_refused_value_that_is_kept_fails() {
+    testing::check_parameter_rules::<Faulty<7>>();
 }

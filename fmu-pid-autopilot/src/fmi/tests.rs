@@ -1,69 +1,19 @@
-//! The FMI mapping against the model description: every variable answered, start
-//! values equal to the Rust defaults, rules enforced, the gains calculated.
+//! The FMI mapping against the model description: the layer's checks of every FMU
+//! (`fmi2_export::testing::check_model`: every variable answered, start values read
+//! back, every rule of the XML enforced), then what is this autopilot's own: the
+//! connection contract, the gains calculated.
 
-use fmi2_description::{BaseType, Causality, StartValue, Variability};
+use fmi2_description::{BaseType, Causality, StartValue};
 use fmi2_export::model::Model;
 
-use crate::parameters::TUNABLE;
 use crate::{vr, Parameters, PidAutopilot};
 
 fn description() -> fmi2_description::ModelDescription {
-    fmi2_description::parse(<PidAutopilot as Model>::MODEL_DESCRIPTION).unwrap()
+    fmi2_export::testing::description::<PidAutopilot>()
 }
 
-/// A model as the export layer prepares it: new, then every start value applied.
 fn with_start_values() -> PidAutopilot {
-    let mut model = <PidAutopilot as Model>::new();
-    for v in &description().variables {
-        let r = v.value_reference;
-        let set = match v.start {
-            Some(StartValue::Real(start)) => model.set_real(r, start),
-            Some(StartValue::Integer(start)) => model.set_integer(r, start),
-            Some(StartValue::Boolean(start)) => model.set_boolean(r, start),
-            _ => Ok(()),
-        };
-        set.unwrap_or_else(|e| panic!("{}: {e}", v.name));
-    }
-    model
-}
-
-#[test]
-fn every_variable_of_the_model_description_is_answered() {
-    let d = description();
-    assert_eq!(d.model_identifier, crate::MODEL_IDENTIFIER);
-    let model = with_start_values();
-    for v in &d.variables {
-        let r = v.value_reference;
-        let answered = match v.base_type {
-            BaseType::Real => model.get_real(r).is_some(),
-            BaseType::Boolean => model.get_boolean(r).is_some(),
-            BaseType::Integer => model.get_integer(r).is_some(),
-            other => panic!("{}: unexpected type {other:?}", v.name),
-        };
-        assert!(answered, "{}", v.name);
-    }
-    let count = |base| d.variables.iter().filter(|v| v.base_type == base).count() as u32;
-    let (reals, booleans, integers) = (
-        count(BaseType::Real),
-        count(BaseType::Boolean),
-        count(BaseType::Integer),
-    );
-    assert_eq!((reals, booleans, integers), (29, 3, 1));
-    assert!(model.get_real(reals).is_none() && model.get_boolean(booleans).is_none());
-    assert!(model.get_integer(integers).is_none());
-    for base in [BaseType::Real, BaseType::Boolean, BaseType::Integer] {
-        let mut refs: Vec<u32> = d
-            .variables
-            .iter()
-            .filter(|v| v.base_type == base)
-            .map(|v| v.value_reference)
-            .collect();
-        refs.sort();
-        assert!(
-            refs.iter().enumerate().all(|(i, r)| *r == i as u32),
-            "{base:?}: {refs:?}"
-        );
-    }
+    fmi2_export::testing::with_start_values::<PidAutopilot>()
 }
 
 #[test]
@@ -96,75 +46,9 @@ fn the_connection_contract_is_ladrc_autopilots() {
 }
 
 #[test]
-fn start_values_are_the_rust_defaults_and_obey_the_rules() {
-    let model = with_start_values();
-    assert_eq!(model.parameters(), &Parameters::default());
-    for v in description()
-        .variables
-        .iter()
-        .filter(|v| v.causality == Causality::Parameter)
-    {
-        let start = match v.start {
-            Some(StartValue::Real(x)) => x,
-            Some(StartValue::Integer(i)) => f64::from(i),
-            Some(StartValue::Boolean(_)) => {
-                assert_eq!(v.variability, Variability::Fixed, "{}", v.name);
-                continue;
-            }
-            _ => panic!("{} has no start", v.name),
-        };
-        assert!(
-            v.min.is_some_and(|min| min <= start) && v.max.is_some_and(|max| start <= max),
-            "{}",
-            v.name
-        );
-        let expected = if TUNABLE.contains(&v.name.as_str()) {
-            Variability::Tunable
-        } else {
-            Variability::Fixed
-        };
-        assert_eq!(v.variability, expected, "{}", v.name);
-    }
-    for v in description()
-        .variables
-        .iter()
-        .filter(|v| v.causality == Causality::CalculatedParameter)
-    {
-        assert_eq!(v.variability, Variability::Fixed, "{}", v.name);
-        assert!(v.start.is_none(), "{}", v.name);
-    }
-}
-
-#[test]
 fn invalid_parameter_values_are_rejected_and_change_nothing() {
-    let d = description();
-    for v in d
-        .variables
-        .iter()
-        .filter(|v| v.causality == Causality::Parameter && v.base_type == BaseType::Real)
-    {
-        let mut model = with_start_values();
-        let before = model.get_real(v.value_reference).unwrap();
-        // Within the variable's own min and max where there is room, but against its rule.
-        let bad = match v.name.as_str() {
-            "offHeadingDelay" => -1.0,
-            "notchDamping" => 1.5,
-            _ => 0.0,
-        };
-        let error = model.set_real(v.value_reference, bad).unwrap_err();
-        assert!(error.contains("must be"), "{}: {error}", v.name);
-        assert_eq!(
-            model.get_real(v.value_reference),
-            Some(before),
-            "{}",
-            v.name
-        );
-        assert!(
-            model.set_real(v.value_reference, f64::INFINITY).is_err(),
-            "{}",
-            v.name
-        );
-    }
+    // Every rule of the XML: fmi2_export::testing::check_parameter_rules (below); here
+    // what the XML does not say.
     let mut model = with_start_values();
     assert!(
         model.set_real(vr::RUDDER_COMMAND, 0.1).is_err(),
