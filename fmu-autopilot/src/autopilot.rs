@@ -1,12 +1,14 @@
 //! The sampled-data autopilot: parameters, inputs, held outputs and the sample clock.
 //!
-//! Samples fall at t_k = startTime + k samplePeriod (k = 0, 1, ...; an integer counter,
-//! so no time drift accumulates). `step(time, h)` executes every sample not yet taken
-//! with t_k < time + h (less 1e-9 samplePeriod, so a communication point that drifted
-//! to just below k samplePeriod does not take sample k early): with h = samplePeriod that
-//! is exactly one sample, at the start of the step, with the inputs as set. Outputs are
-//! held between samples. Trajectories are therefore the same for any communication
-//! step sizes that see the same inputs at the sample instants.
+//! The sample clock is heading-control's `SampleClock`, as in PidAutopilot: samples
+//! fall at t_k = startTime + k samplePeriod (an integer counter, so no time drift
+//! accumulates), and `step(time, h)` executes every sample not yet taken with
+//! t_k < time + h (less a tolerance of 1e-4 samplePeriod, so a communication point that
+//! drifted to just below or above k samplePeriod neither takes sample k early nor two
+//! samples in one step): with h = samplePeriod that is exactly one sample, at the start
+//! of the step, with the inputs as set. Outputs are held between samples. Trajectories
+//! are therefore the same for any communication step sizes that see the same inputs at
+//! the sample instants.
 //!
 //! `initialize` takes no sample: it works out the `CalculatedParameters` (autoTune's gains,
 //! the loop analysis of section 4) and computes the outputs the first sample would
@@ -15,8 +17,9 @@
 //!
 //! Parameters may change at any time (in FMI only the tunable ones after
 //! initialization); a change takes effect at the next sample, bumplessly (see
-//! `controller`). The sample period, rudderDirection and the tuning parameters are
-//! fixed once initialized; with autoTune on, so are the gains it chose.
+//! `sampled`). The parameters of variability "fixed" (the sample period,
+//! rudderDirection, waveFilter, waveFrequency and the loop design's) are fixed once
+//! initialized; with autoTune on, so are the gains it chose.
 
 use serde::{Deserialize, Serialize};
 
@@ -27,9 +30,8 @@ use crate::signals::{Inputs, Outputs};
 
 mod restored;
 
-/// The most samples one doStep takes: 1e8 samples of 0.1 s are 116 days, about
-/// fifteen seconds of work. A longer step is refused as a bad argument.
-pub const MAX_SAMPLES_PER_STEP: u64 = 100_000_000;
+pub use heading_control::clock::MAX_SAMPLES_PER_STEP;
+use heading_control::clock::SampleClock;
 
 /// The LADRC heading autopilot of Li, Cao, Li 2018 as a sampled-data controller.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -46,11 +48,8 @@ pub struct Autopilot {
 /// The sample clock and controller state, from `initialize` on.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct Run {
-    start_time: f64,
-    /// The sample period the clock was started with (fixed).
-    sample_period: f64,
-    /// Index k of the next sample to take.
-    next_sample: u64,
+    /// Started at the start time with the sample period (fixed).
+    clock: SampleClock,
     /// The design of the last sample taken (or of the preview, before the first).
     design: Design,
     /// None until the first sample.
@@ -159,23 +158,19 @@ impl Autopilot {
 
     /// How many samples have been taken.
     pub fn samples_taken(&self) -> u64 {
-        self.run.as_ref().map_or(0, |run| run.next_sample)
+        self.run.as_ref().map_or(0, |run| run.clock.next_sample())
     }
 
     /// The time of the next sample (None before `initialize`).
     pub fn next_sample_time(&self) -> Option<f64> {
-        self.run
-            .as_ref()
-            .map(|run| self.sample_time(run, run.next_sample))
+        self.run.as_ref().map(|run| run.clock.next_sample_time())
     }
 
     /// Starts the sample clock at `start_time` and computes the outputs the first
     /// sample would give now. Resets the controller state if called again.
     pub fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         self.parameters.validate()?;
-        if !start_time.is_finite() {
-            return Err(format!("start time must be finite, got {start_time}"));
-        }
+        let clock = SampleClock::new(start_time, self.parameters.sample_period)?;
         self.check_inputs()?;
         let calculated = CalculatedParameters::new(&self.parameters)?;
         let design = Design::new(&calculated.apply(&self.parameters));
@@ -186,9 +181,7 @@ impl Autopilot {
         self.outputs = preview;
         self.calculated = Some(calculated);
         self.run = Some(Run {
-            start_time,
-            sample_period: self.parameters.sample_period,
-            next_sample: 0,
+            clock,
             design,
             state: None,
         });
@@ -197,13 +190,10 @@ impl Autopilot {
 
     /// Takes every sample due in [time, time + step_size) (see the module comment).
     pub fn step(&mut self, time: f64, step_size: f64) -> Result<(), String> {
-        if !(time.is_finite() && step_size.is_finite() && step_size >= 0.0) {
-            return Err(format!("invalid step from {time} by {step_size}"));
-        }
         let Some(run) = self.run.as_ref() else {
             return Err("step before initialize".into());
         };
-        let due = self.samples_due(run, time, step_size)?;
+        let due = run.clock.samples_due(time, step_size)?;
         if due > 0 {
             self.check_inputs()?;
         }
@@ -213,34 +203,11 @@ impl Autopilot {
         Ok(())
     }
 
-    /// How many samples fall in [time, time + step_size): counted in closed form (and
-    /// corrected for rounding), refused beyond [`MAX_SAMPLES_PER_STEP`] so one call
-    /// never takes unbounded work.
-    fn samples_due(&self, run: &Run, time: f64, step_size: f64) -> Result<u64, String> {
-        let end = time + step_size - 1e-9 * run.sample_period;
-        let first = run.next_sample;
-        let estimate = ((end - run.start_time) / run.sample_period).ceil();
-        if !estimate.is_finite() || estimate - first as f64 > MAX_SAMPLES_PER_STEP as f64 {
-            return Err(format!(
-                "more than {MAX_SAMPLES_PER_STEP} samples of {} s in one call: use shorter communication steps",
-                run.sample_period
-            ));
-        }
-        let mut next = (estimate.max(0.0) as u64).max(first);
-        while next > first && self.sample_time(run, next - 1) >= end {
-            next -= 1;
-        }
-        while self.sample_time(run, next) < end {
-            next += 1;
-        }
-        Ok(next - first)
-    }
-
     /// Whether [`Autopilot::step`] takes this step (bounded work per call).
     pub fn check_step(&self, time: f64, step_size: f64) -> Result<(), String> {
         match self.run.as_ref() {
-            Some(run) if time.is_finite() && step_size.is_finite() => self.samples_due(run, time, step_size).map(|_| ()),
-            _ => Ok(()),
+            Some(run) => run.clock.samples_due(time, step_size).map(|_| ()),
+            None => Ok(()),
         }
     }
 
@@ -248,10 +215,6 @@ impl Autopilot {
     #[cfg(test)]
     pub(crate) fn controller_state(&self) -> Option<&ControllerState> {
         self.run.as_ref().and_then(|run| run.state.as_ref())
-    }
-
-    fn sample_time(&self, run: &Run, k: u64) -> f64 {
-        run.start_time + k as f64 * run.sample_period
     }
 
     fn check_inputs(&self) -> Result<(), String> {
@@ -269,7 +232,7 @@ impl Autopilot {
     fn take_sample(&mut self) -> Result<(), String> {
         let in_use = self.parameters_in_use();
         let run = self.run.as_mut().expect("initialized");
-        if in_use.sample_period != run.sample_period {
+        if in_use.sample_period != run.clock.sample_period() {
             return Err("samplePeriod changed after initialization".into());
         }
         let previous_design = (run.design.parameters != in_use).then(|| {
@@ -281,16 +244,16 @@ impl Autopilot {
             previous_design.as_ref(),
             run.state.as_ref(),
             &self.inputs,
-            run.next_sample,
+            run.clock.next_sample(),
         );
         if !outputs.all_finite() {
             return Err(format!(
                 "sample {}: the outputs are not finite",
-                run.next_sample
+                run.clock.next_sample()
             ));
         }
         run.state = Some(state);
-        run.next_sample += 1;
+        run.clock.advance();
         self.outputs = outputs;
         Ok(())
     }

@@ -10,8 +10,7 @@
 //! The tolerance absorbs the drift of a master that accumulates its communication
 //! points (t += h, as FMPy-based loops do): with h = 0.1 s that drift passes 1e-9 h
 //! after 741 s and reaches 6.7e-7 s in 24 hours; a smaller tolerance would then take
-//! two samples in one step and none in the next. (LadrcAutopilot's `Autopilot` keeps
-//! its own copy of this rule, with a tolerance of 1e-9 periods.)
+//! two samples in one step and none in the next. Both autopilots run on this clock.
 
 use serde::{Deserialize, Serialize};
 
@@ -99,6 +98,38 @@ impl SampleClock {
     pub fn advance(&mut self) {
         self.next_sample += 1;
     }
+
+    /// For a clock read from a serialized FMU state: `Err` with the broken rule unless
+    /// `new` could have made it (a finite start, a period > 0) with `sample_period`,
+    /// started at the experiment's `start_time` and, at the communication point `time`
+    /// when there is one, has taken exactly the samples a step to `time` takes (within
+    /// `rounding` [s], what the host's and the clock's sums of step sizes may differ by).
+    pub fn check_restored(&self, sample_period: f64, start_time: f64, time: Option<f64>, rounding: f64) -> Result<(), String> {
+        Self::new(self.start_time, self.sample_period)?;
+        if self.sample_period != sample_period {
+            return Err(format!(
+                "the sample clock runs at {} s, samplePeriod is {sample_period} s (fixed after initialization)",
+                self.sample_period
+            ));
+        }
+        if self.start_time != start_time {
+            return Err(format!(
+                "the sample clock started at {} s, the experiment at {start_time} s",
+                self.start_time
+            ));
+        }
+        let Some(time) = time else { return Ok(()) };
+        let due = time - TOLERANCE * self.sample_period;
+        let last_taken_before = self.next_sample == 0 || self.sample_time(self.next_sample - 1) < due + rounding;
+        if self.next_sample_time() >= due - rounding && last_taken_before {
+            Ok(())
+        } else {
+            Err(format!(
+                "the sample clock ({} samples of {} s from {} s) is not at the communication point {time} s",
+                self.next_sample, self.sample_period, self.start_time
+            ))
+        }
+    }
 }
 
 #[cfg(test)]
@@ -157,5 +188,30 @@ mod tests {
             .contains("more than"));
         assert!(SampleClock::new(0.0, 0.0).is_err());
         assert!(SampleClock::new(f64::INFINITY, 0.1).is_err());
+    }
+
+    #[test]
+    fn a_restored_clock_is_checked_against_its_rules_and_the_communication_point() {
+        let mut clock = SampleClock::new(2.0, 0.1).unwrap();
+        assert_eq!(clock.check_restored(0.1, 2.0, None, 0.0), Ok(()));
+        assert_eq!(clock.check_restored(0.1, 2.0, Some(2.0), 1e-15), Ok(()));
+        for _ in 0..5 {
+            clock.advance();
+        }
+        // Five samples taken: the communication point is 2.5 s (to rounding).
+        let at = |time: f64| clock.check_restored(0.1, 2.0, Some(time), 2e-15);
+        assert_eq!(at(2.5), Ok(()));
+        assert_eq!(at(2.5 - 0.5e-4 * 0.1), Ok(()), "within the tolerance: sample 5 not due yet");
+        assert!(at(2.4).unwrap_err().contains("not at the communication point 2.4 s"));
+        assert!(at(2.6).unwrap_err().contains("not at the communication point 2.6 s"));
+        // Sample 4 (2.4 s) is taken by a step to just past 2.4 s plus the tolerance.
+        assert!(at(2.4 + 0.5e-4 * 0.1).is_err(), "sample 4 would not have been taken");
+        assert_eq!(at(2.4 + 2e-4 * 0.1), Ok(()));
+        let error = clock.check_restored(0.2, 2.0, None, 0.0).unwrap_err();
+        assert!(error.contains("runs at 0.1 s, samplePeriod is 0.2 s"), "{error}");
+        let error = clock.check_restored(0.1, 0.0, None, 0.0).unwrap_err();
+        assert!(error.contains("started at 2 s, the experiment at 0 s"), "{error}");
+        let broken = SampleClock { sample_period: -0.1, ..clock.clone() };
+        assert!(broken.check_restored(-0.1, 2.0, None, 0.0).unwrap_err().contains("sample period must be > 0"));
     }
 }

@@ -42,12 +42,13 @@ impl Autopilot {
         let Some(calculated) = self.calculated.as_ref() else {
             return Err("a sample clock without calculated parameters".into());
         };
-        if run.sample_period != self.parameters.sample_period {
-            return Err(format!(
-                "the sample clock runs at {} s, samplePeriod is {} s (fixed after initialization)",
-                run.sample_period, self.parameters.sample_period
-            ));
-        }
+        // The clock's own rules, run again, and the clock at the communication point.
+        let (start_time, time) = match restored {
+            Restored::Initialized { start_time, time } => (start_time, Some(time)),
+            _ => (run.clock.sample_time(0), None),
+        };
+        let rounding = time.map_or(0.0, |t| 2.0 * time_tolerance(t));
+        run.clock.check_restored(self.parameters.sample_period, start_time, time, rounding)?;
         if calculated.auto_tuned != self.parameters.auto_tune {
             return Err("the calculated parameters do not follow autoTune".into());
         }
@@ -60,37 +61,16 @@ impl Autopilot {
             .parameters
             .validate()
             .map_err(|rule| format!("the design of the last sample: {rule}"))?;
-        if run.design.parameters.sample_period != run.sample_period
+        if run.design.parameters.sample_period != run.clock.sample_period()
             || run.design != Design::new(&run.design.parameters)
         {
             return Err("the design of the last sample is not the one its parameters give".into());
         }
-        if run.state.is_none() != (run.next_sample == 0) {
+        if run.state.is_none() != (run.clock.next_sample() == 0) {
             return Err("the controller state does not match the samples taken".into());
         }
         if let Some(state) = run.state.as_ref() {
             state.check_wave_state(&run.design)?;
-        }
-        if let Restored::Initialized { start_time, time } = restored {
-            if run.start_time != start_time {
-                return Err(format!(
-                    "the sample clock started at {} s, the experiment at {start_time} s",
-                    run.start_time
-                ));
-            }
-            // `step` takes the samples before time - 1e-9 samplePeriod (the host's and
-            // the FMU's sums of step sizes differ by rounding only).
-            let due = time - 1e-9 * run.sample_period;
-            let rounding = 2.0 * time_tolerance(time);
-            let next = self.sample_time(run, run.next_sample);
-            let last_taken_before =
-                run.next_sample == 0 || self.sample_time(run, run.next_sample - 1) < due + rounding;
-            if !(next >= due - rounding && last_taken_before) {
-                return Err(format!(
-                    "the sample clock ({} samples of {} s from {} s) is not at the communication point {time} s",
-                    run.next_sample, run.sample_period, run.start_time
-                ));
-            }
         }
         Ok(())
     }

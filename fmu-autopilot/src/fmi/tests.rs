@@ -417,23 +417,23 @@ fn resealed_states_with_edited_content_are_refused_by_their_rules() {
     type Edit = fn(&mut serde_json::Value);
     let forged: [(Edit, &str); 10] = [
         (
-            |j| j["model"]["run"]["sample_period"] = json!(-0.1),
-            "the sample clock runs at -0.1 s",
+            |j| j["model"]["run"]["clock"]["sample_period"] = json!(-0.1),
+            "sample period must be > 0 and finite, got -0.1",
         ),
         (
             |j| j["model"]["parameters"]["sample_period"] = json!(-0.1),
             "'samplePeriod' must be >= 0.001",
         ),
         (
-            |j| j["model"]["run"]["next_sample"] = json!(1000000),
+            |j| j["model"]["run"]["clock"]["next_sample"] = json!(1000000),
             "is not at the communication point 11.25 s",
         ),
         (
-            |j| j["model"]["run"]["next_sample"] = json!(3),
+            |j| j["model"]["run"]["clock"]["next_sample"] = json!(3),
             "is not at the communication point 11.25 s",
         ),
         (
-            |j| j["model"]["run"]["start_time"] = json!(0.0),
+            |j| j["model"]["run"]["clock"]["start_time"] = json!(0.0),
             "the sample clock started at 0 s",
         ),
         (

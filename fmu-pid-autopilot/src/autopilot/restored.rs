@@ -22,37 +22,18 @@ impl PidAutopilot {
         if matches!(restored, Restored::BeforeInitialization) {
             return Err("the autopilot is initialized, but its FMI state says it is not".into());
         }
-        // The clock's own rules (a sample period > 0 and finite times), run again.
-        if clock.sample_period() != self.parameters().sample_period {
-            return Err(format!(
-                "the sample clock runs at {} s, samplePeriod is {} s (fixed after initialization)",
-                clock.sample_period(),
-                self.parameters().sample_period
-            ));
-        }
-        heading_control::clock::SampleClock::new(clock.sample_time(0), clock.sample_period())?;
+        // The clock's own rules, run again, and the clock at the communication point.
+        let (start_time, time) = match restored {
+            Restored::Initialized { start_time, time } => (start_time, Some(time)),
+            _ => (clock.sample_time(0), None),
+        };
+        let rounding = time.map_or(0.0, |t| 2.0 * time_tolerance(t));
+        clock.check_restored(self.parameters().sample_period, start_time, time, rounding)?;
         if !design_is_current {
             return Err("the design of the last sample is not the one its parameters give".into());
         }
         if has_state != (clock.next_sample() > 0) {
             return Err("the controller state does not match the samples taken".into());
-        }
-        if let Restored::Initialized { start_time, time } = restored {
-            let rounding = 2.0 * time_tolerance(time) + 1e-4 * clock.sample_period();
-            if clock.sample_time(0) != start_time {
-                return Err(format!(
-                    "the sample clock started at {} s, the experiment at {start_time} s",
-                    clock.sample_time(0)
-                ));
-            }
-            let next = clock.next_sample_time();
-            let last_before = clock.next_sample() == 0 || clock.sample_time(clock.next_sample() - 1) < time + rounding;
-            if !(next >= time - rounding && last_before) {
-                return Err(format!(
-                    "the sample clock ({} samples) is not at the communication point {time} s",
-                    clock.next_sample()
-                ));
-            }
         }
         Ok(())
     }
