@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::design::auto_tune::{auto_tune, Gains, Request};
 use crate::design::implemented_loop::{ImplementedAnalysis, ImplementedLoop};
+use crate::design::sampling_bound::{stable_when_sampled, stable_when_sampled_with, warning, warning_with, WAVE_FILTER_DELAY_SAMPLES};
 use crate::design::loop_analysis::{max_control_bandwidth, Analysis, LoopModel};
 use crate::parameters::Parameters;
 use crate::sampled::wave_frequency::INITIAL_FREQUENCY;
@@ -131,6 +132,52 @@ impl CalculatedParameters {
             servo_gain: g.servo_gain,
             ..parameters.clone()
         }
+    }
+}
+
+/// Whether each analysed loop is stable as sampled at a sample period: its
+/// continuous-time figures say stable and hold at that period (`sampling_bound`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SampledStability {
+    /// The paper's eq. 44 loop (closedLoopStable).
+    pub paper_loop: bool,
+    /// The loop as implemented, broken at the rudder demand and at the heading
+    /// (implementedClosedLoopStable).
+    pub implemented_loop: bool,
+    /// The loop with the wave filter, one half sample more delay
+    /// (waveFilterClosedLoopStable).
+    pub wave_loop: bool,
+}
+
+impl CalculatedParameters {
+    /// The loops' stability at `sample_period` [s].
+    pub fn stable_when_sampled(&self, sample_period: f64) -> SampledStability {
+        let h = sample_period;
+        let i = &self.implemented;
+        SampledStability {
+            paper_loop: stable_when_sampled(&self.analysis.margins, h),
+            implemented_loop: stable_when_sampled(&i.at_rudder_demand, h) && stable_when_sampled(&i.at_heading, h),
+            wave_loop: stable_when_sampled_with(&self.wave_loop.margins, h, WAVE_FILTER_DELAY_SAMPLES),
+        }
+    }
+
+    /// A warning for each loop whose continuous figures do not hold at `sample_period`.
+    pub fn sampling_warnings(&self, sample_period: f64) -> Vec<String> {
+        let h = sample_period;
+        [
+            ("the paper's loop (closedLoopStable)", &self.analysis.margins),
+            ("the loop as implemented, broken at the rudder demand (implementedClosedLoopStable)", &self.implemented.at_rudder_demand),
+            ("the loop as implemented, broken at the heading (implementedClosedLoopStable)", &self.implemented.at_heading),
+        ]
+        .into_iter()
+        .filter_map(|(which, margins)| warning(which, margins, h))
+        .chain(warning_with(
+            "the loop with the wave filter (waveFilterClosedLoopStable)",
+            &self.wave_loop.margins,
+            h,
+            WAVE_FILTER_DELAY_SAMPLES,
+        ))
+        .collect()
     }
 }
 

@@ -6,7 +6,6 @@ use fmi2_export::model::{Model, Restored};
 
 use crate::autopilot::Autopilot;
 use crate::calculated::CalculatedParameters;
-use crate::design::sampling_bound::{stable_when_sampled, stable_when_sampled_with, warning, warning_with, WAVE_FILTER_DELAY_SAMPLES};
 use crate::vr;
 
 /// A calculated Real parameter (all 0 before initialization; a margin that does not
@@ -107,30 +106,18 @@ impl Model for Autopilot {
         let o = self.outputs();
         // The loop figures are continuous-time: "stable" only where they hold at this
         // sample period (see sampling_bound).
-        let h = self.parameters().sample_period;
+        let stable = self.calculated().map(|c| c.stable_when_sampled(self.parameters().sample_period));
         match value_reference {
             vr::RUDDER_LIMIT_REACHED => Some(o.rudder_limit_reached),
             vr::OFF_HEADING_ALARM => Some(o.off_heading_alarm),
             vr::RUDDER_RATE_LIMITED => Some(o.rudder_rate_limited),
-            vr::CLOSED_LOOP_STABLE => Some(
-                self.calculated()
-                    .is_some_and(|c| stable_when_sampled(&c.analysis.margins, h)),
-            ),
-            vr::GAIN_MARGIN_EXISTS => Some(
-                self.calculated()
-                    .is_some_and(|c| c.analysis.margins.gain_margin.is_some()),
-            ),
-            vr::IMPLEMENTED_CLOSED_LOOP_STABLE => Some(self.calculated().is_some_and(|c| {
-                let i = &c.implemented;
-                stable_when_sampled(&i.at_rudder_demand, h) && stable_when_sampled(&i.at_heading, h)
-            })),
-            vr::WAVE_FILTER_CLOSED_LOOP_STABLE => Some(self.calculated().is_some_and(|c| {
-                stable_when_sampled_with(&c.wave_loop.margins, h, WAVE_FILTER_DELAY_SAMPLES)
-            })),
-            vr::IMPLEMENTED_GAIN_MARGIN_EXISTS => Some(
-                self.calculated()
-                    .is_some_and(|c| c.implemented.at_rudder_demand.gain_margin.is_some()),
-            ),
+            vr::CLOSED_LOOP_STABLE => Some(stable.is_some_and(|s| s.paper_loop)),
+            vr::IMPLEMENTED_CLOSED_LOOP_STABLE => Some(stable.is_some_and(|s| s.implemented_loop)),
+            vr::WAVE_FILTER_CLOSED_LOOP_STABLE => Some(stable.is_some_and(|s| s.wave_loop)),
+            vr::GAIN_MARGIN_EXISTS => Some(self.calculated().is_some_and(|c| c.analysis.margins.gain_margin.is_some())),
+            vr::IMPLEMENTED_GAIN_MARGIN_EXISTS => {
+                Some(self.calculated().is_some_and(|c| c.implemented.at_rudder_demand.gain_margin.is_some()))
+            }
             other => self.parameters().get_boolean(other),
         }
     }
@@ -161,24 +148,8 @@ impl Model for Autopilot {
         Autopilot::initialize(self, start_time)
     }
 
-    /// A warning for each loop whose continuous figures do not hold at samplePeriod.
     fn initialization_warnings(&self) -> Vec<String> {
-        let Some(c) = self.calculated() else { return Vec::new() };
-        let h = self.parameters().sample_period;
-        [
-            ("the paper's loop (closedLoopStable)", &c.analysis.margins),
-            ("the loop as implemented, broken at the rudder demand (implementedClosedLoopStable)", &c.implemented.at_rudder_demand),
-            ("the loop as implemented, broken at the heading (implementedClosedLoopStable)", &c.implemented.at_heading),
-        ]
-        .into_iter()
-        .filter_map(|(which, margins)| warning(which, margins, h))
-        .chain(warning_with(
-            "the loop with the wave filter (waveFilterClosedLoopStable)",
-            &c.wave_loop.margins,
-            h,
-            WAVE_FILTER_DELAY_SAMPLES,
-        ))
-        .collect()
+        self.calculated().map_or_else(Vec::new, |c| c.sampling_warnings(self.parameters().sample_period))
     }
 
     fn check_restored(&self, restored: Restored) -> Result<(), String> {
