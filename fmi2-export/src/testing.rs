@@ -174,6 +174,56 @@ pub fn check_parameter_rules<M: Model>() {
     }
 }
 
+/// A model driven through its [`Model`] interface as an importer drives it, for the
+/// tests that show each parameter matters: settings applied by value reference,
+/// initialized at 0, then stepped by `step_size` with inputs set before each step.
+/// Every call that should succeed panics with its value reference when it does not.
+pub struct Harness<M: Model> {
+    pub model: M,
+    /// The communication point the next step starts from [s].
+    pub time: f64,
+    pub step_size: f64,
+}
+
+impl<M: Model> Harness<M> {
+    /// `M::new()`, the Booleans, Integers and Reals set in that order, initialized at 0.
+    pub fn initialized(reals: &[(u32, f64)], integers: &[(u32, i32)], booleans: &[(u32, bool)], step_size: f64) -> Self {
+        let mut model = M::new();
+        for &(r, v) in booleans {
+            model.set_boolean(r, v).unwrap_or_else(|e| panic!("set Boolean {r} = {v}: {e}"));
+        }
+        for &(r, v) in integers {
+            model.set_integer(r, v).unwrap_or_else(|e| panic!("set Integer {r} = {v}: {e}"));
+        }
+        for &(r, v) in reals {
+            model.set_real(r, v).unwrap_or_else(|e| panic!("set Real {r} = {v}: {e}"));
+        }
+        model.initialize(0.0).unwrap_or_else(|e| panic!("initialize: {e}"));
+        Self { model, time: 0.0, step_size }
+    }
+
+    /// Sets the Real `inputs`, then one step of `step_size`.
+    pub fn step_with(&mut self, inputs: &[(u32, f64)]) {
+        for &(r, v) in inputs {
+            self.model.set_real(r, v).unwrap_or_else(|e| panic!("set Real {r} = {v}: {e}"));
+        }
+        self.model
+            .step(self.time, self.step_size)
+            .unwrap_or_else(|e| panic!("step at {} s by {} s: {e}", self.time, self.step_size));
+        self.time += self.step_size;
+    }
+
+    /// The Real behind `value_reference`.
+    pub fn real(&self, value_reference: u32) -> f64 {
+        self.model.get_real(value_reference).unwrap_or_else(|| panic!("no Real {value_reference}"))
+    }
+
+    /// The Boolean behind `value_reference`.
+    pub fn boolean(&self, value_reference: u32) -> bool {
+        self.model.get_boolean(value_reference).unwrap_or_else(|| panic!("no Boolean {value_reference}"))
+    }
+}
+
 /// All of the above.
 pub fn check_model<M: Model>(step_size: f64) {
     check_every_variable_is_answered::<M>();

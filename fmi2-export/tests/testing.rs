@@ -143,3 +143,19 @@ fn a_value_outside_the_bounds_accepted_fails() {
 fn a_refused_value_that_is_kept_fails() {
     testing::check_parameter_rules::<Faulty<7>>();
 }
+
+#[test]
+fn the_harness_sets_initializes_and_steps_from_the_time_reached() {
+    let mut run = testing::Harness::<Faulty<0>>::initialized(&[], &[(0, 5)], &[(0, false)], 0.1);
+    assert!(!run.boolean(0));
+    run.step_with(&[]);
+    run.step_with(&[]);
+    assert_eq!((run.model.count, run.time), (5, 0.2));
+    assert!((run.real(0) - 2.0 * 5.0 * 0.1).abs() < 1e-15, "{}", run.real(0));
+}
+
+#[test]
+#[should_panic(expected = "set Integer 0 = 0: must be >= 1 and <= 9, got 0")]
+fn the_harness_names_a_setting_the_model_refuses() {
+    testing::Harness::<Faulty<0>>::initialized(&[], &[(0, 0)], &[], 0.1);
+}

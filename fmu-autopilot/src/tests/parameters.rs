@@ -7,53 +7,27 @@
 
 use crate::vr;
 use crate::Autopilot;
-use fmi2_export::model::Model;
+use fmi2_export::testing::Harness;
 
-struct Run {
-    autopilot: Autopilot,
-    time: f64,
-    period: f64,
+type Run = Harness<Autopilot>;
+
+/// An autopilot with these settings (the wave filter off unless they turn it on),
+/// initialized at 0, stepped one sample per call.
+fn run(reals: &[(u32, f64)], integers: &[(u32, i32)], booleans: &[(u32, bool)]) -> Run {
+    let booleans: Vec<_> = [(vr::WAVE_FILTER, false)].into_iter().chain(booleans.iter().copied()).collect();
+    let mut run = Harness::initialized(reals, integers, &booleans, 0.0);
+    run.step_size = run.real(vr::SAMPLE_PERIOD);
+    run
 }
 
-impl Run {
-    /// An autopilot with these settings, initialized at 0, stepped one sample per call.
-    fn new(reals: &[(u32, f64)], integers: &[(u32, i32)], booleans: &[(u32, bool)]) -> Self {
-        let mut autopilot = <Autopilot as Model>::new();
-        autopilot.set_boolean(vr::WAVE_FILTER, false).unwrap();
-        for &(r, v) in booleans {
-            autopilot.set_boolean(r, v).unwrap();
-        }
-        for &(r, v) in integers {
-            autopilot.set_integer(r, v).unwrap();
-        }
-        for &(r, v) in reals {
-            autopilot.set_real(r, v).unwrap();
-        }
-        Model::initialize(&mut autopilot, 0.0).unwrap();
-        let period = autopilot.get_real(vr::SAMPLE_PERIOD).unwrap();
-        Self {
-            autopilot,
-            time: 0.0,
-            period,
-        }
-    }
+/// One sample with these inputs (samples are taken at the start of each step).
+trait Sample {
+    fn sample(&mut self, setpoint: f64, heading: f64, rudder: f64);
+}
 
-    /// One sample with these inputs (samples are taken at the start of each step).
+impl Sample for Run {
     fn sample(&mut self, setpoint: f64, heading: f64, rudder: f64) {
-        let a = &mut self.autopilot;
-        a.set_real(vr::HEADING_SETPOINT, setpoint).unwrap();
-        a.set_real(vr::HEADING, heading).unwrap();
-        a.set_real(vr::RUDDER_ANGLE, rudder).unwrap();
-        Model::step(a, self.time, self.period).unwrap();
-        self.time += self.period;
-    }
-
-    fn out(&self, reference: u32) -> f64 {
-        self.autopilot.get_real(reference).unwrap()
-    }
-
-    fn flag(&self, reference: u32) -> bool {
-        self.autopilot.get_boolean(reference).unwrap()
+        self.step_with(&[(vr::HEADING_SETPOINT, setpoint), (vr::HEADING, heading), (vr::RUDDER_ANGLE, rudder)]);
     }
 }
 
@@ -77,7 +51,7 @@ fn second_order_step(xi: f64, wn: f64, t: f64) -> f64 {
 fn reference_damping_and_natural_frequency_shape_the_heading_reference() {
     let (start, change) = (1.0, 0.4);
     for (xi, wn, period) in [(0.5, 0.05, 0.1), (2.0, 0.02, 0.5)] {
-        let mut run = Run::new(
+        let mut run = run(
             &[
                 (vr::REFERENCE_DAMPING, xi),
                 (vr::REFERENCE_NATURAL_FREQUENCY, wn),
@@ -89,7 +63,7 @@ fn reference_damping_and_natural_frequency_shape_the_heading_reference() {
         for k in 0..400 {
             run.sample(start + change, start, 0.0);
             let expected = start + change * second_order_step(xi, wn, k as f64 * period);
-            let reference = run.out(vr::HEADING_REFERENCE);
+            let reference = run.real(vr::HEADING_REFERENCE);
             assert!(
                 (reference - expected).abs() < 1e-9,
                 "xi {xi} wn {wn} k {k}: {reference} vs {expected}"
@@ -105,7 +79,7 @@ fn reference_damping_and_natural_frequency_shape_the_heading_reference() {
 fn control_gain_direction_and_rudder_limit_set_the_first_demand() {
     let (heading, change, wn) = (0.5, 0.1, 0.03);
     for (b0, direction, limit) in [(0.002, 1, 0.6), (0.0005, -1, 0.6), (0.0005, 1, 0.1)] {
-        let mut run = Run::new(
+        let mut run = run(
             &[(vr::CONTROL_GAIN, b0), (vr::RUDDER_LIMIT, limit)],
             &[(vr::RUDDER_DIRECTION, direction)],
             &[],
@@ -113,12 +87,12 @@ fn control_gain_direction_and_rudder_limit_set_the_first_demand() {
         run.sample(heading + change, heading, 0.0);
         let unlimited = direction as f64 * wn * wn * change / b0;
         let expected = unlimited.clamp(-limit, limit);
-        let demand = run.out(vr::RUDDER_DEMAND);
+        let demand = run.real(vr::RUDDER_DEMAND);
         assert!(
             (demand - expected).abs() < 1e-12,
             "b0 {b0} dir {direction} limit {limit}: {demand} vs {expected}"
         );
-        assert_eq!(run.flag(vr::RUDDER_LIMIT_REACHED), unlimited.abs() > limit);
+        assert_eq!(run.boolean(vr::RUDDER_LIMIT_REACHED), unlimited.abs() > limit);
     }
 }
 
@@ -127,7 +101,7 @@ fn control_gain_direction_and_rudder_limit_set_the_first_demand() {
 #[test]
 fn servo_rate_limit_gain_and_steering_time_constant_make_the_command() {
     for (k1, k2, te) in [(0.03, 7.0, 4.0), (0.08, 40.0, 1.0)] {
-        let mut run = Run::new(
+        let mut run = run(
             &[
                 (vr::SERVO_RATE_LIMIT, k1),
                 (vr::SERVO_GAIN, k2),
@@ -138,9 +112,9 @@ fn servo_rate_limit_gain_and_steering_time_constant_make_the_command() {
         );
         for (k, rudder) in [0.0, 0.02, 0.05, -0.03, 0.1, 0.0].into_iter().enumerate() {
             run.sample(1.2, 1.0 + 0.001 * k as f64, rudder);
-            let demand = run.out(vr::RUDDER_DEMAND);
+            let demand = run.real(vr::RUDDER_DEMAND);
             let expected = rudder - te * k1 * (k2 * (rudder - demand)).tanh();
-            let command = run.out(vr::RUDDER_COMMAND);
+            let command = run.real(vr::RUDDER_COMMAND);
             assert!(
                 (command - expected).abs() < 1e-12,
                 "k1 {k1} k2 {k2} T_E {te}: {command} vs {expected}"
@@ -163,7 +137,7 @@ fn servo_rate_limit_gain_and_steering_time_constant_make_the_command() {
 fn observer_bandwidth_and_sample_period_set_the_estimation_error_poles() {
     let (start, d) = (0.5, 1e-3);
     for (wo, h) in [(0.5, 0.1), (0.2, 0.5)] {
-        let mut run = Run::new(
+        let mut run = run(
             &[(vr::OBSERVER_BANDWIDTH, wo), (vr::SAMPLE_PERIOD, h)],
             &[],
             &[],
@@ -172,7 +146,7 @@ fn observer_bandwidth_and_sample_period_set_the_estimation_error_poles() {
             .map(|k| {
                 let t = k as f64 * h;
                 run.sample(start, start + 0.5 * d * t * t, 0.0);
-                d - run.out(vr::ESTIMATED_DISTURBANCE)
+                d - run.real(vr::ESTIMATED_DISTURBANCE)
             })
             .collect();
         let third_difference_scale = |beta: f64| {
@@ -206,7 +180,7 @@ fn observer_bandwidth_and_sample_period_set_the_estimation_error_poles() {
 fn control_bandwidth_sets_the_proportional_and_derivative_gains() {
     let (start, eps, b0) = (1.0, 2e-5, 0.001);
     for wc in [0.02, 0.09] {
-        let mut run = Run::new(
+        let mut run = run(
             &[(vr::CONTROL_BANDWIDTH, wc), (vr::CONTROL_GAIN, b0)],
             &[],
             &[],
@@ -216,7 +190,7 @@ fn control_bandwidth_sets_the_proportional_and_derivative_gains() {
             run.sample(start, heading, 0.0);
             if k >= 1900 {
                 let expected = (-wc * wc * (heading - start) - 2.0 * wc * eps) / b0;
-                let demand = run.out(vr::RUDDER_DEMAND);
+                let demand = run.real(vr::RUDDER_DEMAND);
                 assert!(
                     (demand / expected - 1.0).abs() < 1e-7,
                     "wc {wc} k {k}: {demand} vs {expected}"
@@ -231,13 +205,13 @@ fn control_bandwidth_sets_the_proportional_and_derivative_gains() {
 #[test]
 fn sample_period_holds_the_outputs_between_samples() {
     let h = 0.5;
-    let mut coarse = Run::new(&[(vr::SAMPLE_PERIOD, h)], &[], &[]);
-    let mut fine = Run::new(&[(vr::SAMPLE_PERIOD, h)], &[], &[]);
-    fine.period = 0.1;
+    let mut coarse = run(&[(vr::SAMPLE_PERIOD, h)], &[], &[]);
+    let mut fine = run(&[(vr::SAMPLE_PERIOD, h)], &[], &[]);
+    fine.step_size = 0.1;
     let heading = |t: f64| 1.0 + 0.01 * (0.3 * t).sin();
     for k in 0..40 {
         coarse.sample(1.3, heading(k as f64 * h), 0.01);
-        let command = coarse.out(vr::RUDDER_COMMAND);
+        let command = coarse.real(vr::RUDDER_COMMAND);
         for j in 0..5 {
             // Inputs between samples are not seen.
             let t = fine.time;
@@ -246,7 +220,7 @@ fn sample_period_holds_the_outputs_between_samples() {
                 if j == 0 { heading(t) } else { heading(t) + 0.2 },
                 0.01,
             );
-            assert_eq!(fine.out(vr::RUDDER_COMMAND), command, "k {k} j {j}");
+            assert_eq!(fine.real(vr::RUDDER_COMMAND), command, "k {k} j {j}");
         }
     }
 }
@@ -257,7 +231,7 @@ fn sample_period_holds_the_outputs_between_samples() {
 fn off_heading_limit_and_delay_time_the_alarm() {
     let start = 1.0;
     for (limit, delay, error) in [(0.15, 3.0, 0.2), (0.25, 3.0, 0.2), (0.05, 7.5, 0.1)] {
-        let mut run = Run::new(
+        let mut run = run(
             &[
                 (vr::OFF_HEADING_LIMIT, limit),
                 (vr::OFF_HEADING_DELAY, delay),
@@ -269,7 +243,7 @@ fn off_heading_limit_and_delay_time_the_alarm() {
         let mut first_on = None;
         for k in 1..200 {
             run.sample(start, start + error, 0.0);
-            if run.flag(vr::OFF_HEADING_ALARM) && first_on.is_none() {
+            if run.boolean(vr::OFF_HEADING_ALARM) && first_on.is_none() {
                 first_on = Some(k as f64 * 0.1 - 0.1);
             }
         }
@@ -298,7 +272,7 @@ fn auto_tune_follows_the_rules_of_section_5() {
         (0.05, 120.0, 100.0, 0.06, 0.1, 1.5),
         (0.1, 200.0, 250.0, 0.04, 0.35, 0.05),
     ] {
-        let mut run = Run::new(
+        let mut run = run(
             &[
                 (vr::SHIP_GAIN, k),
                 (vr::SHIP_TIME_CONSTANT, t),
@@ -319,25 +293,25 @@ fn auto_tune_follows_the_rules_of_section_5() {
         let wc_max = 2.0 * k * turn_limit / eq29_change;
         let wc = (8.0 / convergence).min(wc_max);
         let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-12;
-        assert!(close(run.out(vr::TUNED_SERVO_RATE_LIMIT), rate));
-        assert!(close(run.out(vr::TUNED_SERVO_GAIN), 1.0 / rate));
-        assert!(close(run.out(vr::TUNED_CONTROL_GAIN), b0));
+        assert!(close(run.real(vr::TUNED_SERVO_RATE_LIMIT), rate));
+        assert!(close(run.real(vr::TUNED_SERVO_GAIN), 1.0 / rate));
+        assert!(close(run.real(vr::TUNED_CONTROL_GAIN), b0));
         assert!(
-            close(run.out(vr::MAX_CONTROL_BANDWIDTH), wc_max),
+            close(run.real(vr::MAX_CONTROL_BANDWIDTH), wc_max),
             "{} vs {wc_max}",
-            run.out(vr::MAX_CONTROL_BANDWIDTH)
+            run.real(vr::MAX_CONTROL_BANDWIDTH)
         );
         assert!(
-            close(run.out(vr::TUNED_CONTROL_BANDWIDTH), wc),
+            close(run.real(vr::TUNED_CONTROL_BANDWIDTH), wc),
             "{} vs {wc}",
-            run.out(vr::TUNED_CONTROL_BANDWIDTH)
+            run.real(vr::TUNED_CONTROL_BANDWIDTH)
         );
-        assert!(run.out(vr::TUNED_OBSERVER_BANDWIDTH) >= wc);
+        assert!(run.real(vr::TUNED_OBSERVER_BANDWIDTH) >= wc);
         run.sample(1.1, 1.0, 0.0);
-        let demand = run.out(vr::RUDDER_DEMAND);
+        let demand = run.real(vr::RUDDER_DEMAND);
         assert!(close(demand, wn * wn * 0.1 / b0), "{demand}");
         let expected_command = -1.0 * rate * (1.0 / rate * (0.0 - demand)).tanh() * 2.5;
-        assert!((run.out(vr::RUDDER_COMMAND) - expected_command).abs() < 1e-12);
+        assert!((run.real(vr::RUDDER_COMMAND) - expected_command).abs() < 1e-12);
     }
 }
 
@@ -348,26 +322,26 @@ fn auto_tune_follows_the_rules_of_section_5() {
 #[test]
 fn auto_tune_raises_the_observer_bandwidth_to_the_binding_constraint() {
     let tuned = |reals: &[(u32, f64)]| {
-        let run = Run::new(reals, &[], &[(vr::AUTO_TUNE, true)]);
-        let wo = run.out(vr::TUNED_OBSERVER_BANDWIDTH);
+        let run = run(reals, &[], &[(vr::AUTO_TUNE, true)]);
+        let wo = run.real(vr::TUNED_OBSERVER_BANDWIDTH);
         (wo, run)
     };
     let (default_wo, _) = tuned(&[]);
     let (wo, run) = tuned(&[(vr::WAVE_BAND_EDGE, 0.1)]);
-    let bandwidth = run.out(vr::CLOSED_LOOP_BANDWIDTH);
+    let bandwidth = run.real(vr::CLOSED_LOOP_BANDWIDTH);
     assert!(
         wo < default_wo && bandwidth < 0.1 && bandwidth > 0.099,
         "wo {wo}: bandwidth {bandwidth}"
     );
     let (wo, run) = tuned(&[(vr::MINIMUM_PHASE_MARGIN, 0.55)]);
-    let margin = run.out(vr::PHASE_MARGIN);
+    let margin = run.real(vr::PHASE_MARGIN);
     assert!(
         wo < default_wo && margin >= 0.55 && margin < 0.555,
         "wo {wo}: phase margin {margin}"
     );
     let (wo, run) = tuned(&[(vr::MINIMUM_GAIN_MARGIN, 3.0)]);
-    let upper = run.out(vr::GAIN_MARGIN);
-    let lower = run.out(vr::LOWER_GAIN_MARGIN);
+    let upper = run.real(vr::GAIN_MARGIN);
+    let lower = run.real(vr::LOWER_GAIN_MARGIN);
     let binding = if upper > 0.0 {
         upper / 3.0
     } else {
@@ -392,20 +366,20 @@ fn wave_demand_rms(
     integers: &[(u32, i32)],
     filter: bool,
 ) -> (f64, f64) {
-    let mut run = Run::new(reals, integers, &[(vr::WAVE_FILTER, filter)]);
+    let mut run = run(reals, integers, &[(vr::WAVE_FILTER, filter)]);
     let amplitude = 1.0_f64.to_radians();
     let (start, mut sum, mut n) = (1.0, 0.0, 0);
     for k in 0..12_000 {
         let t = k as f64 * 0.1;
         run.sample(start, start + amplitude * (omega * t).sin(), 0.0);
         if k >= 6000 {
-            sum += run.out(vr::RUDDER_DEMAND).powi(2);
+            sum += run.real(vr::RUDDER_DEMAND).powi(2);
             n += 1;
         }
     }
     (
         (sum / n as f64).sqrt(),
-        run.out(vr::ESTIMATED_WAVE_FREQUENCY),
+        run.real(vr::ESTIMATED_WAVE_FREQUENCY),
     )
 }
 

@@ -6,49 +6,27 @@
 
 use crate::vr;
 use crate::PidAutopilot;
-use fmi2_export::model::Model;
+use fmi2_export::testing::Harness;
 use std::f64::consts::PI;
 
-struct Run {
-    autopilot: PidAutopilot,
-    time: f64,
-    period: f64,
+type Run = Harness<PidAutopilot>;
+
+/// An autopilot with these settings and the wave filter on or off, initialized at 0,
+/// stepped one sample per call.
+fn run(reals: &[(u32, f64)], integers: &[(u32, i32)], filter: bool) -> Run {
+    let mut run = Harness::initialized(reals, integers, &[(vr::WAVE_FILTER, filter)], 0.0);
+    run.step_size = run.real(vr::SAMPLE_PERIOD);
+    run
 }
 
-impl Run {
-    fn new(reals: &[(u32, f64)], integers: &[(u32, i32)], filter: bool) -> Self {
-        let mut autopilot = <PidAutopilot as Model>::new();
-        autopilot.set_boolean(vr::WAVE_FILTER, filter).unwrap();
-        for &(r, v) in integers {
-            autopilot.set_integer(r, v).unwrap();
-        }
-        for &(r, v) in reals {
-            autopilot.set_real(r, v).unwrap();
-        }
-        Model::initialize(&mut autopilot, 0.0).unwrap();
-        let period = autopilot.get_real(vr::SAMPLE_PERIOD).unwrap();
-        Self {
-            autopilot,
-            time: 0.0,
-            period,
-        }
-    }
+/// One sample with these inputs (samples are taken at the start of each step).
+trait Sample {
+    fn sample(&mut self, setpoint: f64, heading: f64, rudder: f64);
+}
 
+impl Sample for Run {
     fn sample(&mut self, setpoint: f64, heading: f64, rudder: f64) {
-        let a = &mut self.autopilot;
-        a.set_real(vr::HEADING_SETPOINT, setpoint).unwrap();
-        a.set_real(vr::HEADING, heading).unwrap();
-        a.set_real(vr::RUDDER_ANGLE, rudder).unwrap();
-        Model::step(a, self.time, self.period).unwrap();
-        self.time += self.period;
-    }
-
-    fn out(&self, reference: u32) -> f64 {
-        self.autopilot.get_real(reference).unwrap()
-    }
-
-    fn flag(&self, reference: u32) -> bool {
-        self.autopilot.get_boolean(reference).unwrap()
+        self.step_with(&[(vr::HEADING_SETPOINT, setpoint), (vr::HEADING, heading), (vr::RUDDER_ANGLE, rudder)]);
     }
 }
 
@@ -65,7 +43,7 @@ fn ship_model_reference_frequency_and_direction_set_the_first_demand() {
     for (k, t, wn_ref, direction, rudder) in
         [(0.2, 60.0, 0.05, 1, 0.0), (0.03, 300.0, 0.02, -1, 0.04)]
     {
-        let mut run = Run::new(
+        let mut run = run(
             &[
                 (vr::SHIP_GAIN, k),
                 (vr::SHIP_TIME_CONSTANT, t),
@@ -76,12 +54,12 @@ fn ship_model_reference_frequency_and_direction_set_the_first_demand() {
         );
         run.sample(heading + change, heading, rudder);
         let feed_forward = direction as f64 * t * wn_ref * wn_ref * change / k;
-        assert!(close(run.out(vr::FEED_FORWARD_RUDDER), feed_forward, 1e-12));
-        assert!(close(run.out(vr::INTEGRAL_RUDDER), rudder, 1e-12) || rudder == 0.0);
+        assert!(close(run.real(vr::FEED_FORWARD_RUDDER), feed_forward, 1e-12));
+        assert!(close(run.real(vr::INTEGRAL_RUDDER), rudder, 1e-12) || rudder == 0.0);
         assert!(
-            close(run.out(vr::RUDDER_DEMAND), feed_forward + rudder, 1e-12),
+            close(run.real(vr::RUDDER_DEMAND), feed_forward + rudder, 1e-12),
             "{}",
-            run.out(vr::RUDDER_DEMAND)
+            run.real(vr::RUDDER_DEMAND)
         );
     }
 }
@@ -94,7 +72,7 @@ fn ship_model_reference_frequency_and_direction_set_the_first_demand() {
 fn design_frequency_damping_ship_and_sample_period_set_the_pid_gains() {
     let (heading, eps) = (1.0, 1e-4);
     for (wn, zeta, k, t, h) in [(0.04, 0.6, 0.1, 100.0, 0.1), (0.015, 1.2, 0.05, 200.0, 0.5)] {
-        let mut run = Run::new(
+        let mut run = run(
             &[
                 (vr::DESIGN_NATURAL_FREQUENCY, wn),
                 (vr::DESIGN_DAMPING, zeta),
@@ -109,26 +87,26 @@ fn design_frequency_damping_ship_and_sample_period_set_the_pid_gains() {
         let kp = t * wn * wn / k;
         let kd = (2.0 * zeta * wn * t - 1.0) / k;
         let ki = kp * wn / 10.0;
-        assert!(close(run.out(vr::PROPORTIONAL_GAIN), kp, 1e-12));
-        assert!(close(run.out(vr::DERIVATIVE_GAIN), kd, 1e-12));
-        assert!(close(run.out(vr::INTEGRAL_GAIN), ki, 1e-12));
+        assert!(close(run.real(vr::PROPORTIONAL_GAIN), kp, 1e-12));
+        assert!(close(run.real(vr::DERIVATIVE_GAIN), kd, 1e-12));
+        assert!(close(run.real(vr::INTEGRAL_GAIN), ki, 1e-12));
         run.sample(heading, heading, 0.0);
-        assert_eq!(run.out(vr::RUDDER_DEMAND), 0.0);
+        assert_eq!(run.real(vr::RUDDER_DEMAND), 0.0);
         run.sample(heading, heading + eps, 0.0);
         let expected = -kp * eps - kd * eps / h;
         assert!(
-            close(run.out(vr::RUDDER_DEMAND), expected, 1e-9),
+            close(run.real(vr::RUDDER_DEMAND), expected, 1e-9),
             "{} vs {expected}",
-            run.out(vr::RUDDER_DEMAND)
+            run.real(vr::RUDDER_DEMAND)
         );
         run.sample(heading, heading + eps, 0.0);
         assert!(
-            close(run.out(vr::INTEGRAL_RUDDER), -ki * h * eps, 1e-9),
+            close(run.real(vr::INTEGRAL_RUDDER), -ki * h * eps, 1e-9),
             "{}",
-            run.out(vr::INTEGRAL_RUDDER)
+            run.real(vr::INTEGRAL_RUDDER)
         );
         assert!(close(
-            run.out(vr::RUDDER_DEMAND),
+            run.real(vr::RUDDER_DEMAND),
             -kp * eps - ki * h * eps,
             1e-9
         ));
@@ -153,7 +131,7 @@ fn second_order_step(xi: f64, wn: f64, t: f64) -> f64 {
 fn reference_damping_and_natural_frequency_shape_the_heading_reference() {
     let (start, change) = (1.0, -0.3);
     for (xi, wn) in [(0.6, 0.04), (1.8, 0.025)] {
-        let mut run = Run::new(
+        let mut run = run(
             &[
                 (vr::REFERENCE_DAMPING, xi),
                 (vr::REFERENCE_NATURAL_FREQUENCY, wn),
@@ -165,7 +143,7 @@ fn reference_damping_and_natural_frequency_shape_the_heading_reference() {
             run.sample(start + change, start, 0.0);
             let expected = start + change * second_order_step(xi, wn, k as f64 * 0.1);
             assert!(
-                (run.out(vr::HEADING_REFERENCE) - expected).abs() < 1e-9,
+                (run.real(vr::HEADING_REFERENCE) - expected).abs() < 1e-9,
                 "xi {xi} k {k}"
             );
         }
@@ -176,12 +154,12 @@ fn reference_damping_and_natural_frequency_shape_the_heading_reference() {
 #[test]
 fn rudder_limit_clips_the_command() {
     for limit in [0.1, 0.3] {
-        let mut run = Run::new(&[(vr::RUDDER_LIMIT, limit)], &[], false);
+        let mut run = run(&[(vr::RUDDER_LIMIT, limit)], &[], false);
         run.sample(1.0, 1.0, 0.0);
         run.sample(1.0, 1.5, 0.0);
-        assert!(run.out(vr::RUDDER_DEMAND) < -limit);
-        assert_eq!(run.out(vr::RUDDER_COMMAND), -limit);
-        assert!(run.flag(vr::RUDDER_LIMIT_REACHED));
+        assert!(run.real(vr::RUDDER_DEMAND) < -limit);
+        assert_eq!(run.real(vr::RUDDER_COMMAND), -limit);
+        assert!(run.boolean(vr::RUDDER_LIMIT_REACHED));
     }
 }
 
@@ -191,7 +169,7 @@ fn rudder_limit_clips_the_command() {
 fn off_heading_limit_and_delay_time_the_alarm() {
     let start = 1.0;
     for (limit, delay, error) in [(0.15, 3.0, 0.2), (0.25, 3.0, 0.2), (0.05, 7.5, 0.1)] {
-        let mut run = Run::new(
+        let mut run = run(
             &[
                 (vr::OFF_HEADING_LIMIT, limit),
                 (vr::OFF_HEADING_DELAY, delay),
@@ -203,7 +181,7 @@ fn off_heading_limit_and_delay_time_the_alarm() {
         let mut first_on = None;
         for k in 1..200 {
             run.sample(start, start + error, 0.0);
-            if run.flag(vr::OFF_HEADING_ALARM) && first_on.is_none() {
+            if run.boolean(vr::OFF_HEADING_ALARM) && first_on.is_none() {
                 first_on = Some(k as f64 * 0.1 - 0.1);
             }
         }
@@ -241,14 +219,14 @@ fn filter_gain(
 /// sinusoidal heading of amplitude 1 mrad at w around the setpoint, fitted over the last
 /// 400 s of 1000 s.
 fn measured_gain(w: f64, reals: &[(u32, f64)]) -> f64 {
-    let mut run = Run::new(reals, &[], true);
+    let mut run = run(reals, &[], true);
     let (start, amplitude) = (1.0, 1e-3);
     let (mut ss, mut sc, mut n) = (0.0, 0.0, 0.0);
     for k in 0..10_000 {
         let t = k as f64 * 0.1;
         run.sample(start, start + amplitude * (w * t).sin(), 0.0);
         if k >= 6000 {
-            let e = run.out(vr::FILTERED_HEADING) - run.out(vr::HEADING_REFERENCE);
+            let e = run.real(vr::FILTERED_HEADING) - run.real(vr::HEADING_REFERENCE);
             ss += e * (w * t).sin();
             sc += e * (w * t).cos();
             n += 1.0;
@@ -289,8 +267,8 @@ fn the_filter_parameters_set_the_filter_gain() {
         assert!(!close(pair[0], pair[1], 0.1), "{gains:?}");
     }
     // Without the filter the heading error reaches the law as it is.
-    let mut run = Run::new(&[], &[], false);
+    let mut run = run(&[], &[], false);
     run.sample(1.0, 1.0, 0.0);
     run.sample(1.0, 1.0 + 1e-3 * (0.5 * PI).sin(), 0.0);
-    assert!((run.out(vr::FILTERED_HEADING) - run.out(vr::HEADING_REFERENCE) - 1e-3).abs() < 1e-15);
+    assert!((run.real(vr::FILTERED_HEADING) - run.real(vr::HEADING_REFERENCE) - 1e-3).abs() < 1e-15);
 }
