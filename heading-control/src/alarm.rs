@@ -80,4 +80,31 @@ mod tests {
         assert!(!alarm.update(5, 0.1, 1.0, 0.2, 0.0));
         assert!(alarm.update(6, 0.1, 1.0, 0.2, 0.0));
     }
+
+    /// Off heading for `samples` samples in a row (the first at sample 0), then the
+    /// alarm as it stands.
+    fn alarm_after(samples: u64, sample_period: f64, delay: f64) -> bool {
+        let mut alarm = OffHeadingAlarm::default();
+        (0..samples).map(|k| alarm.update(k, sample_period, 1.0, 0.2, delay)).last().unwrap_or(false)
+    }
+
+    #[test]
+    fn the_delay_must_be_exceeded_by_more_than_a_billionth_of_a_sample() {
+        // 21 samples off: 20 sample periods of 0.1 s, 2.0 s exactly in floating point.
+        assert_eq!(20.0 * 0.1, 2.0);
+        assert!(!alarm_after(21, 0.1, 2.0), "2 s off is not more than the 2 s delay");
+        assert!(alarm_after(22, 0.1, 2.0));
+        // A delay short of 2 s by half a billionth of a sample: not yet exceeded (the
+        // tolerance), by five billionths: exceeded.
+        assert!(!alarm_after(21, 0.1, 2.0 - 0.5e-9 * 0.1));
+        assert!(alarm_after(21, 0.1, 2.0 - 5e-9 * 0.1));
+        // Short by exactly the tolerance: 2 s off equals the delay plus the tolerance,
+        // which is not more than it.
+        let delay = 2.0 - 1e-9 * 0.1;
+        assert_eq!(delay + 1e-9 * 0.1, 2.0);
+        assert!(!alarm_after(21, 0.1, delay));
+        // The tolerance is in sample periods: at 10 s samples, 5e-9 periods is 5e-8 s.
+        assert!(alarm_after(3, 10.0, 20.0 - 5e-8));
+        assert!(!alarm_after(3, 10.0, 20.0 - 0.5e-8));
+    }
 }

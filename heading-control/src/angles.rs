@@ -18,13 +18,9 @@ pub fn wrap_to_two_pi(angle: f64) -> f64 {
 /// The smallest signed angle equivalent to `angle`, in [-pi, pi):
 /// 359 deg - 1 deg -> -2 deg.
 pub fn smallest_signed_angle(angle: f64) -> f64 {
-    let shifted = wrap_to_two_pi(angle + PI) - PI;
-    // Keep the half-open interval [-pi, pi) exact at the boundary.
-    if shifted >= PI {
-        shifted - TAU
-    } else {
-        shifted
-    }
+    // wrap_to_two_pi gives at most the double below 2 pi, and that less pi is exact
+    // (Sterbenz) and below pi: the result stays in [-pi, pi) without a correction.
+    wrap_to_two_pi(angle + PI) - PI
 }
 
 /// The value of `angle` (any range) nearest to `reference` on the real line: the
@@ -60,6 +56,11 @@ mod tests {
         assert!((smallest_signed_angle(deg(350.0) - deg(10.0)) - deg(-20.0)).abs() < 1e-12);
         assert!((smallest_signed_angle(deg(-190.0)) - deg(170.0)).abs() < 1e-12);
         assert_eq!(smallest_signed_angle(PI), -PI);
+        // Just below pi (it rounds onto the wrap: -pi, the same angle to a rounding)
+        // and just below -pi: always inside [-pi, pi).
+        assert_eq!(smallest_signed_angle(PI.next_down()), -PI);
+        let below = smallest_signed_angle((-PI).next_down());
+        assert!((-PI..PI).contains(&below), "{below}");
         for x in [-20.0, -PI, -3.0, 0.0, 3.0, PI, 7.0, 1e6] {
             let s = smallest_signed_angle(x);
             assert!((-PI..PI).contains(&s), "{x} -> {s}");

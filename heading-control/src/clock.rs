@@ -77,7 +77,7 @@ impl SampleClock {
         }
         let end = time + step_size - TOLERANCE * self.sample_period;
         let first = self.next_sample;
-        let estimate = ((end - self.start_time) / self.sample_period).ceil();
+        let estimate = self.closed_form_index(end);
         if !estimate.is_finite() || estimate - first as f64 > MAX_SAMPLES_PER_STEP as f64 {
             return Err(format!(
                 "more than {MAX_SAMPLES_PER_STEP} samples of {} s in one call: use shorter communication steps",
@@ -92,6 +92,12 @@ impl SampleClock {
             next += 1;
         }
         Ok(next - first)
+    }
+
+    /// The index of the first sample at or after `end`, in closed form: exact but for
+    /// the rounding of (end - startTime) / samplePeriod, which `samples_due` corrects.
+    fn closed_form_index(&self, end: f64) -> f64 {
+        ((end - self.start_time) / self.sample_period).ceil()
     }
 
     /// Counts one sample as taken.
@@ -213,5 +219,89 @@ mod tests {
         assert!(error.contains("started at 2 s, the experiment at 0 s"), "{error}");
         let broken = SampleClock { sample_period: -0.1, ..clock.clone() };
         assert!(broken.check_restored(-0.1, 2.0, None, 0.0).unwrap_err().contains("sample period must be > 0"));
+    }
+
+    /// The samples due by their definition: those not yet taken with
+    /// t_k < time + step - TOLERANCE h, counted one by one.
+    fn counted(clock: &SampleClock, time: f64, step: f64) -> u64 {
+        let end = time + step - TOLERANCE * clock.sample_period();
+        (clock.next_sample()..).take_while(|&k| clock.sample_time(k) < end).count() as u64
+    }
+
+    #[test]
+    fn samples_due_is_the_count_by_definition_at_and_around_every_instant() {
+        let mut checked = 0;
+        for (start, h) in [(0.0, 0.1), (3.0, 0.1), (-2.0, 0.25), (0.1, 1.0 / 3.0), (1e5, 0.01), (7.7, 0.3)] {
+            let mut clock = SampleClock::new(start, h).unwrap();
+            assert_eq!(clock.sample_period(), h);
+            for taken in [0_u64, 1, 7, 150] {
+                while clock.next_sample() < taken {
+                    clock.advance();
+                }
+                let time = clock.next_sample_time();
+                for k in 0..40_u64 {
+                    // Steps that end on, and one to three doubles either side of, the
+                    // point where sample `taken + k` becomes due.
+                    let exact = clock.sample_time(taken + k) + TOLERANCE * h - time;
+                    let mut below = exact;
+                    let mut above = exact;
+                    for _ in 0..3 {
+                        below = below.next_down();
+                        above = above.next_up();
+                        for step in [below, exact, above] {
+                            if step >= 0.0 {
+                                assert_eq!(clock.samples_due(time, step).unwrap(), counted(&clock, time, step), "{start} {h} {taken} {step}");
+                                checked += 1;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(checked > 2000, "{checked}");
+    }
+
+    #[test]
+    fn the_closed_form_index_is_exact_to_one_sample() {
+        for (start, h) in [(0.0, 0.1), (-2.0, 0.25), (1e5, 0.01)] {
+            let clock = SampleClock::new(start, h).unwrap();
+            for k in [0_u64, 1, 10, 12_345, 10_000_000] {
+                for end in [clock.sample_time(k), clock.sample_time(k) + 0.5 * h] {
+                    let index = clock.closed_form_index(end);
+                    let exact = (0..).find(|&j| clock.sample_time(j) >= end).unwrap_or(0) as f64;
+                    assert!((index - exact).abs() <= 1.0, "{start} {h} {k}: {index} vs {exact}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_restored_clock_is_checked_within_the_rounding_it_is_given() {
+        let mut clock = SampleClock::new(2.0, 0.1).unwrap();
+        for _ in 0..5 {
+            clock.advance();
+        }
+        let h = 0.1;
+        // The communication point at which sample 4 (2.4 s) is exactly on the edge of
+        // being due: time - TOLERANCE h == t_4. A step to it does not take sample 4,
+        // so five samples are one too many there, unless rounding allows for it.
+        let mut edge = clock.sample_time(4) + TOLERANCE * h;
+        while edge - TOLERANCE * h < clock.sample_time(4) {
+            edge = edge.next_up();
+        }
+        while (edge.next_down() - TOLERANCE * h) >= clock.sample_time(4) {
+            edge = edge.next_down();
+        }
+        let due_at_edge = edge - TOLERANCE * h;
+        if due_at_edge == clock.sample_time(4) {
+            assert!(clock.check_restored(h, 2.0, Some(edge), 0.0).is_err(), "sample 4 is not due at the edge");
+        }
+        let rounding = 1e-9;
+        // Within the rounding either side of the edges: accepted; beyond it: refused.
+        assert_eq!(clock.check_restored(h, 2.0, Some(2.4 + TOLERANCE * h + 0.5 * rounding), rounding), Ok(()));
+        assert_eq!(clock.check_restored(h, 2.0, Some(2.4 + TOLERANCE * h - 0.5 * rounding), rounding), Ok(()));
+        assert!(clock.check_restored(h, 2.0, Some(2.4 + TOLERANCE * h - 2.0 * rounding), rounding).is_err());
+        assert_eq!(clock.check_restored(h, 2.0, Some(2.5 + TOLERANCE * h + 0.5 * rounding), rounding), Ok(()));
+        assert!(clock.check_restored(h, 2.0, Some(2.5 + TOLERANCE * h + 2.0 * rounding), rounding).is_err());
     }
 }
