@@ -98,8 +98,8 @@ mod tests {
             let model = ReferenceModel::new(1.0, wn, h);
             let mut state = ReferenceState::at_rest(0.0);
             for k in 1..=(400.0 / h) as usize {
-                state = model.advance(&state, 1.0);
-                let (heading, rate) = critically_damped_step(wn, k as f64 * h, 1.0);
+                state = model.advance(&state, 0.35);
+                let (heading, rate) = critically_damped_step(wn, k as f64 * h, 0.35);
                 assert!((state.heading - heading).abs() < 1e-12, "h = {h}, k = {k}");
                 assert!((state.rate - rate).abs() < 1e-13, "h = {h}, k = {k}");
             }
@@ -131,8 +131,8 @@ mod tests {
         let model = ReferenceModel::new(1.0, 0.03, 0.1);
         let mut state = ReferenceState::at_rest(2.0);
         for _ in 0..20_000 {
-            state = model.advance(&state, -1.0);
+            state = model.advance(&state, -2.5);
         }
-        assert!((state.heading + 1.0).abs() < 1e-9 && state.rate.abs() < 1e-10);
+        assert!((state.heading + 2.5).abs() < 1e-9 && state.rate.abs() < 1e-10);
     }
 }

@@ -32,10 +32,6 @@ impl SquareMatrix {
         m
     }
 
-    pub fn dimension(&self) -> usize {
-        self.n
-    }
-
     pub fn get(&self, row: usize, column: usize) -> f64 {
         self.entries[row * self.n + column]
     }
@@ -88,11 +84,8 @@ impl SquareMatrix {
             norm.is_finite(),
             "matrix exponential of a non-finite matrix"
         );
-        let squarings = if norm > 0.5 {
-            (norm / 0.5).log2().ceil() as i32
-        } else {
-            0
-        };
+        // None when the norm is within 1/2 already (log2 <= 0, or -inf for a zero matrix).
+        let squarings = (norm / 0.5).log2().ceil().max(0.0) as i32;
         let scaled = self.scaled(0.5_f64.powi(squarings));
         let mut sum = Self::identity(self.n);
         let mut term = Self::identity(self.n);
