@@ -123,7 +123,7 @@ pub fn check_steps_and_serializes<M: Model>(step_size: f64, steps: usize) {
 /// Values of a numeric parameter that break the rules of its model description
 /// (`min`, `max`, `Rule`): NaN, just outside each bound (the bound itself where it is
 /// exclusive), and the excluded value; for an Integer only those it can hold.
-fn breaking_values(variable: &fmi2_description::Variable) -> Vec<f64> {
+pub fn breaking_values(variable: &fmi2_description::Variable) -> Vec<f64> {
     let bounds = variable.bounds();
     let mut values = Vec::new();
     if variable.base_type == BaseType::Real {

@@ -159,3 +159,44 @@ fn the_harness_sets_initializes_and_steps_from_the_time_reached() {
 fn the_harness_names_a_setting_the_model_refuses() {
     testing::Harness::<Faulty<0>>::initialized(&[], &[(0, 0)], &[], 0.1);
 }
+
+/// The values `check_parameter_rules` tries, for each kind of rule.
+#[test]
+fn the_breaking_values_break_each_rule_and_only_those() {
+    let description = fmi2_description::parse(
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="Rules" guid="x">
+  <CoSimulation modelIdentifier="Rules"/>
+  <VendorAnnotations><Tool name="fmi2-export"><Rules>
+    <Rule variable="open" minExclusive="true" maxExclusive="true"/>
+    <Rule variable="direction" excluded="0"/>
+  </Rules></Tool></VendorAnnotations>
+  <ModelVariables>
+    <ScalarVariable name="closed" valueReference="0" causality="parameter" variability="fixed"><Real start="1" min="0.5" max="2000"/></ScalarVariable>
+    <ScalarVariable name="open" valueReference="1" causality="parameter" variability="fixed"><Real start="1" min="0" max="3"/></ScalarVariable>
+    <ScalarVariable name="free" valueReference="2" causality="parameter" variability="fixed"><Real start="1"/></ScalarVariable>
+    <ScalarVariable name="direction" valueReference="0" causality="parameter" variability="fixed"><Integer start="1" min="-1" max="1"/></ScalarVariable>
+    <ScalarVariable name="count" valueReference="1" causality="parameter" variability="fixed"><Integer start="1" min="-2147483648"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure/>
+</fmiModelDescription>"#,
+    )
+    .unwrap();
+    let values = |name: &str| {
+        let v = description.variables.iter().find(|v| v.name == name).unwrap();
+        let values = testing::breaking_values(v);
+        for &x in &values {
+            assert!(v.check_number(x).is_err(), "{name}: {x} keeps the rules");
+        }
+        values
+    };
+    let closed = values("closed");
+    assert!(closed[0].is_nan());
+    // Just outside each inclusive bound, by a thousandth of the bound (at least 1e-3).
+    assert_eq!(closed[1..], [0.5 - 1e-3, 2000.0 + 2.0]);
+    assert_eq!(values("open")[1..], [0.0, 3.0]);
+    assert_eq!(values("free").len(), 1);
+    // An Integer: one past each bound, the excluded value, no NaN.
+    assert_eq!(values("direction"), [-2.0, 2.0, 0.0]);
+    // A bound at the end of the Integer range has no value past it.
+    assert!(values("count").is_empty());
+}
