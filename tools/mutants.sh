@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Mutation testing (issue 14) with cargo-mutants 27 over the crates of the FMUs:
-# fmi2-description, fmi2-export, fmu-ship, fmu-autopilot, fmu-pid-autopilot,
-# heading-control (.cargo/mutants.toml: what is examined and the equivalent mutants
+# fmi2-description, fmi2-sys, fmi2-export, fmi2-host, fmu-ship, fmu-autopilot,
+# fmu-pid-autopilot, heading-control (.cargo/mutants.toml: what is examined and the equivalent mutants
 # excluded, each with its reason). Results in target/mutants/<crate>[-<k>of<n>]/.
 #
 #   cargo install --locked cargo-mutants --version '^27'   # once
 #   bash tools/mutants.sh                          # every crate, whole (hours: ~3,500 mutants)
 #   bash tools/mutants.sh fmu-ship 3/8             # one crate, shard 3 of 8 (0-based k/n)
-#   bash tools/mutants.sh fmi2-export - -f fmi2-export/src/host.rs   # extra cargo-mutants args
+#   bash tools/mutants.sh fmi2-host - -f fmi2-host/src/log.rs   # extra cargo-mutants args
 #
 # MUTANTS_JOBS (default 1) mutants built at once; CARGO_BUILD_JOBS (default 1) per build.
 # Each crate is tested with its own tests (-p); the FMPy suite is not run per mutant.
@@ -22,7 +22,7 @@ if ! cargo mutants --version >/dev/null 2>&1; then
 fi
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-1}"
 jobs="${MUTANTS_JOBS:-1}"
-crates=(fmi2-description fmi2-export fmu-ship fmu-autopilot fmu-pid-autopilot heading-control)
+crates=(fmi2-description fmi2-sys fmi2-export fmi2-host fmu-ship fmu-autopilot fmu-pid-autopilot heading-control)
 if [ $# -ge 1 ]; then
     crates=("$1")
 fi

@@ -39,14 +39,7 @@ const UNBUILDABLE: [(&str, &str); 1] = [(
 
 /// The platform of the machine we build on.
 pub fn host_platform() -> Result<Platform, String> {
-    let folder = match (std::env::consts::OS, std::env::consts::ARCH) {
-        ("linux", "x86_64") => "linux64",
-        ("linux", "x86") => "linux32",
-        ("windows", "x86_64") => "win64",
-        ("windows", "x86") => "win32",
-        ("macos", "x86_64") | ("macos", "aarch64") => "darwin64",
-        (os, arch) => return Err(format!("FMI 2.0 defines no platform folder for {os} on {arch}")),
-    };
+    let folder = fmi2_host::platform_folder()?;
     let os = match std::env::consts::OS {
         "windows" => "windows",
         "macos" => "macos",
@@ -68,11 +61,7 @@ impl Platform {
 
     /// The shared-library extension FMI 2.0 expects on this platform.
     pub fn library_extension(&self) -> &'static str {
-        match self.os {
-            "windows" => "dll",
-            "macos" => "dylib",
-            _ => "so",
-        }
+        fmi2_host::library_extension(self.os)
     }
 
     /// `binaries/<folder>/<modelIdentifier>.<extension>` inside the archive.

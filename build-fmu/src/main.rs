@@ -74,8 +74,8 @@ fn run() -> Result<(), String> {
         let notes_path = fmu_crate.documentation_path();
         let notes = std::fs::read_to_string(&notes_path)
             .map_err(|e| format!("cannot read {}: {e}", notes_path.display()))?;
-        let xml = package::write_fmu(&template, &notes, model_identifier, &libraries, &fmu_path)?;
-        check::check_fmu(&fmu_path, &xml, model_identifier, &platforms)?;
+        package::write_fmu(&template, &notes, model_identifier, &libraries, &fmu_path)?;
+        check::check_fmu(&fmu_path, model_identifier, &platforms)?;
         let folders: Vec<&str> = platforms.iter().map(|p| p.folder).collect();
         println!("build-fmu: {} ok ({})", fmu_path.display(), folders.join(", "));
     }

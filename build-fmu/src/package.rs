@@ -22,15 +22,15 @@ pub fn fill_template(template: &str) -> Result<String, String> {
         .replace("@GENERATION_DATE@", &timestamp::generation_date()))
 }
 
-/// Writes the archive with the binary of every platform in `libraries`; returns the
-/// packaged model description, which is the same whatever the platforms.
+/// Writes the archive with the packaged model description (the same whatever the
+/// platforms) and the binary of every platform in `libraries`.
 pub fn write_fmu(
     template: &str,
     notes: &str,
     model_identifier: &str,
     libraries: &[(Platform, PathBuf)],
     fmu_path: &Path,
-) -> Result<String, String> {
+) -> Result<(), String> {
     let xml = fill_template(template)?;
     let description = fmi2_description::parse(&xml).map_err(|e| e.to_string())?;
     if description.model_identifier != model_identifier {
@@ -39,7 +39,7 @@ pub fn write_fmu(
             description.model_identifier
         ));
     }
-    let mut entries: Vec<(String, Vec<u8>)> = vec![("modelDescription.xml".into(), xml.clone().into_bytes())];
+    let mut entries: Vec<(String, Vec<u8>)> = vec![("modelDescription.xml".into(), xml.into_bytes())];
     for (platform, library) in libraries {
         let binary = std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
         entries.push((platform.archive_entry(model_identifier), binary));
@@ -58,7 +58,7 @@ pub fn write_fmu(
             .map_err(|e| format!("cannot write {name} into {}: {e}", fmu_path.display()))?;
     }
     archive.finish().map_err(|e| format!("cannot finish {}: {e}", fmu_path.display()))?;
-    Ok(xml)
+    Ok(())
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 //! rudderCommand -> ship, ship step (Gauss-Seidel, autopilot first). Value references
 //! are looked up once, so a step is 6 FMI calls.
 
-use crate::host::Slave;
+use fmi2_host::Slave;
 use fmi2_export::ffi::*;
 
 pub struct ClosedLoop {

@@ -7,11 +7,10 @@
 //! legal call must return fmi2OK. Used by the `platform_check` program, which runs
 //! natively and, cross-compiled for Windows, under Wine against the win64 binaries.
 
-use crate::fmu_file::LoadedFmu;
-use crate::host::Slave;
+use fmi2_host::{LoadedFmu, LogRecorder, Slave};
 use fmi2_description::{BaseType, Causality, Variability};
 use fmi2_export::ffi::*;
-use std::ffi::{CStr, CString};
+use std::ffi::CString;
 
 /// Counts the checks that passed; the first failure ends the run with what went wrong.
 #[derive(Default)]
@@ -137,8 +136,8 @@ fn bad_references(checks: &mut Checks, slave: &mut Slave) -> Outcome {
 
 /// fmi2Instantiate refuses a wrong GUID, Model Exchange and a NULL name with NULL.
 fn bad_instantiation(checks: &mut Checks, fmu: &LoadedFmu) -> Outcome {
-    let log = crate::host::Log::default();
-    let functions = crate::host::callbacks(&log);
+    let log = LogRecorder::default();
+    let functions = log.callbacks();
     let name = CString::new("bad").unwrap();
     let guid = CString::new(fmu.description.guid.clone()).unwrap();
     let wrong_guid = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
@@ -167,8 +166,7 @@ fn bad_instantiation(checks: &mut Checks, fmu: &LoadedFmu) -> Outcome {
 pub fn check_fmu(fmu: &LoadedFmu) -> Result<usize, String> {
     let mut checks = Checks::default();
     let id = fmu.description.model_identifier.clone();
-    let text = |p: *const std::os::raw::c_char| unsafe { CStr::from_ptr(p).to_string_lossy().into_owned() };
-    if text((fmu.api.fmi2GetTypesPlatform)()) != "default" || text((fmu.api.fmi2GetVersion)()) != "2.0" {
+    if fmu.api.types_platform() != "default" || fmu.api.version() != "2.0" {
         return Err(format!("{id}: fmi2GetTypesPlatform must be \"default\" and fmi2GetVersion \"2.0\""));
     }
     bad_instantiation(&mut checks, fmu)?;

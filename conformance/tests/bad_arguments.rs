@@ -5,8 +5,7 @@
 //! equal) and keeps working.
 
 use fmi2_export::ffi::*;
-use fmu_conformance::fmu_file::{linked_ship, LoadedFmu};
-use fmu_conformance::host::callbacks;
+use fmu_conformance::fmu_file::{linked_ship, LoadedFmu, Packaged};
 use fmu_conformance::{Log, Slave};
 use std::ffi::CString;
 
@@ -195,7 +194,7 @@ fn bad_steps_and_experiments_are_refused_and_stepping_continues() {
 fn instantiate_refuses_bad_arguments_with_a_line_and_returns_null() {
     let (api, description) = linked_ship();
     let log = Log::default();
-    let f = callbacks(&log);
+    let f = log.callbacks();
     let name = CString::new("ship").unwrap();
     let empty = CString::new("").unwrap();
     let guid = CString::new(description.guid.clone()).unwrap();

@@ -8,8 +8,7 @@
 
 use fmi2_export::ffi::*;
 use fmi2_export::{abi, Model};
-use fmu_conformance::fmu_file::{linked_ship, LoadedFmu};
-use fmu_conformance::host::callbacks;
+use fmu_conformance::fmu_file::{linked_ship, LoadedFmu, Packaged};
 use fmu_conformance::{Log, Slave};
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
@@ -142,7 +141,7 @@ fn an_older_format_version_and_another_build_are_refused_even_when_sealed() {
 #[test]
 fn states_of_another_fmu_are_refused_as_bytes_and_as_pointers() {
     let log = Log::default();
-    let f = callbacks(&log);
+    let f = log.callbacks();
     let name = CString::new("tank").unwrap();
     let guid = CString::new(fmi2_description::guid_of_template(XML)).unwrap();
     let tank = unsafe { abi::instantiate::<Tank>(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &f, 0, 0) };

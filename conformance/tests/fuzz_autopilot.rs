@@ -9,7 +9,7 @@
 
 use fmi2_description::BaseType;
 use fmi2_export::ffi::fmi2Status;
-use fmu_conformance::fmu_file::LoadedFmu;
+use fmu_conformance::fmu_file::{LoadedFmu, Packaged};
 use fmu_conformance::rng::Rng;
 use fmu_conformance::Slave;
 use std::time::{Duration, Instant};

@@ -4,7 +4,7 @@
 //! alteration of a serialized state refused or stepped without hanging.
 
 use fmi2_export::ffi::fmi2Status;
-use fmu_conformance::fmu_file::LoadedFmu;
+use fmu_conformance::fmu_file::{LoadedFmu, Packaged};
 use fmu_conformance::Slave;
 
 const ERROR: fmi2Status = fmi2Status::fmi2Error;

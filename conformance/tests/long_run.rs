@@ -7,7 +7,7 @@
 
 use fmi2_export::ffi::fmi2Status;
 use fmu_conformance::closed_loop::ClosedLoop;
-use fmu_conformance::fmu_file::{linked_ship, LoadedFmu};
+use fmu_conformance::fmu_file::{linked_ship, LoadedFmu, Packaged};
 use fmu_conformance::statistics::{window, WindowStatistics};
 use fmu_conformance::Slave;
 use std::f64::consts::PI;

@@ -8,14 +8,13 @@
 //! There is no global state: every instance owns all it uses.
 
 // The narrow public surface: what a model needs (`Model`, `Restored`, the export macro,
-// the rules of its XML, `testing`), what a host in this workspace needs (`ffi`, `host`,
-// the serialized-state frame), and `abi`, which the macro expands into. The state
+// the rules of its XML, `testing`), what a host in this workspace needs (`ffi`, the C
+// types of the `fmi2-sys` crate, and the serialized-state frame; the host itself is the
+// `fmi2-host` crate), and `abi`, which the macro expands into. The state
 // machine, value checks, logger and FMU-state registry are the layer's own.
 pub mod abi;
 mod call;
 mod export;
-pub mod ffi;
-pub mod host;
 mod instance;
 mod logger;
 mod machine;
@@ -23,6 +22,8 @@ pub mod model;
 mod snapshot;
 pub mod testing;
 mod values;
+
+pub use fmi2_sys as ffi;
 
 pub use call::{CallError, CallResult};
 pub use fmi2_description::{Bounds, Rule};

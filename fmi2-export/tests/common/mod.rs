@@ -4,7 +4,7 @@
 #![allow(dead_code)]
 
 use fmi2_export::ffi::*;
-use fmi2_export::host::LogRecorder;
+use fmi2_host::LogRecorder;
 use fmi2_export::{abi, Model, Restored};
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;

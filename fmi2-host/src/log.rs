@@ -1,13 +1,13 @@
-//! For Rust code that hosts an FMU (build-fmu's check, the conformance crate, the
-//! tests): the logger callback of `fmi2CallbackFunctions` from a plain Rust function,
-//! and a recorder of every line an FMU logs.
+//! The logger callback of `fmi2CallbackFunctions` from a plain Rust function, and a
+//! recorder of every line an FMU logs: what every host here (build-fmu's check, the
+//! conformance crate, fmi2-export's tests, [`crate::Slave`]) hands an FMU.
 //!
 //! The C logger is variadic, and stable Rust cannot define a variadic function. The
 //! FMUs of this workspace call the logger with exactly five arguments and no variadic
-//! ones (see `logger`), which a non-variadic C callee receives alike on the ABIs FMI
+//! ones (see fmi2-export's `logger` module), which a non-variadic C callee receives alike on the ABIs FMI
 //! targets, so a five-argument function can stand in for it when hosting them.
 
-use crate::ffi::{fmi2CallbackFunctions, fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, fmi2String};
+use fmi2_sys::{fmi2CallbackFunctions, fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, fmi2String};
 use std::ffi::CStr;
 use std::sync::Mutex;
 
@@ -83,6 +83,18 @@ impl LogRecorder {
     }
 }
 
+/// A C string from the FMU, as Rust text (invalid UTF-8 replaced); empty for NULL.
+///
+/// # Safety
+/// `p` is NULL or points at a NUL-terminated string.
+pub(crate) unsafe fn text(p: *const std::os::raw::c_char) -> String {
+    if p.is_null() {
+        String::new()
+    } else {
+        CStr::from_ptr(p).to_string_lossy().into_owned()
+    }
+}
+
 unsafe extern "C" fn record(
     environment: fmi2ComponentEnvironment,
     instance: fmi2String,
@@ -93,13 +105,6 @@ unsafe extern "C" fn record(
     // SAFETY: the environment is the recorder of `LogRecorder::callbacks`; the strings
     // are NUL-terminated or NULL.
     let recorder = &*(environment as *const LogRecorder);
-    let text = |p: fmi2String| {
-        if p.is_null() {
-            String::new()
-        } else {
-            CStr::from_ptr(p).to_string_lossy().into_owned()
-        }
-    };
     let line = LoggedLine { instance: text(instance), status, category: text(category), message: text(message) };
     if let Ok(mut lines) = recorder.lines.lock() {
         lines.push(line);

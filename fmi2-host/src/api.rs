@@ -1,8 +1,9 @@
-//! The FMI 2.0 Co-Simulation functions as a table of C function pointers, from the
-//! linked NomotoShip or from a shared library loaded at run time.
+//! The FMI 2.0 Co-Simulation functions as a table of C function pointers, from a shared
+//! library loaded at run time ([`Fmi2Api::load`]) or from an FMU crate linked into the
+//! process ([`linked_fmi2_api!`]), so one host drives both the same way.
 #![allow(non_snake_case)]
 
-use fmi2_export::ffi::*;
+use fmi2_sys::*;
 use std::os::raw::c_char;
 use std::path::Path;
 use std::sync::Arc;
@@ -70,79 +71,91 @@ pub struct Fmi2Api {
     pub fmi2GetIntegerStatus: StatusQuery<fmi2Integer>,
     pub fmi2GetBooleanStatus: StatusQuery<fmi2Boolean>,
     pub fmi2GetStringStatus: StatusQuery<fmi2String>,
-    /// Keeps a loaded library mapped as long as any copy of the table lives.
-    _library: Option<Arc<libloading::Library>>,
+    /// Keeps a loaded library mapped as long as any copy of the table lives; `None` for
+    /// functions linked into this process. Public only for [`linked_fmi2_api!`].
+    #[doc(hidden)]
+    pub library: Option<Arc<libloading::Library>>,
 }
 
-macro_rules! table {
-    ($get:ident, $library:expr) => {
-        Fmi2Api {
-            fmi2GetTypesPlatform: $get!(fmi2GetTypesPlatform),
-            fmi2GetVersion: $get!(fmi2GetVersion),
-            fmi2SetDebugLogging: $get!(fmi2SetDebugLogging),
-            fmi2Instantiate: $get!(fmi2Instantiate),
-            fmi2FreeInstance: $get!(fmi2FreeInstance),
-            fmi2SetupExperiment: $get!(fmi2SetupExperiment),
-            fmi2EnterInitializationMode: $get!(fmi2EnterInitializationMode),
-            fmi2ExitInitializationMode: $get!(fmi2ExitInitializationMode),
-            fmi2Terminate: $get!(fmi2Terminate),
-            fmi2Reset: $get!(fmi2Reset),
-            fmi2GetReal: $get!(fmi2GetReal),
-            fmi2GetInteger: $get!(fmi2GetInteger),
-            fmi2GetBoolean: $get!(fmi2GetBoolean),
-            fmi2GetString: $get!(fmi2GetString),
-            fmi2SetReal: $get!(fmi2SetReal),
-            fmi2SetInteger: $get!(fmi2SetInteger),
-            fmi2SetBoolean: $get!(fmi2SetBoolean),
-            fmi2SetString: $get!(fmi2SetString),
-            fmi2GetFMUstate: $get!(fmi2GetFMUstate),
-            fmi2SetFMUstate: $get!(fmi2SetFMUstate),
-            fmi2FreeFMUstate: $get!(fmi2FreeFMUstate),
-            fmi2SerializedFMUstateSize: $get!(fmi2SerializedFMUstateSize),
-            fmi2SerializeFMUstate: $get!(fmi2SerializeFMUstate),
-            fmi2DeSerializeFMUstate: $get!(fmi2DeSerializeFMUstate),
-            fmi2GetDirectionalDerivative: $get!(fmi2GetDirectionalDerivative),
-            fmi2SetRealInputDerivatives: $get!(fmi2SetRealInputDerivatives),
-            fmi2GetRealOutputDerivatives: $get!(fmi2GetRealOutputDerivatives),
-            fmi2DoStep: $get!(fmi2DoStep),
-            fmi2CancelStep: $get!(fmi2CancelStep),
-            fmi2GetStatus: $get!(fmi2GetStatus),
-            fmi2GetRealStatus: $get!(fmi2GetRealStatus),
-            fmi2GetIntegerStatus: $get!(fmi2GetIntegerStatus),
-            fmi2GetBooleanStatus: $get!(fmi2GetBooleanStatus),
-            fmi2GetStringStatus: $get!(fmi2GetStringStatus),
-            _library: $library,
-        }
+/// Calls `$callback!($argument; <the 34 function names>)`: the one list of the
+/// functions FMI 2.0 Co-Simulation defines, from which the table, the symbol names
+/// and both ways of filling the table are made.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __with_fmi2_functions {
+    ([$($callback:tt)+], $argument:tt) => {
+        $($callback)+!($argument;
+            fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
+            fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode fmi2Terminate
+            fmi2Reset fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal
+            fmi2SetInteger fmi2SetBoolean fmi2SetString fmi2GetFMUstate fmi2SetFMUstate
+            fmi2FreeFMUstate fmi2SerializedFMUstateSize fmi2SerializeFMUstate fmi2DeSerializeFMUstate
+            fmi2GetDirectionalDerivative fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives
+            fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus
+            fmi2GetBooleanStatus fmi2GetStringStatus)
     };
 }
 
-impl Fmi2Api {
-    /// NomotoShip's exported functions, linked into this process (the same code as the
-    /// shared library inside NomotoShip.fmu).
-    pub fn linked_ship() -> Fmi2Api {
-        use fmu_ship::fmi2_functions as f;
-        macro_rules! linked {
-            ($name:ident) => {
-                f::$name
-            };
-        }
-        table!(linked, None)
-    }
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __linked_table {
+    ($module:ident; $($name:ident)*) => {
+        $crate::Fmi2Api { $($name: $module::$name,)* library: None }
+    };
+}
 
-    /// The functions of a shared library (the binary of an FMU).
+/// The [`Fmi2Api`] of an FMU crate linked into this process, from the module its
+/// `export_fmi2!` wrote (`fmu_ship::fmi2_functions`): the very code of the FMU's shared
+/// library, without unpacking an archive, for tests that call the C functions directly.
+#[macro_export]
+macro_rules! linked_fmi2_api {
+    ($($module:ident)::+) => {{
+        use $($module)::+ as linked_functions;
+        $crate::__with_fmi2_functions!([$crate::__linked_table], linked_functions)
+    }};
+}
+
+macro_rules! symbol_names {
+    ($unused:tt; $($name:ident)*) => {
+        [$(stringify!($name)),*]
+    };
+}
+
+/// The name of every function FMI 2.0 Co-Simulation defines, which an FMU's binary must
+/// export (build-fmu checks a cross-compiled DLL's export table against it).
+pub const SYMBOLS: [&str; 34] = __with_fmi2_functions!([symbol_names], ());
+
+impl Fmi2Api {
+    /// The functions of a shared library (the binary of an FMU); an error names the
+    /// first function it does not export.
     ///
     /// # Safety
     /// Loading a library runs its initializers; it must be an FMI 2.0 binary.
     pub unsafe fn load(path: &Path) -> Result<Fmi2Api, String> {
         let library = libloading::Library::new(path).map_err(|e| format!("cannot load {}: {e}", path.display()))?;
         macro_rules! loaded {
-            ($name:ident) => {
-                *library
-                    .get(concat!(stringify!($name), "\0").as_bytes())
-                    .map_err(|e| format!("{} does not export {}: {e}", path.display(), stringify!($name)))?
+            ($unused:tt; $($name:ident)*) => {
+                Fmi2Api {
+                    $($name: *library
+                        .get(concat!(stringify!($name), "\0").as_bytes())
+                        .map_err(|e| format!("{} does not export {}: {e}", path.display(), stringify!($name)))?,)*
+                    library: None,
+                }
             };
         }
-        let api = table!(loaded, None);
-        Ok(Fmi2Api { _library: Some(Arc::new(library)), ..api })
+        let api = __with_fmi2_functions!([loaded], ());
+        Ok(Fmi2Api { library: Some(Arc::new(library)), ..api })
+    }
+
+    /// What `fmi2GetVersion` returns ("2.0" for FMI 2.0).
+    pub fn version(&self) -> String {
+        // SAFETY: the function takes no argument and returns a static C string.
+        unsafe { crate::log::text((self.fmi2GetVersion)()) }
+    }
+
+    /// What `fmi2GetTypesPlatform` returns ("default" for the standard's types).
+    pub fn types_platform(&self) -> String {
+        // SAFETY: as for `version`.
+        unsafe { crate::log::text((self.fmi2GetTypesPlatform)()) }
     }
 }

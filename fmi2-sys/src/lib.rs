@@ -1,5 +1,11 @@
 //! The C types of the FMI 2.0 headers (`fmi2TypesPlatform.h`, `fmi2FunctionTypes.h`),
 //! spelled as the standard spells them.
+//!
+//! A crate of its own, with no dependencies, because both sides of the C ABI need the
+//! same types: the export layer (`fmi2-export`, which re-exports this crate as
+//! `fmi2_export::ffi`, so FMU crates name them from there) and the host crate
+//! (`fmi2-host`) that loads FMUs, which fmi2-export's own tests use; one crate holding
+//! both would make those tests a dependency cycle.
 
 #![allow(non_camel_case_types, non_upper_case_globals, non_snake_case)]
 
