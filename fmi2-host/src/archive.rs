@@ -78,3 +78,70 @@ impl LoadedFmu {
         Ok(LoadedFmu { api: api?, description: Arc::new(description), archive: archive.to_path_buf() })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Write;
+
+    /// A zip archive at a fresh path of its own holding `entries`.
+    fn archive_with(name: &str, entries: &[(&str, &[u8])]) -> PathBuf {
+        let folder = std::env::temp_dir().join(format!("fmi2-host-test-{}-{name}", std::process::id()));
+        std::fs::create_dir_all(&folder).unwrap();
+        let path = folder.join(format!("{name}.fmu"));
+        let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+        for (entry, bytes) in entries {
+            zip.start_file(*entry, zip::write::SimpleFileOptions::default()).unwrap();
+            zip.write_all(bytes).unwrap();
+        }
+        zip.finish().unwrap();
+        path
+    }
+
+    const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Empty" guid="{1}">
+  <CoSimulation modelIdentifier="Empty"/>
+  <ModelVariables/>
+</fmiModelDescription>"#;
+
+    #[test]
+    #[cfg(all(target_os = "linux", target_arch = "x86_64"))]
+    fn this_machine_is_linux64_with_so_binaries() {
+        assert_eq!(platform_folder(), Ok("linux64"));
+        assert_eq!(binary_entry("NomotoShip"), Ok("binaries/linux64/NomotoShip.so".to_string()));
+    }
+
+    #[test]
+    fn each_os_has_the_extension_of_the_standard() {
+        assert_eq!(library_extension("windows"), "dll");
+        assert_eq!(library_extension("macos"), "dylib");
+        assert_eq!(library_extension("linux"), "so");
+    }
+
+    #[test]
+    fn an_entry_is_read_back_and_what_is_missing_is_named() {
+        let path = archive_with("entries", &[("a.txt", b"alpha"), ("b/c.bin", &[0, 1, 2])]);
+        assert_eq!(read_entry(&path, "a.txt").unwrap(), b"alpha");
+        assert_eq!(read_entry(&path, "b/c.bin").unwrap(), [0, 1, 2]);
+        assert!(read_entry(&path, "d.txt").unwrap_err().contains("has no d.txt"));
+        let not_zip = path.with_extension("txt");
+        std::fs::write(&not_zip, "plain text").unwrap();
+        assert!(read_entry(&not_zip, "a.txt").unwrap_err().contains("is not a zip archive"));
+        assert!(read_entry(&path.with_extension("none"), "a.txt").unwrap_err().starts_with("cannot open"));
+    }
+
+    /// Each missing or broken part of an archive is an error that names it (the success
+    /// path: build-fmu's check and the conformance tests, on the packaged FMUs).
+    #[test]
+    fn an_archive_without_a_loadable_binary_is_refused_naming_what_is_wrong() {
+        let error = |path: PathBuf| LoadedFmu::open(&path).err().expect("refused");
+        assert!(error(archive_with("nothing", &[])).contains("has no modelDescription.xml"));
+        assert!(error(archive_with("latin1", &[("modelDescription.xml", &[0xe9])])).contains("is not UTF-8"));
+        assert!(error(archive_with("bad-xml", &[("modelDescription.xml", b"<fmiModelDescription")])).contains("bad-xml.fmu: "));
+        let no_binary = error(archive_with("no-binary", &[("modelDescription.xml", XML.as_bytes())]));
+        assert!(no_binary.contains(&format!("has no {}", binary_entry("Empty").unwrap())), "{no_binary}");
+        let entry = binary_entry("Empty").unwrap();
+        let garbage = error(archive_with("garbage", &[("modelDescription.xml", XML.as_bytes()), (&entry, b"not a library")]));
+        assert!(garbage.starts_with("cannot load "), "{garbage}");
+    }
+}
