@@ -245,3 +245,16 @@ fn check_and_expect_ok_pass_only_fmi2ok() {
     assert_eq!(expect_ok(fmi2OK, "fmi2DoStep"), Ok(()));
     assert_eq!(expect_ok(fmi2Error, "fmi2DoStep").unwrap_err(), "fmi2DoStep returned fmi2Error");
 }
+
+/// Dropping a slave frees its instance: with logging on, fmi2FreeInstance logs into the
+/// recorder the instance was given, taken out of the slave before the drop.
+#[test]
+fn dropping_a_slave_frees_its_instance() {
+    let (api, description) = integrator();
+    let mut s = Slave::try_new(&api, &description, "dropped", true).expect("instance");
+    let log = std::mem::take(&mut s.log);
+    drop(s);
+    let lines = log.take();
+    assert_eq!(lines.len(), 1, "{lines:?}");
+    assert!(lines[0].message.contains("fmi2FreeInstance"), "{lines:?}");
+}
