@@ -39,7 +39,9 @@ pub fn check_fmu(fmu_path: &Path, model_identifier: &str, platforms: &[Platform]
     Ok(())
 }
 
-/// Reads `what` of `name` with `get` and compares it with the start value, if any.
+/// What a read of the variable `name` gave (`what`: the function), against its start
+/// value if it has one: each start value read back in initialization mode shows the
+/// packaged XML and the binary agree.
 fn start_value<T: PartialEq + std::fmt::Display>(
     got: Result<T, fmi2_host::ffi::fmi2Status>,
     start: Option<T>,
@@ -86,4 +88,24 @@ fn exercise(slave: &mut Slave) -> Result<(), String> {
         }
     }
     expect_ok(slave.terminate(), "fmi2Terminate")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::start_value;
+    use fmi2_host::ffi::fmi2Status::fmi2Error;
+
+    #[test]
+    fn a_start_value_must_be_read_back_exactly() {
+        assert_eq!(start_value(Ok(0.5), Some(0.5), "fmi2GetReal", "gain"), Ok(()));
+        assert_eq!(start_value(Ok(7), None, "fmi2GetInteger", "mode"), Ok(()), "no start value: any value");
+        assert_eq!(
+            start_value(Ok(0.25), Some(0.5), "fmi2GetReal", "gain"),
+            Err("'gain' reads 0.25, its start value is 0.5".to_string())
+        );
+        assert_eq!(
+            start_value(Err::<bool, _>(fmi2Error), Some(true), "fmi2GetBoolean", "on"),
+            Err("fmi2GetBoolean of 'on' returned fmi2Error".to_string())
+        );
+    }
 }

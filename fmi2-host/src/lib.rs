@@ -21,4 +21,4 @@ pub use api::{Fmi2Api, SYMBOLS};
 pub use archive::{binary_entry, library_extension, platform_folder, read_entry, LoadedFmu};
 pub use fmi2_sys as ffi;
 pub use log::{logger_callback, LogRecorder, LoggedLine, PlainLogger};
-pub use slave::{check, expect_ok, ok, Slave};
+pub use slave::{check, expect_ok, Slave};

@@ -40,7 +40,7 @@ pub fn expect_ok(status: fmi2Status, what: &str) -> Result<(), String> {
 }
 
 /// Panics with the log unless `status` is fmi2OK.
-pub fn ok(status: fmi2Status, what: &str, log: &LogRecorder) {
+fn ok(status: fmi2Status, what: &str, log: &LogRecorder) {
     assert_eq!(status, fmi2Status::fmi2OK, "{what}: {:?}", log.lines());
 }
 
@@ -76,8 +76,11 @@ impl Slave {
         (v.value_reference, v.access_type())
     }
 
-    // The calls below pass the live component and pointers to one value each.
+    // The calls below pass the live component and pointers to one value each, so they
+    // are safe to call; what the FMU answers is the returned status.
 
+    /// No tolerance; the start time becomes the first communication point (`time`)
+    /// when the FMU accepts it.
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> fmi2Status {
         let (defined, stop) = (stop_time.is_some() as fmi2Boolean, stop_time.unwrap_or(0.0));
         let status = unsafe { (self.api.fmi2SetupExperiment)(self.c, 0, 0.0, start_time, defined, stop) };
@@ -99,6 +102,7 @@ impl Slave {
         unsafe { (self.api.fmi2Terminate)(self.c) }
     }
 
+    /// The value, or the status of the refusal (a refused read has no value to trust).
     pub fn get_real(&self, vr: u32) -> Result<f64, fmi2Status> {
         let mut x = f64::NAN;
         check(unsafe { (self.api.fmi2GetReal)(self.c, &vr, 1, &mut x) }).map(|()| x)
