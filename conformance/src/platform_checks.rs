@@ -87,17 +87,13 @@ fn bad_values(checks: &mut Checks, slave: &mut Slave, settable: impl Fn(Causalit
                     bad.push(min - min.abs().max(1.0));
                 }
                 for x in bad {
-                    checks.refused(slave, &format!("fmi2SetReal '{}' = {x}", v.name), |s| unsafe {
-                        (s.api.fmi2SetReal)(s.c, &vr, 1, &x)
-                    })?;
+                    checks.refused(slave, &format!("fmi2SetReal '{}' = {x}", v.name), |s| s.set_real(vr, x))?;
                 }
             }
             BaseType::Integer => {
                 if let Some(max) = v.max {
                     let i = max as i32 + 1;
-                    checks.refused(slave, &format!("fmi2SetInteger '{}' = {i}", v.name), |s| unsafe {
-                        (s.api.fmi2SetInteger)(s.c, &vr, 1, &i)
-                    })?;
+                    checks.refused(slave, &format!("fmi2SetInteger '{}' = {i}", v.name), |s| s.set_integer(vr, i))?;
                 }
             }
             _ => {}
@@ -114,9 +110,7 @@ fn bad_references(checks: &mut Checks, slave: &mut Slave) -> Outcome {
         let mut x = 0.0;
         (s.api.fmi2GetReal)(s.c, &unknown_real, 1, &mut x)
     })?;
-    checks.refused(slave, "fmi2SetReal of an unknown value reference", |s| unsafe {
-        (s.api.fmi2SetReal)(s.c, &unknown_real, 1, &0.0)
-    })?;
+    checks.refused(slave, "fmi2SetReal of an unknown value reference", |s| s.set_real(unknown_real, 0.0))?;
     checks.refused(slave, "fmi2GetInteger of an unknown value reference", |s| unsafe {
         let mut i = 0;
         (s.api.fmi2GetInteger)(s.c, &unknown_integer, 1, &mut i)
@@ -129,7 +123,7 @@ fn bad_references(checks: &mut Checks, slave: &mut Slave) -> Outcome {
             let mut x = 0.0;
             (s.api.fmi2GetReal)(s.c, std::ptr::null(), 1, &mut x)
         })?;
-        checks.refused(slave, "fmi2SetReal of an output", |s| unsafe { (s.api.fmi2SetReal)(s.c, &out, 1, &0.0) })?;
+        checks.refused(slave, "fmi2SetReal of an output", |s| s.set_real(out, 0.0))?;
     }
     Ok(())
 }
@@ -180,33 +174,29 @@ pub fn check_fmu(fmu: &LoadedFmu) -> Result<usize, String> {
 
     // Instantiated.
     checks.refused(&mut s, "fmi2DoStep when instantiated", do_step(0.0, 0.1))?;
-    checks.refused(&mut s, "fmi2ExitInitializationMode when instantiated", |s| unsafe { (s.api.fmi2ExitInitializationMode)(s.c) })?;
-    checks.refused(&mut s, "fmi2Terminate when instantiated", |s| unsafe { (s.api.fmi2Terminate)(s.c) })?;
+    checks.refused(&mut s, "fmi2ExitInitializationMode when instantiated", |s| s.exit_initialization_mode())?;
+    checks.refused(&mut s, "fmi2Terminate when instantiated", |s| s.terminate())?;
     checks.refused(&mut s, "fmi2GetReal when instantiated", get_out)?;
-    checks.refused(&mut s, "fmi2SetupExperiment with a NaN start time", |s| unsafe {
-        (s.api.fmi2SetupExperiment)(s.c, 0, 0.0, f64::NAN, 0, 0.0)
-    })?;
+    checks.refused(&mut s, "fmi2SetupExperiment with a NaN start time", |s| s.setup_experiment(f64::NAN, None))?;
     bad_values(&mut checks, &mut s, |c, v| matches!(c, Causality::Parameter | Causality::Input) && v != Variability::Constant)?;
-    let status = unsafe { (s.api.fmi2SetupExperiment)(s.c, 0, 0.0, 0.0, 0, 0.0) };
+    let status = s.setup_experiment(0.0, None);
     checks.ok(status, "fmi2SetupExperiment", &s)?;
-    let status = unsafe { (s.api.fmi2EnterInitializationMode)(s.c) };
+    let status = s.enter_initialization_mode();
     checks.ok(status, "fmi2EnterInitializationMode", &s)?;
 
     // Initialization mode.
-    checks.refused(&mut s, "fmi2SetupExperiment in initialization mode", |s| unsafe {
-        (s.api.fmi2SetupExperiment)(s.c, 0, 0.0, 0.0, 0, 0.0)
-    })?;
-    checks.refused(&mut s, "fmi2EnterInitializationMode twice", |s| unsafe { (s.api.fmi2EnterInitializationMode)(s.c) })?;
+    checks.refused(&mut s, "fmi2SetupExperiment in initialization mode", |s| s.setup_experiment(0.0, None))?;
+    checks.refused(&mut s, "fmi2EnterInitializationMode twice", |s| s.enter_initialization_mode())?;
     checks.refused(&mut s, "fmi2DoStep in initialization mode", do_step(0.0, 0.1))?;
-    checks.refused(&mut s, "fmi2Terminate in initialization mode", |s| unsafe { (s.api.fmi2Terminate)(s.c) })?;
+    checks.refused(&mut s, "fmi2Terminate in initialization mode", |s| s.terminate())?;
     bad_values(&mut checks, &mut s, |c, v| matches!(c, Causality::Parameter | Causality::Input) && v != Variability::Constant)?;
     bad_references(&mut checks, &mut s)?;
-    let status = unsafe { (s.api.fmi2ExitInitializationMode)(s.c) };
+    let status = s.exit_initialization_mode();
     checks.ok(status, "fmi2ExitInitializationMode", &s)?;
 
     // Step complete.
-    checks.refused(&mut s, "fmi2EnterInitializationMode after initialization", |s| unsafe { (s.api.fmi2EnterInitializationMode)(s.c) })?;
-    checks.refused(&mut s, "fmi2ExitInitializationMode after initialization", |s| unsafe { (s.api.fmi2ExitInitializationMode)(s.c) })?;
+    checks.refused(&mut s, "fmi2EnterInitializationMode after initialization", |s| s.enter_initialization_mode())?;
+    checks.refused(&mut s, "fmi2ExitInitializationMode after initialization", |s| s.exit_initialization_mode())?;
     for (t, h, what) in [(0.0, -0.1, "a negative step"), (0.0, 0.0, "a zero step"), (0.0, f64::NAN, "a NaN step"), (5.0, 0.1, "a wrong communication point")] {
         checks.refused(&mut s, &format!("fmi2DoStep with {what}"), do_step(t, h))?;
     }
@@ -219,9 +209,7 @@ pub fn check_fmu(fmu: &LoadedFmu) -> Result<usize, String> {
         .collect();
     for (name, vr) in fixed {
         let x = s.get(&name);
-        checks.refused(&mut s, &format!("fmi2SetReal of the fixed parameter '{name}' after initialization"), |s| unsafe {
-            (s.api.fmi2SetReal)(s.c, &vr, 1, &x)
-        })?;
+        checks.refused(&mut s, &format!("fmi2SetReal of the fixed parameter '{name}' after initialization"), |s| s.set_real(vr, x))?;
     }
     bad_values(&mut checks, &mut s, |c, v| c == Causality::Input || (c == Causality::Parameter && v == Variability::Tunable))?;
     bad_references(&mut checks, &mut s)?;
@@ -237,13 +225,13 @@ pub fn check_fmu(fmu: &LoadedFmu) -> Result<usize, String> {
     }
     let status = get_out(&mut s);
     checks.ok(status, "fmi2GetReal after stepping", &s)?;
-    let status = unsafe { (s.api.fmi2Terminate)(s.c) };
+    let status = s.terminate();
     checks.ok(status, "fmi2Terminate", &s)?;
 
     // Terminated.
     let time = s.time;
     checks.refused(&mut s, "fmi2DoStep when terminated", do_step(time, 0.1))?;
-    checks.refused(&mut s, "fmi2Terminate twice", |s| unsafe { (s.api.fmi2Terminate)(s.c) })?;
+    checks.refused(&mut s, "fmi2Terminate twice", |s| s.terminate())?;
     let status = get_out(&mut s);
     checks.ok(status, "fmi2GetReal when terminated", &s)?;
 
