@@ -92,8 +92,98 @@ fn exercise(slave: &mut Slave) -> Result<(), String> {
 
 #[cfg(test)]
 mod tests {
-    use super::start_value;
+    use super::{check_fmu, start_value};
+    use fmi2_description::StartValue;
     use fmi2_host::ffi::fmi2Status::fmi2Error;
+    use std::io::Write;
+    use std::path::{Path, PathBuf};
+
+    /// The packaged FMUs of target/fmu (tests/run.sh runs build-fmu before the tests);
+    /// none there: a failure under CI (`CI` set), a skip elsewhere.
+    fn packaged_fmus() -> Vec<PathBuf> {
+        let folder = crate::workspace_root().join("target").join("fmu");
+        let mut fmus: Vec<PathBuf> = std::fs::read_dir(&folder)
+            .map(|entries| entries.flatten().map(|e| e.path()).filter(|p| p.extension().is_some_and(|e| e == "fmu")).collect())
+            .unwrap_or_default();
+        fmus.sort();
+        if fmus.is_empty() {
+            let reason = format!("no FMU in {}: run `cargo run --release -p build-fmu` first", folder.display());
+            assert!(std::env::var_os("CI").is_none_or(|v| v.is_empty()), "{reason} (CI is set, so this is a failure)");
+            eprintln!("SKIPPED: {reason}");
+        }
+        fmus
+    }
+
+    fn model_identifier(fmu: &Path) -> String {
+        fmu.file_stem().unwrap().to_string_lossy().into_owned()
+    }
+
+    /// A copy of the archive `fmu` in a folder of its own whose modelDescription.xml has
+    /// `edit` applied.
+    fn edited(fmu: &Path, tag: &str, edit: impl Fn(&str) -> String) -> PathBuf {
+        let folder = std::env::temp_dir().join(format!("build-fmu-check-{}-{tag}", std::process::id()));
+        std::fs::create_dir_all(&folder).unwrap();
+        let copy = folder.join(fmu.file_name().unwrap());
+        let mut source = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
+        let mut target = zip::ZipWriter::new(std::fs::File::create(&copy).unwrap());
+        for k in 0..source.len() {
+            let mut entry = source.by_index(k).unwrap();
+            let mut bytes = Vec::new();
+            std::io::Read::read_to_end(&mut entry, &mut bytes).unwrap();
+            if entry.name() == "modelDescription.xml" {
+                bytes = edit(std::str::from_utf8(&bytes).unwrap()).into_bytes();
+            }
+            let stored = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
+            target.start_file(entry.name(), stored).unwrap();
+            target.write_all(&bytes).unwrap();
+        }
+        target.finish().unwrap();
+        copy
+    }
+
+    /// `xml` with the start attribute of the variable `name` set to `start`.
+    fn with_start(xml: &str, name: &str, start: &str) -> String {
+        let at = xml.find(&format!("name=\"{name}\"")).unwrap();
+        let value = at + xml[at..].find("start=\"").unwrap() + "start=\"".len();
+        let end = value + xml[value..].find('"').unwrap();
+        format!("{}{start}{}", &xml[..value], &xml[end..])
+    }
+
+    #[test]
+    fn every_packaged_fmu_passes_the_check() {
+        let host = crate::compile::host_platform().unwrap();
+        for fmu in packaged_fmus() {
+            assert_eq!(check_fmu(&fmu, &model_identifier(&fmu), &[host]), Ok(()), "{}", fmu.display());
+        }
+    }
+
+    /// A Real, an Integer and a Boolean start value of each packaged FMU changed in its
+    /// XML (the binary keeps its own): the check names the variable.
+    #[test]
+    fn a_start_value_the_binary_does_not_have_fails_the_check() {
+        let host = crate::compile::host_platform().unwrap();
+        for fmu in packaged_fmus() {
+            let id = model_identifier(&fmu);
+            let xml = String::from_utf8(fmi2_host::read_entry(&fmu, "modelDescription.xml").unwrap()).unwrap();
+            let description = fmi2_description::parse(&xml).unwrap();
+            let mut kinds = [false; 3];
+            for v in &description.variables {
+                let (kind, other) = match &v.start {
+                    Some(StartValue::Real(x)) => (0, format!("{}", x + 1.0)),
+                    Some(StartValue::Integer(i)) => (1, format!("{}", i + 1)),
+                    Some(StartValue::Boolean(b)) => (2, format!("{}", !b)),
+                    _ => continue,
+                };
+                if std::mem::replace(&mut kinds[kind], true) {
+                    continue;
+                }
+                let copy = edited(&fmu, &format!("{id}-{kind}"), |xml| with_start(xml, &v.name, &other));
+                let error = check_fmu(&copy, &id, &[host]).unwrap_err();
+                assert!(error.contains(&format!("'{}' reads ", v.name)), "{id} {}: {error}", v.name);
+            }
+            assert!(kinds[0] && kinds[1], "{id} has a Real and an Integer start value: {kinds:?}");
+        }
+    }
 
     #[test]
     fn a_start_value_must_be_read_back_exactly() {
