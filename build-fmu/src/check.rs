@@ -157,6 +157,20 @@ mod tests {
         }
     }
 
+    /// A String variable in the XML (which the FMUs have none of) is neither read nor
+    /// checked: only Reals are read after the steps.
+    #[test]
+    fn a_string_variable_is_not_read() {
+        let host = crate::compile::host_platform().unwrap();
+        for fmu in packaged_fmus() {
+            let id = model_identifier(&fmu);
+            let label = r#"<ScalarVariable name="label" valueReference="999999" causality="parameter" variability="fixed"><String start="x"/></ScalarVariable>
+  </ModelVariables>"#;
+            let copy = edited(&fmu, &format!("{id}-string"), |xml| xml.replacen("</ModelVariables>", label, 1));
+            assert_eq!(check_fmu(&copy, &id, &[host]), Ok(()), "{id}");
+        }
+    }
+
     /// A Real, an Integer and a Boolean start value of each packaged FMU changed in its
     /// XML (the binary keeps its own): the check names the variable.
     #[test]

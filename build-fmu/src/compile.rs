@@ -177,3 +177,22 @@ pub fn build_shared_library(root: &Path, crate_name: &str, platform: &Platform) 
     }
     Ok(library)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Where each platform's binary goes in the archive and what cargo names it.
+    #[test]
+    fn each_platform_names_its_binary_as_fmi_and_cargo_do() {
+        let win64 = CROSS_PLATFORMS[0].platform;
+        assert_eq!(win64.archive_entry("NomotoShip"), "binaries/win64/NomotoShip.dll");
+        assert_eq!(win64.library_file_name("fmu-ship"), "fmu_ship.dll");
+        let linux = Platform { folder: "linux64", target: None, os: "linux" };
+        assert_eq!(linux.archive_entry("NomotoShip"), "binaries/linux64/NomotoShip.so");
+        assert_eq!(linux.library_file_name("fmu-ship"), "libfmu_ship.so");
+        let mac = Platform { folder: "darwin64", target: None, os: "macos" };
+        assert_eq!(mac.archive_entry("NomotoShip"), "binaries/darwin64/NomotoShip.dylib");
+        assert_eq!(mac.library_file_name("fmu-ship"), "libfmu_ship.dylib");
+    }
+}

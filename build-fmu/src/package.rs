@@ -65,6 +65,31 @@ pub fn write_fmu(
 mod tests {
     use super::*;
 
+    /// The archive holds the filled-in model description, each platform's binary under
+    /// its folder, and the documentation page.
+    #[test]
+    fn the_archive_holds_the_description_the_binaries_and_the_documentation() {
+        let folder = std::env::temp_dir().join(format!("build-fmu-package-{}", std::process::id()));
+        std::fs::create_dir_all(&folder).unwrap();
+        let library = folder.join("libempty.so");
+        std::fs::write(&library, b"a binary").unwrap();
+        let template = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Empty" guid="@GUID@" generationTool="@GENERATION_TOOL@" generationDateAndTime="@GENERATION_DATE@">
+  <CoSimulation modelIdentifier="Empty"/>
+  <ModelVariables/>
+</fmiModelDescription>"#;
+        let linux = Platform { folder: "linux64", target: None, os: "linux" };
+        let fmu = folder.join("Empty.fmu");
+        write_fmu(template, "<p>notes</p>", "Empty", &[(linux, library)], &fmu).unwrap();
+        let xml = String::from_utf8(fmi2_host::read_entry(&fmu, "modelDescription.xml").unwrap()).unwrap();
+        assert!(xml.contains(&fmi2_description::guid_of_template(template)) && !xml.contains('@'), "{xml}");
+        assert_eq!(fmi2_host::read_entry(&fmu, "binaries/linux64/Empty.so").unwrap(), b"a binary");
+        let html = String::from_utf8(fmi2_host::read_entry(&fmu, "documentation/index.html").unwrap()).unwrap();
+        assert!(html.contains("<p>notes</p>"), "{html}");
+        let error = write_fmu(template, "", "Other", &[], &fmu).unwrap_err();
+        assert!(error.contains("expected 'Other'"), "{error}");
+    }
+
     #[test]
     fn fills_every_placeholder_and_keeps_the_guid_of_the_template() {
         let template = r#"<m guid="@GUID@" generationTool="@GENERATION_TOOL@" generationDateAndTime="@GENERATION_DATE@"/>"#;
