@@ -39,14 +39,7 @@ const UNBUILDABLE: [(&str, &str); 1] = [(
 
 /// The platform of the machine we build on.
 pub fn host_platform() -> Result<Platform, String> {
-    let folder = match (std::env::consts::OS, std::env::consts::ARCH) {
-        ("linux", "x86_64") => "linux64",
-        ("linux", "x86") => "linux32",
-        ("windows", "x86_64") => "win64",
-        ("windows", "x86") => "win32",
-        ("macos", "x86_64") | ("macos", "aarch64") => "darwin64",
-        (os, arch) => return Err(format!("FMI 2.0 defines no platform folder for {os} on {arch}")),
-    };
+    let folder = fmi2_host::platform_folder()?;
     let os = match std::env::consts::OS {
         "windows" => "windows",
         "macos" => "macos",
@@ -68,11 +61,7 @@ impl Platform {
 
     /// The shared-library extension FMI 2.0 expects on this platform.
     pub fn library_extension(&self) -> &'static str {
-        match self.os {
-            "windows" => "dll",
-            "macos" => "dylib",
-            _ => "so",
-        }
+        fmi2_host::library_extension(self.os)
     }
 
     /// `binaries/<folder>/<modelIdentifier>.<extension>` inside the archive.
@@ -187,4 +176,23 @@ pub fn build_shared_library(root: &Path, crate_name: &str, platform: &Platform) 
         return Err(format!("cargo built {crate_name} but {} is missing", library.display()));
     }
     Ok(library)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Where each platform's binary goes in the archive and what cargo names it.
+    #[test]
+    fn each_platform_names_its_binary_as_fmi_and_cargo_do() {
+        let win64 = CROSS_PLATFORMS[0].platform;
+        assert_eq!(win64.archive_entry("NomotoShip"), "binaries/win64/NomotoShip.dll");
+        assert_eq!(win64.library_file_name("fmu-ship"), "fmu_ship.dll");
+        let linux = Platform { folder: "linux64", target: None, os: "linux" };
+        assert_eq!(linux.archive_entry("NomotoShip"), "binaries/linux64/NomotoShip.so");
+        assert_eq!(linux.library_file_name("fmu-ship"), "libfmu_ship.so");
+        let mac = Platform { folder: "darwin64", target: None, os: "macos" };
+        assert_eq!(mac.archive_entry("NomotoShip"), "binaries/darwin64/NomotoShip.dylib");
+        assert_eq!(mac.library_file_name("fmu-ship"), "libfmu_ship.dylib");
+    }
 }

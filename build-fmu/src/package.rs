@@ -22,15 +22,15 @@ pub fn fill_template(template: &str) -> Result<String, String> {
         .replace("@GENERATION_DATE@", &timestamp::generation_date()))
 }
 
-/// Writes the archive with the binary of every platform in `libraries`; returns the
-/// packaged model description, which is the same whatever the platforms.
+/// Writes the archive with the packaged model description (the same whatever the
+/// platforms) and the binary of every platform in `libraries`.
 pub fn write_fmu(
     template: &str,
     notes: &str,
     model_identifier: &str,
     libraries: &[(Platform, PathBuf)],
     fmu_path: &Path,
-) -> Result<String, String> {
+) -> Result<(), String> {
     let xml = fill_template(template)?;
     let description = fmi2_description::parse(&xml).map_err(|e| e.to_string())?;
     if description.model_identifier != model_identifier {
@@ -39,7 +39,7 @@ pub fn write_fmu(
             description.model_identifier
         ));
     }
-    let mut entries: Vec<(String, Vec<u8>)> = vec![("modelDescription.xml".into(), xml.clone().into_bytes())];
+    let mut entries: Vec<(String, Vec<u8>)> = vec![("modelDescription.xml".into(), xml.into_bytes())];
     for (platform, library) in libraries {
         let binary = std::fs::read(library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
         entries.push((platform.archive_entry(model_identifier), binary));
@@ -58,12 +58,37 @@ pub fn write_fmu(
             .map_err(|e| format!("cannot write {name} into {}: {e}", fmu_path.display()))?;
     }
     archive.finish().map_err(|e| format!("cannot finish {}: {e}", fmu_path.display()))?;
-    Ok(xml)
+    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The archive holds the filled-in model description, each platform's binary under
+    /// its folder, and the documentation page.
+    #[test]
+    fn the_archive_holds_the_description_the_binaries_and_the_documentation() {
+        let folder = std::env::temp_dir().join(format!("build-fmu-package-{}", std::process::id()));
+        std::fs::create_dir_all(&folder).unwrap();
+        let library = folder.join("libempty.so");
+        std::fs::write(&library, b"a binary").unwrap();
+        let template = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Empty" guid="@GUID@" generationTool="@GENERATION_TOOL@" generationDateAndTime="@GENERATION_DATE@">
+  <CoSimulation modelIdentifier="Empty"/>
+  <ModelVariables/>
+</fmiModelDescription>"#;
+        let linux = Platform { folder: "linux64", target: None, os: "linux" };
+        let fmu = folder.join("Empty.fmu");
+        write_fmu(template, "<p>notes</p>", "Empty", &[(linux, library)], &fmu).unwrap();
+        let xml = String::from_utf8(fmi2_host::read_entry(&fmu, "modelDescription.xml").unwrap()).unwrap();
+        assert!(xml.contains(&fmi2_description::guid_of_template(template)) && !xml.contains('@'), "{xml}");
+        assert_eq!(fmi2_host::read_entry(&fmu, "binaries/linux64/Empty.so").unwrap(), b"a binary");
+        let html = String::from_utf8(fmi2_host::read_entry(&fmu, "documentation/index.html").unwrap()).unwrap();
+        assert!(html.contains("<p>notes</p>"), "{html}");
+        let error = write_fmu(template, "", "Other", &[], &fmu).unwrap_err();
+        assert!(error.contains("expected 'Other'"), "{error}");
+    }
 
     #[test]
     fn fills_every_placeholder_and_keeps_the_guid_of_the_template() {
