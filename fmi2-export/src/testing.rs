@@ -145,19 +145,23 @@ pub fn breaking_values(variable: &fmi2_description::Variable) -> Vec<f64> {
 /// refuses each value that breaks them (`breaking_values`) and keeps the value it had:
 /// the rules of the XML are the model's rules, on the Rust path as on the FMI path.
 pub fn check_parameter_rules<M: Model>() {
-    for variable in description::<M>().variables.iter().filter(|v| v.causality == Causality::Parameter) {
-        let access = variable.access_type();
-        if access == BaseType::Boolean {
-            continue;
-        }
+    let description = description::<M>();
+    let numeric = || {
+        description
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter && v.access_type() != BaseType::Boolean)
+    };
+    for variable in numeric() {
         let start = match start_of(&variable.start) {
-            Some(Value::Real(x)) => Some(x),
-            Some(Value::Integer(i)) => Some(f64::from(i)),
-            _ => None,
+            Some(Value::Real(x)) => x,
+            Some(Value::Integer(i)) => f64::from(i),
+            _ => continue,
         };
-        if let Some(start) = start {
-            variable.check_number(start).unwrap_or_else(|e| panic!("{}: the start value {start} {e}", variable.name));
-        }
+        variable.check_number(start).unwrap_or_else(|e| panic!("{}: the start value {start} {e}", variable.name));
+    }
+    for variable in numeric() {
+        let access = variable.access_type();
         for bad in breaking_values(variable) {
             let mut model = with_start_values::<M>();
             let before = get_one(&model, variable.value_reference, access);

@@ -26,7 +26,7 @@ fn a_model_whose_defaults_are_not_the_start_values_fails() {
 /// one fault chosen by `FAULT`: 0 none, 1 a wrong Integer default, 2 a wrong Boolean
 /// default, 3 an Integer it does not answer, 4 an Integer it answers but does not
 /// declare, 5 a NaN output after a step, 6 an Integer outside its bounds accepted, 7
-/// one refused but kept. It steps only from the time it has reached, so a checker that
+/// one refused but kept, 8 an Integer start and 9 a Real start outside the rules. It steps only from the time it has reached, so a checker that
 /// gets the time wrong fails too.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 struct Faulty<const FAULT: u8> {
@@ -34,24 +34,47 @@ struct Faulty<const FAULT: u8> {
     enabled: bool,
     level: f64,
     time: f64,
+    rate: f64,
 }
 
-impl<const FAULT: u8> fmi2_export::Model for Faulty<FAULT> {
-    const MODEL_DESCRIPTION: &'static str = r#"<fmiModelDescription fmiVersion="2.0" modelName="Faulty" guid="@GUID@">
+/// The test model's description with these start values of `count` and `rate`.
+macro_rules! faulty_description {
+    ($count:literal, $rate:literal) => {
+        concat!(
+            r#"<fmiModelDescription fmiVersion="2.0" modelName="Faulty" guid="@GUID@">
   <CoSimulation modelIdentifier="Faulty"/>
   <LogCategories><Category name="logStatusError"/><Category name="logStatusWarning"/><Category name="logCalls"/></LogCategories>
   <ModelVariables>
-    <ScalarVariable name="count" valueReference="0" causality="parameter" variability="fixed"><Integer start="3" min="1" max="9"/></ScalarVariable>
+    <ScalarVariable name="count" valueReference="0" causality="parameter" variability="fixed"><Integer start=""#,
+            $count,
+            r#"" min="1" max="9"/></ScalarVariable>
     <ScalarVariable name="enabled" valueReference="0" causality="parameter" variability="fixed"><Boolean start="true"/></ScalarVariable>
     <ScalarVariable name="level" valueReference="0" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="rate" valueReference="1" causality="parameter" variability="fixed"><Real start=""#,
+            $rate,
+            r#"" min="0"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure><Outputs><Unknown index="3"/></Outputs></ModelStructure>
-</fmiModelDescription>"#;
+</fmiModelDescription>"#
+        )
+    };
+}
+
+impl<const FAULT: u8> fmi2_export::Model for Faulty<FAULT> {
+    const MODEL_DESCRIPTION: &'static str = match FAULT {
+        8 => faulty_description!("12", "0.5"),
+        9 => faulty_description!("3", "-0.5"),
+        _ => faulty_description!("3", "0.5"),
+    };
     fn new() -> Self {
-        Faulty { count: if FAULT == 1 { 0 } else { 3 }, enabled: FAULT != 2, level: 0.0, time: 0.0 }
+        Faulty { count: if FAULT == 1 { 0 } else { 3 }, enabled: FAULT != 2, level: 0.0, time: 0.0, rate: 0.5 }
     }
     fn get_real(&self, vr: u32) -> Option<f64> {
-        (vr == 0).then_some(self.level)
+        match vr {
+            0 => Some(self.level),
+            1 => Some(self.rate),
+            _ => None,
+        }
     }
     fn get_integer(&self, vr: u32) -> Option<i32> {
         match (vr, FAULT) {
@@ -63,8 +86,15 @@ impl<const FAULT: u8> fmi2_export::Model for Faulty<FAULT> {
     fn get_boolean(&self, vr: u32) -> Option<bool> {
         (vr == 0).then_some(self.enabled)
     }
-    fn set_real(&mut self, vr: u32, _value: f64) -> Result<(), String> {
-        Err(format!("no settable Real {vr}"))
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        match vr {
+            1 if value >= 0.0 => {
+                self.rate = value;
+                Ok(())
+            }
+            1 => Err(format!("must be >= 0, got {value}")),
+            _ => Err(format!("no settable Real {vr}")),
+        }
     }
     fn set_integer(&mut self, _vr: u32, value: i32) -> Result<(), String> {
         let keeps_rule = (1..=9).contains(&value);
@@ -146,12 +176,13 @@ fn a_refused_value_that_is_kept_fails() {
 
 #[test]
 fn the_harness_sets_initializes_and_steps_from_the_time_reached() {
-    let mut run = testing::Harness::<Faulty<0>>::initialized(&[], &[(0, 5)], &[(0, false)], 0.1);
+    let mut run = testing::Harness::<Faulty<0>>::initialized(&[(1, 0.25)], &[(0, 7)], &[(0, false)], 0.1);
     assert!(!run.boolean(0));
+    assert_eq!(run.real(1), 0.25);
     run.step_with(&[]);
     run.step_with(&[]);
-    assert_eq!((run.model.count, run.time), (5, 0.2));
-    assert!((run.real(0) - 2.0 * 5.0 * 0.1).abs() < 1e-15, "{}", run.real(0));
+    assert_eq!((run.model.count, run.time), (7, 0.2));
+    assert!((run.real(0) - 2.0 * 7.0 * 0.1).abs() < 1e-15, "{}", run.real(0));
 }
 
 #[test]
@@ -199,4 +230,16 @@ fn the_breaking_values_break_each_rule_and_only_those() {
     assert_eq!(values("direction"), [-2.0, 2.0, 0.0]);
     // A bound at the end of the Integer range has no value past it.
     assert!(values("count").is_empty());
+}
+
+#[test]
+#[should_panic(expected = "count: the start value 12 must be <= 9")]
+fn an_integer_start_outside_the_rules_fails() {
+    testing::check_parameter_rules::<Faulty<8>>();
+}
+
+#[test]
+#[should_panic(expected = "rate: the start value -0.5 must be >= 0")]
+fn a_real_start_outside_the_rules_fails() {
+    testing::check_parameter_rules::<Faulty<9>>();
 }
