@@ -178,6 +178,8 @@ fn a_refused_value_that_is_kept_fails() {
 fn the_harness_sets_initializes_and_steps_from_the_time_reached() {
     let mut run = testing::Harness::<Faulty<0>>::initialized(&[(1, 0.25)], &[(0, 7)], &[(0, false)], 0.1);
     assert!(!run.boolean(0));
+    run.model.enabled = true;
+    assert!(run.boolean(0));
     assert_eq!(run.real(1), 0.25);
     run.step_with(&[]);
     run.step_with(&[]);

@@ -84,10 +84,7 @@ impl SampleClock {
                 self.sample_period
             ));
         }
-        let mut next = (estimate.max(0.0) as u64).max(first);
-        while next > first && self.sample_time(next - 1) >= end {
-            next -= 1;
-        }
+        let mut next = self.back_to_the_first_due((estimate.max(0.0) as u64).max(first), first, end);
         while self.sample_time(next) < end {
             next += 1;
         }
@@ -98,6 +95,16 @@ impl SampleClock {
     /// the rounding of (end - startTime) / samplePeriod, which `samples_due` corrects.
     fn closed_form_index(&self, end: f64) -> f64 {
         ((end - self.start_time) / self.sample_period).ceil()
+    }
+
+    /// `next` moved back, not below `first`, while the sample before it is not due by
+    /// `end` (the closed form rounded up too far); the forward walk after it in
+    /// `samples_due` corrects any index it leaves too low.
+    fn back_to_the_first_due(&self, mut next: u64, first: u64, end: f64) -> u64 {
+        while next > first && self.sample_time(next - 1) >= end {
+            next -= 1;
+        }
+        next
     }
 
     /// Counts one sample as taken.
@@ -303,5 +310,19 @@ mod tests {
         assert!(clock.check_restored(h, 2.0, Some(2.4 + TOLERANCE * h - 2.0 * rounding), rounding).is_err());
         assert_eq!(clock.check_restored(h, 2.0, Some(2.5 + TOLERANCE * h + 0.5 * rounding), rounding), Ok(()));
         assert!(clock.check_restored(h, 2.0, Some(2.5 + TOLERANCE * h + 2.0 * rounding), rounding).is_err());
+    }
+
+    #[test]
+    fn a_step_of_the_most_samples_is_taken_and_one_more_refused() {
+        let max = MAX_SAMPLES_PER_STEP as f64;
+        let mut clock = SampleClock::new(0.0, 1.0).unwrap();
+        assert_eq!(clock.samples_due(0.0, max).unwrap(), MAX_SAMPLES_PER_STEP);
+        assert!(clock.samples_due(0.0, max + 1.0).unwrap_err().contains("more than"));
+        // Counted from the next sample, not from the start.
+        for _ in 0..5 {
+            clock.advance();
+        }
+        assert_eq!(clock.samples_due(5.0, max).unwrap(), MAX_SAMPLES_PER_STEP);
+        assert!(clock.samples_due(5.0, max + 1.0).is_err());
     }
 }
