@@ -102,3 +102,13 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// to the FMI error state.
     fn step(&mut self, time: f64, step_size: f64) -> Result<(), String>;
 }
+
+/// The error of a setter for a value reference that is no parameter or input of the
+/// model: `known`, one it answers (an output or calculated parameter), else unknown.
+pub fn not_settable(value_reference: u32, known: bool) -> String {
+    if known {
+        "is an output or calculated parameter and cannot be set".into()
+    } else {
+        format!("unknown value reference {value_reference}")
+    }
+}

@@ -12,7 +12,7 @@
 use fmi2_description::{BaseType, Causality, ModelDescription, StartValue};
 
 use crate::model::Model;
-use crate::values::{apply_start_values, get_one, Value};
+use crate::values::{apply_start_values, get_one, set_one, Value};
 
 /// The model description of `M`, parsed.
 pub fn description<M: Model>() -> ModelDescription {
@@ -117,6 +117,57 @@ pub fn check_steps_and_serializes<M: Model>(step_size: f64, steps: usize) {
             "{}: {a:?} before serialization, {b:?} after",
             variable.name
         );
+    }
+}
+
+/// `M::new()` already holds every start value of the model description, bit for bit,
+/// and applying them through the setters, as the layer does, succeeds and changes
+/// nothing.
+pub fn check_start_values_apply_unchanged<M: Model + PartialEq + std::fmt::Debug>() {
+    let fresh = M::new();
+    let mut applied = fresh.clone();
+    for variable in &description::<M>().variables {
+        let Some(start) = start_of(&variable.start) else { continue };
+        let read = get_one(&fresh, variable.value_reference, variable.access_type());
+        assert!(read.is_some_and(|v| same(v, start)), "{}: start {start:?}, the model has {read:?}", variable.name);
+        set_one(&mut applied, variable.value_reference, start).unwrap_or_else(|e| panic!("{}: {e}", variable.name));
+    }
+    assert_eq!(applied, fresh);
+}
+
+/// Exactly the parameters and inputs of the model description can be set (each to the
+/// value it reads, on a fresh model).
+pub fn check_settable_variables<M: Model>() {
+    for variable in &description::<M>().variables {
+        let mut model = M::new();
+        let settable = matches!(variable.causality, Causality::Parameter | Causality::Input);
+        let value = get_one(&model, variable.value_reference, variable.access_type())
+            .unwrap_or_else(|| panic!("{}: not answered", variable.name));
+        let result = set_one(&mut model, variable.value_reference, value);
+        assert_eq!(result.is_ok(), settable, "{}: {result:?}", variable.name);
+    }
+}
+
+/// What [`Model::holds_initial_value`] claims of each of `models` (not initialized):
+/// every variable it claims for already reads what initialization at `start_time`
+/// gives it.
+pub fn check_initial_values_before_initialization<M: Model>(models: impl IntoIterator<Item = M>, start_time: f64) {
+    let description = description::<M>();
+    for before in models {
+        let mut after = before.clone();
+        after.initialize(start_time).unwrap_or_else(|e| panic!("initialize: {e}"));
+        for variable in &description.variables {
+            let (reference, access) = (variable.value_reference, variable.access_type());
+            if !before.holds_initial_value(access, reference) {
+                continue;
+            }
+            let (a, b) = (get_one(&before, reference, access), get_one(&after, reference, access));
+            assert!(
+                matches!((a, b), (Some(a), Some(b)) if same(a, b)),
+                "{}: {a:?} before initialization, {b:?} after",
+                variable.name
+            );
+        }
     }
 }
 

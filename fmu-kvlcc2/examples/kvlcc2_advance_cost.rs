@@ -5,11 +5,11 @@
 //! `cargo run --release -p fmu-ship --example advance_cost` prints NomotoShip's figures.
 
 use fmu_kvlcc2::parameters::{JONSWAP, LINEAR_MODEL};
-use fmu_kvlcc2::{Kvlcc2Parameters, Kvlcc2Ship};
+use fmu_kvlcc2::{Parameters, Kvlcc2Ship};
 use std::time::Instant;
 
 fn cost(significant_wave_height: f64, wave_spectrum: i32, internal_step_size: f64) -> f64 {
-    let mut ship = Kvlcc2Ship::with_parameters(Kvlcc2Parameters {
+    let mut ship = Kvlcc2Ship::with_parameters(Parameters {
         significant_wave_height,
         wave_spectrum,
         internal_step_size,
@@ -26,7 +26,7 @@ fn cost(significant_wave_height: f64, wave_spectrum: i32, internal_step_size: f6
         let start = Instant::now();
         for k in 0..steps {
             ship.set_rudder_command(if (k / 3000) % 2 == 0 { 0.1 } else { -0.1 });
-            ship.advance(0.1).expect("step");
+            ship.step(0.1).expect("step");
         }
         best = best.min(start.elapsed().as_secs_f64() / steps as f64);
     }

@@ -1,11 +1,12 @@
-//! The ship behind the export layer's [`Model`] trait: value references of
-//! Kvlcc2Ship.xml (as constants in [`crate::vr`]) mapped to fields. Real and Integer
-//! value references are separate namespaces.
+//! The ship behind the export layer's [`Model`] trait: the input, the outputs and the
+//! calculated parameters of Kvlcc2Ship.xml matched to the ship, every parameter
+//! delegated to the generated struct (`Parameters::get_real`, `set_real`, ...), which
+//! keeps the XML's rules. Real and Integer value references are separate namespaces.
 
-use crate::parameters::{check_integer, check_real};
+use crate::parameters::check_real;
 use crate::ship::Kvlcc2Ship;
 use crate::vr;
-use fmi2_export::model::{BaseType, Model, Restored};
+use fmi2_export::model::{not_settable, BaseType, Model, Restored};
 
 impl Model for Kvlcc2Ship {
     const MODEL_DESCRIPTION: &'static str = crate::MODEL_DESCRIPTION;
@@ -15,7 +16,6 @@ impl Model for Kvlcc2Ship {
     }
 
     fn get_real(&self, value_reference: u32) -> Option<f64> {
-        let p = self.parameters();
         let c = self.calculated();
         Some(match value_reference {
             vr::RUDDER_COMMAND => self.rudder_command(),
@@ -35,18 +35,6 @@ impl Model for Kvlcc2Ship {
             vr::NORTH_POSITION => self.north_position(),
             vr::EAST_POSITION => self.east_position(),
             vr::CONTINUOUS_HEADING => self.continuous_heading(),
-            vr::PROPELLER_SPEED => p.propeller_speed,
-            vr::STEERING_TIME_CONSTANT => p.steering_time_constant,
-            vr::RUDDER_LIMIT => p.rudder_limit,
-            vr::RUDDER_RATE_LIMIT => p.rudder_rate_limit,
-            vr::SIGNIFICANT_WAVE_HEIGHT => p.significant_wave_height,
-            vr::WAVE_DAMPING => p.wave_damping,
-            vr::WAVE_HEADING_GAIN => p.wave_heading_gain,
-            vr::WAVE_YAW_GAIN => p.wave_yaw_gain,
-            vr::INITIAL_HEADING => p.initial_heading,
-            vr::INTERNAL_STEP_SIZE => p.internal_step_size,
-            vr::JONSWAP_GAMMA => p.jonswap_gamma,
-            vr::WAVE_DIRECTION => p.wave_direction,
             vr::SHIP_LENGTH => c.length,
             vr::SERVICE_SPEED => c.service_speed,
             vr::EFFECTIVE_PROPELLER_SPEED => c.propeller_speed,
@@ -54,19 +42,12 @@ impl Model for Kvlcc2Ship {
             vr::EFFECTIVE_STEERING_TIME_CONSTANT => c.steering_time_constant,
             vr::WAVE_PEAK_FREQUENCY => c.waves.peak_frequency,
             vr::WAVE_GAIN => c.waves.gain,
-            _ => return None,
+            other => return self.parameters().get_real(other),
         })
     }
 
     fn get_integer(&self, value_reference: u32) -> Option<i32> {
-        let p = self.parameters();
-        match value_reference {
-            vr::WAVE_SEED => Some(p.wave_seed),
-            vr::SCALE => Some(p.scale),
-            vr::WAVE_SPECTRUM => Some(p.wave_spectrum),
-            vr::WAVE_COMPONENTS => Some(p.wave_components),
-            _ => None,
-        }
+        self.parameters().get_integer(value_reference)
     }
 
     fn set_real(&mut self, value_reference: u32, value: f64) -> Result<(), String> {
@@ -75,39 +56,13 @@ impl Model for Kvlcc2Ship {
             self.set_rudder_command(value);
             return Ok(());
         }
-        let mut p = self.parameters().clone();
-        let field = match value_reference {
-            vr::PROPELLER_SPEED => &mut p.propeller_speed,
-            vr::STEERING_TIME_CONSTANT => &mut p.steering_time_constant,
-            vr::RUDDER_LIMIT => &mut p.rudder_limit,
-            vr::RUDDER_RATE_LIMIT => &mut p.rudder_rate_limit,
-            vr::SIGNIFICANT_WAVE_HEIGHT => &mut p.significant_wave_height,
-            vr::WAVE_DAMPING => &mut p.wave_damping,
-            vr::WAVE_HEADING_GAIN => &mut p.wave_heading_gain,
-            vr::WAVE_YAW_GAIN => &mut p.wave_yaw_gain,
-            vr::INITIAL_HEADING => &mut p.initial_heading,
-            vr::INTERNAL_STEP_SIZE => &mut p.internal_step_size,
-            vr::JONSWAP_GAMMA => &mut p.jonswap_gamma,
-            vr::WAVE_DIRECTION => &mut p.wave_direction,
-            other => return Err(not_settable(other, self.get_real(other).is_some())),
-        };
-        check_real(value_reference, value)?;
-        *field = value;
-        self.set_parameters(p)
+        self.set_parameter(|p| p.set_real(value_reference, value))
+            .unwrap_or_else(|| Err(not_settable(value_reference, self.get_real(value_reference).is_some())))
     }
 
     fn set_integer(&mut self, value_reference: u32, value: i32) -> Result<(), String> {
-        let mut p = self.parameters().clone();
-        let field = match value_reference {
-            vr::WAVE_SEED => &mut p.wave_seed,
-            vr::SCALE => &mut p.scale,
-            vr::WAVE_SPECTRUM => &mut p.wave_spectrum,
-            vr::WAVE_COMPONENTS => &mut p.wave_components,
-            other => return Err(not_settable(other, false)),
-        };
-        check_integer(value_reference, value)?;
-        *field = value;
-        self.set_parameters(p)
+        self.set_parameter(|p| p.set_integer(value_reference, value))
+            .unwrap_or_else(|| Err(not_settable(value_reference, false)))
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
@@ -130,17 +85,167 @@ impl Model for Kvlcc2Ship {
     }
 
     fn step(&mut self, _time: f64, step_size: f64) -> Result<(), String> {
-        self.advance(step_size)
-    }
-}
-
-fn not_settable(value_reference: u32, known: bool) -> String {
-    if known {
-        "is an output or calculated parameter and cannot be set".into()
-    } else {
-        format!("unknown value reference {value_reference}")
+        Kvlcc2Ship::step(self, step_size)
     }
 }
 
 #[cfg(test)]
-mod tests;
+mod tests {
+    use super::*;
+    use fmi2_export::testing;
+
+    #[test]
+    fn every_variable_of_the_description_answers() {
+        testing::check_every_variable_is_answered::<Kvlcc2Ship>();
+        let ship = <Kvlcc2Ship as Model>::new();
+        assert_eq!(ship.get_real(999), None);
+        assert_eq!(ship.get_integer(999), None);
+    }
+
+    /// `Kvlcc2Ship::new()` holds the XML start values, and applying them through the
+    /// setters, as the layer does, succeeds and changes nothing.
+    #[test]
+    fn defaults_are_the_start_values_of_the_description() {
+        testing::check_start_values_apply_unchanged::<Kvlcc2Ship>();
+    }
+
+    #[test]
+    fn broken_rules_are_rejected_and_change_nothing() {
+        let mut ship = <Kvlcc2Ship as Model>::new();
+        let before = ship.clone();
+        for reference in [
+            vr::STEERING_TIME_CONSTANT,
+            vr::RUDDER_RATE_LIMIT,
+            vr::WAVE_DAMPING,
+        ] {
+            let error = ship.set_real(reference, 0.0).unwrap_err();
+            assert!(error.starts_with("must be > 0"), "{error}");
+        }
+        let error = ship.set_real(vr::INTERNAL_STEP_SIZE, 0.0).unwrap_err();
+        assert!(error.starts_with("must be >= 0.0001 s"), "{error}");
+        assert!(ship.set_real(vr::RUDDER_LIMIT, 0.0).is_err());
+        assert!(ship.set_real(vr::PROPELLER_SPEED, -1.0).is_err());
+        assert!(ship.set_real(vr::SIGNIFICANT_WAVE_HEIGHT, -1.0).is_err());
+        assert!(ship.set_integer(vr::SCALE, 0).is_err());
+        assert!(ship.set_integer(vr::SCALE, 3).is_err());
+        assert!(ship.set_integer(vr::WAVE_SPECTRUM, 3).is_err());
+        assert!(ship.set_integer(vr::WAVE_COMPONENTS, 99).is_err());
+        assert!(ship.set_real(vr::JONSWAP_GAMMA, 0.5).is_err());
+        assert!(ship.set_real(vr::WAVE_DIRECTION, 7.0).is_err());
+        assert!(ship.set_real(vr::INITIAL_HEADING, 63.0).is_err());
+        assert!(ship.set_real(vr::RUDDER_COMMAND, f64::NAN).is_err());
+        for output in [
+            vr::HEADING,
+            vr::SPEED,
+            vr::SHIP_LENGTH,
+            vr::EFFECTIVE_PROPELLER_SPEED,
+        ] {
+            assert_eq!(
+                ship.set_real(output, 1.0),
+                Err("is an output or calculated parameter and cannot be set".to_string())
+            );
+        }
+        assert!(ship.set_real(999, 1.0).is_err());
+        assert_eq!(ship, before);
+    }
+
+    #[test]
+    fn settable_variables_are_the_parameters_and_inputs() {
+        testing::check_settable_variables::<Kvlcc2Ship>();
+    }
+
+    /// What `holds_initial_value` claims: before initialization every variable already
+    /// has the value initialization gives it.
+    #[test]
+    fn every_value_before_initialization_is_the_initial_value() {
+        let mut other = <Kvlcc2Ship as Model>::new();
+        for (reference, value) in [
+            (vr::INITIAL_HEADING, 1.0),
+            (vr::SIGNIFICANT_WAVE_HEIGHT, 7.0),
+            (vr::RUDDER_COMMAND, 0.2),
+            (vr::PROPELLER_SPEED, 1.2),
+        ] {
+            other.set_real(reference, value).unwrap();
+        }
+        other.set_integer(vr::WAVE_SEED, 77).unwrap();
+        let mut model = <Kvlcc2Ship as Model>::new();
+        model
+            .set_integer(vr::SCALE, crate::scale::MODEL_7M)
+            .unwrap();
+        model.set_integer(vr::WAVE_SPECTRUM, 2).unwrap();
+        model.set_real(vr::SIGNIFICANT_WAVE_HEIGHT, 0.15).unwrap();
+        testing::check_initial_values_before_initialization(
+            [<Kvlcc2Ship as Model>::new(), other, model],
+            12.5,
+        );
+    }
+
+    #[test]
+    fn the_scales_have_their_calculated_parameters() {
+        let mut ship = <Kvlcc2Ship as Model>::new();
+        assert_eq!(ship.get_real(vr::SHIP_LENGTH), Some(320.0));
+        let full_n = ship.get_real(vr::EFFECTIVE_PROPELLER_SPEED).unwrap();
+        assert!(
+            (full_n - 10.4 / (320.0f64 / 7.0).sqrt()).abs() < 1e-9,
+            "{full_n}"
+        );
+        ship.set_integer(vr::SCALE, crate::scale::MODEL_7M).unwrap();
+        assert_eq!(ship.get_real(vr::SHIP_LENGTH), Some(7.0));
+        assert_eq!(ship.get_real(vr::SERVICE_SPEED), Some(1.179));
+        assert_eq!(ship.get_real(vr::SPEED), Some(1.179));
+        assert!((ship.get_real(vr::EFFECTIVE_PROPELLER_SPEED).unwrap() - 10.4).abs() < 1e-9);
+        let rate = ship
+            .get_real(vr::EFFECTIVE_RUDDER_RATE_LIMIT)
+            .unwrap()
+            .to_degrees();
+        assert!((rate - 15.69).abs() < 0.01, "{rate}");
+    }
+
+    /// The FMU state through serde, as the layer stores it: a ship read back runs on bit
+    /// for bit, and passes check_restored; an edited one does not.
+    #[test]
+    fn a_serialized_state_restores_and_is_checked() {
+        for spectrum in [1, 2] {
+            let mut ship = <Kvlcc2Ship as Model>::new();
+            ship.set_real(vr::SIGNIFICANT_WAVE_HEIGHT, 5.0).unwrap();
+            ship.set_integer(vr::WAVE_SPECTRUM, spectrum).unwrap();
+            Model::initialize(&mut ship, 0.0).unwrap();
+            ship.set_real(vr::RUDDER_COMMAND, 0.2).unwrap();
+            for _ in 0..123 {
+                Model::step(&mut ship, 0.0, 0.1).unwrap();
+            }
+            let text = serde_json::to_string(&ship).unwrap();
+            let mut restored: Kvlcc2Ship = serde_json::from_str(&text).unwrap();
+            assert_eq!(restored, ship);
+            let at = Restored::Initialized {
+                start_time: 0.0,
+                time: 12.3,
+            };
+            restored.check_restored(at).unwrap();
+            for _ in 0..50 {
+                ship.step(0.1).unwrap();
+                restored.step(0.1).unwrap();
+            }
+            assert_eq!(restored, ship);
+            let edited = text.replace("\"initialized\":true", "\"initialized\":false");
+            let edited: Kvlcc2Ship = serde_json::from_str(&edited).unwrap();
+            assert!(edited.check_restored(at).is_err());
+            let late = Restored::Initialized {
+                start_time: 0.0,
+                time: 20.0,
+            };
+            let read: Kvlcc2Ship = serde_json::from_str(&text).unwrap();
+            assert!(read.check_restored(late).is_err());
+        }
+        let fresh = <Kvlcc2Ship as Model>::new();
+        fresh
+            .check_restored(Restored::BeforeInitialization)
+            .unwrap();
+    }
+
+    #[test]
+    fn the_model_keeps_its_model_description() {
+        // Every variable answered, defaults = XML start values, steps and serializes.
+        fmi2_export::testing::check_model::<crate::Kvlcc2Ship>(0.1);
+    }
+}

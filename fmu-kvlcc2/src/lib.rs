@@ -8,17 +8,17 @@
 //! layer's `Model` trait, and the export layer provides the C ABI.
 //!
 //! ```
-//! use fmu_kvlcc2::{scale, Kvlcc2Parameters, Kvlcc2Ship};
+//! use fmu_kvlcc2::{scale, Parameters, Kvlcc2Ship};
 //!
-//! let mut ship = Kvlcc2Ship::with_parameters(Kvlcc2Parameters {
+//! let mut ship = Kvlcc2Ship::with_parameters(Parameters {
 //!     scale: scale::FULL_SCALE,
 //!     significant_wave_height: 7.0,
-//!     ..Kvlcc2Parameters::default()
+//!     ..Parameters::default()
 //! })?;
 //! ship.initialize(0.0)?;
 //! ship.set_rudder_command(10.0_f64.to_radians());
 //! for _ in 0..600 {
-//!     ship.advance(0.1)?;
+//!     ship.step(0.1)?;
 //! }
 //! assert!(ship.low_frequency_yaw_rate() > 0.0); // starboard rudder, increasing heading
 //! # Ok::<(), String>(())
@@ -40,9 +40,11 @@ pub mod scale;
 pub mod self_propulsion;
 pub mod ship;
 pub mod steering;
+#[cfg(test)]
+mod tests;
 
 pub use interface::{vr, GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
-pub use parameters::{CalculatedParameters, Kvlcc2Parameters};
+pub use parameters::{CalculatedParameters, Parameters};
 pub use ship::Kvlcc2Ship;
 
 // The FMI 2.0 Co-Simulation C API of Kvlcc2Ship.

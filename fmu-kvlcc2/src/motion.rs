@@ -21,6 +21,7 @@ use crate::rudder::{rudder_forces, RudderGeometry};
 use crate::steering::SteeringGear;
 use serde::{Deserialize, Serialize};
 use ship_waves::harmonics::WaveSamples;
+use ship_waves::hull::runge_kutta;
 use ship_waves::waves::LinearWaveModel;
 
 /// The continuous state.
@@ -73,11 +74,6 @@ impl MotionState {
             wave_elevation_integral: x[7],
             wave_elevation_response: x[8],
         }
-    }
-
-    fn advanced(self, rate: Self, step: f64) -> Self {
-        let (x, k) = (self.to_array(), rate.to_array());
-        Self::from_array(std::array::from_fn(|i| x[i] + step * k[i]))
     }
 
     pub fn is_finite(&self) -> bool {
@@ -210,12 +206,9 @@ impl ManoeuvringModel {
         noise: f64,
         step: f64,
     ) -> MotionState {
-        let f = |x: &MotionState| self.derivative(x, rudder_command, noise);
-        let k1 = f(state);
-        let k2 = f(&state.advanced(k1, step / 2.0));
-        let k3 = f(&state.advanced(k2, step / 2.0));
-        let k4 = f(&state.advanced(k3, step));
-        self.combine(state, [k1, k2, k3, k4], step)
+        self.limited(runge_kutta(&state.to_array(), step, |x, _| {
+            self.derivative(&MotionState::from_array(*x), rudder_command, noise).to_array()
+        }))
     }
 
     /// One RK4 step in a sea given as y_w at the start, middle and end of the step
@@ -227,21 +220,16 @@ impl ManoeuvringModel {
         wave: WaveSamples,
         step: f64,
     ) -> MotionState {
-        let f = |x: &MotionState, y_w| self.ship_derivative(x, rudder_command, y_w);
-        let k1 = f(state, wave.start);
-        let k2 = f(&state.advanced(k1, step / 2.0), wave.middle);
-        let k3 = f(&state.advanced(k2, step / 2.0), wave.middle);
-        let k4 = f(&state.advanced(k3, step), wave.end);
-        self.combine(state, [k1, k2, k3, k4], step)
+        self.limited(runge_kutta(&state.to_array(), step, |x, stage| {
+            self.ship_derivative(&MotionState::from_array(*x), rudder_command, wave.at(stage))
+                .to_array()
+        }))
     }
 
+    /// The state after an RK4 step, with the stops.
     #[inline(always)]
-    fn combine(&self, state: &MotionState, k: [MotionState; 4], step: f64) -> MotionState {
-        let x = state.to_array();
-        let [k1, k2, k3, k4] = k.map(MotionState::to_array);
-        let mut next = MotionState::from_array(std::array::from_fn(|i| {
-            x[i] + step / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-        }));
+    fn limited(&self, x: [f64; STATES]) -> MotionState {
+        let mut next = MotionState::from_array(x);
         next.rudder_angle = self.steering_gear.limit_angle(next.rudder_angle);
         next
     }

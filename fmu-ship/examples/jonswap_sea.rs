@@ -6,15 +6,15 @@
 
 use fmu_ship::harmonics::encounter_frequency;
 use fmu_ship::parameters::{JONSWAP, LINEAR_MODEL};
-use fmu_ship::{Ship, ShipParameters};
+use fmu_ship::{Ship, Parameters};
 
 fn ship(wave_spectrum: i32, seed: i32, ship_speed: f64) -> Ship {
-    let mut ship = Ship::with_parameters(ShipParameters {
+    let mut ship = Ship::with_parameters(Parameters {
         significant_wave_height: 7.0,
         wave_spectrum,
         wave_seed: seed,
         ship_speed,
-        ..ShipParameters::default()
+        ..Parameters::default()
     })
     .expect("valid parameters");
     ship.initialize(0.0).expect("initialize");
@@ -52,10 +52,10 @@ fn main() {
         let (mut wave, mut low, mut samples) = (0.0, 0.0, 0.0);
         for seed in 1..=4 {
             let mut ship = ship(spectrum, seed, 0.0);
-            ship.advance(2_000.0).unwrap();
+            ship.step(2_000.0).unwrap();
             let start = ship.state().low_frequency_heading;
             for _ in 0..(duration as usize) {
-                ship.advance(1.0).unwrap();
+                ship.step(1.0).unwrap();
                 wave += ship.wave_heading().powi(2);
                 low += (ship.state().low_frequency_heading - start).powi(2);
                 samples += 1.0;
@@ -87,7 +87,7 @@ fn main() {
     let (rho, tau) = largest_correlation(&comb, 300.0, 1.5 * period);
     println!("  an equally spaced comb (dw {spacing:.4}) repeats after 2 pi / dw = {period:.0} s: |rho| {rho:.3} at {tau:.0} s");
     let wp = jonswap.calculated().waves.peak_frequency;
-    let speed = fmu_ship::parameters::DEFAULT_SHIP_SPEED;
+    let speed = fmu_ship::Parameters::default().ship_speed;
     for (name, cosine) in [("head", -1.0), ("beam", 0.0), ("following", 1.0)] {
         println!(
             "  {name:>9} seas at {speed} m/s: peak encounter frequency {:.3} rad/s",

@@ -3,13 +3,13 @@
 //!
 //! cargo run --release -p fmu-ship --example wave_statistics [waveYawGain] [seconds]
 
-use fmu_ship::{Ship, ShipParameters};
+use fmu_ship::{Ship, Parameters};
 
 fn main() {
     let mut args = std::env::args().skip(1);
     let wave_yaw_gain: f64 = args
         .next()
-        .map_or(fmu_ship::parameters::DEFAULT_WAVE_YAW_GAIN, |a| {
+        .map_or(fmu_ship::Parameters::default().wave_yaw_gain, |a| {
             a.parse().expect("waveYawGain")
         });
     let duration: f64 = args
@@ -24,19 +24,19 @@ fn main() {
     let mut all_low_frequency = Vec::new();
     let mut theory = (0.0, 0.0);
     for seed in 1..=4 {
-        let parameters = ShipParameters {
+        let parameters = Parameters {
             significant_wave_height: 7.0,
             wave_yaw_gain,
             wave_seed: seed,
-            ..ShipParameters::default()
+            ..Parameters::default()
         };
         let mut ship = Ship::with_parameters(parameters).unwrap();
         ship.initialize(0.0).unwrap();
-        ship.advance(warm_up).unwrap();
+        ship.step(warm_up).unwrap();
         let samples = (duration / sample_period) as usize;
         let (mut wave_sq, mut lf_sum, mut lf_sq) = (0.0, 0.0, 0.0);
         for _ in 0..samples {
-            ship.advance(sample_period).unwrap();
+            ship.step(sample_period).unwrap();
             let wave = ship.wave_heading();
             let low_frequency = ship.state().low_frequency_heading; // unwrapped, starts at 0
             wave_sq += wave * wave;

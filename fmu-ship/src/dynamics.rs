@@ -13,6 +13,7 @@
 //! and x_w1 stays 0.
 
 use crate::harmonics::WaveSamples;
+use ship_waves::hull::runge_kutta;
 use crate::steering::SteeringMachine;
 use crate::waves::LinearWaveModel;
 use serde::{Deserialize, Serialize};
@@ -51,12 +52,6 @@ impl ShipState {
             wave_elevation_integral: x[3],
             wave_elevation_response: x[4],
         }
-    }
-
-    /// self + step * rate, component by component.
-    fn advanced(self, rate: Self, step: f64) -> Self {
-        let (x, k) = (self.to_array(), rate.to_array());
-        Self::from_array(std::array::from_fn(|i| x[i] + step * k[i]))
     }
 
     pub fn is_finite(&self) -> bool {
@@ -128,12 +123,9 @@ impl ShipDynamics {
         noise: f64,
         step: f64,
     ) -> ShipState {
-        let f = |x: &ShipState| self.derivative(x, rudder_command, noise);
-        let k1 = f(state);
-        let k2 = f(&state.advanced(k1, step / 2.0));
-        let k3 = f(&state.advanced(k2, step / 2.0));
-        let k4 = f(&state.advanced(k3, step));
-        Self::combine(state, [k1, k2, k3, k4], step, &self.steering_machine)
+        self.limited(runge_kutta(&state.to_array(), step, |x, _| {
+            self.derivative(&ShipState::from_array(*x), rudder_command, noise).to_array()
+        }))
     }
 
     /// The RK4 step of psi_LF, r_LF and delta in a sea given as y_w at the start,
@@ -146,33 +138,18 @@ impl ShipDynamics {
         wave: WaveSamples,
         step: f64,
     ) -> ShipState {
-        let f = |x: &ShipState, y_w| self.low_frequency_derivative(x, rudder_command, y_w);
-        let k1 = f(state, wave.start);
-        let k2 = f(&state.advanced(k1, step / 2.0), wave.middle);
-        let k3 = f(&state.advanced(k2, step / 2.0), wave.middle);
-        let k4 = f(&state.advanced(k3, step), wave.end);
-        Self::combine(state, [k1, k2, k3, k4], step, &self.steering_machine)
+        self.limited(runge_kutta(&state.to_array(), step, |x, stage| {
+            let y_w = wave.at(stage);
+            self.low_frequency_derivative(&ShipState::from_array(*x), rudder_command, y_w)
+                .to_array()
+        }))
     }
 
-    /// x + step/6 (k1 + 2 k2 + 2 k3 + k4), then the rudder angle limit.
+    /// The state after an RK4 step, with the rudder angle limit.
     #[inline(always)]
-    fn combine(
-        state: &ShipState,
-        [k1, k2, k3, k4]: [ShipState; 4],
-        step: f64,
-        steering_machine: &SteeringMachine,
-    ) -> ShipState {
-        let (x, k1, k2, k3, k4) = (
-            state.to_array(),
-            k1.to_array(),
-            k2.to_array(),
-            k3.to_array(),
-            k4.to_array(),
-        );
-        let mut next = ShipState::from_array(std::array::from_fn(|i| {
-            x[i] + step / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-        }));
-        next.rudder_angle = steering_machine.limit_angle(next.rudder_angle);
+    fn limited(&self, x: [f64; 5]) -> ShipState {
+        let mut next = ShipState::from_array(x);
+        next.rudder_angle = self.steering_machine.limit_angle(next.rudder_angle);
         next
     }
 }

@@ -1,12 +1,13 @@
-//! The ship behind the export layer's [`Model`] trait: value references of
-//! NomotoShip.xml (as constants in [`crate::vr`]) mapped to fields. Real and Integer
-//! value references are separate namespaces (`heading` and `loadingCondition` are
-//! both 1).
+//! The ship behind the export layer's [`Model`] trait: the input, the outputs and the
+//! calculated parameters of NomotoShip.xml matched to the ship, every parameter
+//! delegated to the generated struct (`Parameters::get_real`, `set_real`, ...), which
+//! keeps the XML's rules. Real and Integer value references are separate namespaces
+//! (`heading` and `loadingCondition` are both 1).
 
-use crate::parameters::{check_integer, check_real, ShipParameters};
+use crate::parameters::check_real;
 use crate::ship::Ship;
 use crate::vr;
-use fmi2_export::model::{BaseType, Model, Restored};
+use fmi2_export::model::{not_settable, BaseType, Model, Restored};
 
 impl Model for Ship {
     const MODEL_DESCRIPTION: &'static str = crate::MODEL_DESCRIPTION;
@@ -16,7 +17,6 @@ impl Model for Ship {
     }
 
     fn get_real(&self, value_reference: u32) -> Option<f64> {
-        let p = self.parameters();
         let c = self.calculated();
         Some(match value_reference {
             vr::RUDDER_COMMAND => self.rudder_command(),
@@ -28,40 +28,19 @@ impl Model for Ship {
             vr::WAVE_YAW_ACCELERATION => self.wave_yaw_acceleration(),
             vr::LOW_FREQUENCY_YAW_RATE => self.low_frequency_yaw_rate(),
             vr::WAVE_ELEVATION_RESPONSE => self.wave_elevation_response(),
-            vr::NOMOTO_GAIN => p.nomoto_gain,
-            vr::NOMOTO_TIME_CONSTANT => p.nomoto_time_constant,
-            vr::STEERING_TIME_CONSTANT => p.steering_time_constant,
-            vr::RUDDER_LIMIT => p.rudder_limit,
-            vr::RUDDER_RATE_LIMIT => p.rudder_rate_limit,
-            vr::SIGNIFICANT_WAVE_HEIGHT => p.significant_wave_height,
-            vr::WAVE_DAMPING => p.wave_damping,
-            vr::WAVE_HEADING_GAIN => p.wave_heading_gain,
-            vr::WAVE_YAW_GAIN => p.wave_yaw_gain,
-            vr::INITIAL_HEADING => p.initial_heading,
-            vr::INITIAL_YAW_RATE => p.initial_yaw_rate,
-            vr::INTERNAL_STEP_SIZE => p.internal_step_size,
+            vr::PEAK_ENCOUNTER_FREQUENCY => self.peak_encounter_frequency(),
             vr::EFFECTIVE_NOMOTO_GAIN => c.nomoto_gain,
             vr::EFFECTIVE_NOMOTO_TIME_CONSTANT => c.nomoto_time_constant,
             vr::DRAFT => c.draft,
             vr::LOADING_CONDITION_SPEED => c.loading_condition_speed,
-            vr::JONSWAP_GAMMA => p.jonswap_gamma,
-            vr::SHIP_SPEED => p.ship_speed,
-            vr::WAVE_DIRECTION => p.wave_direction,
-            vr::PEAK_ENCOUNTER_FREQUENCY => self.peak_encounter_frequency(),
             vr::WAVE_PEAK_FREQUENCY => c.waves.peak_frequency,
             vr::WAVE_GAIN => c.waves.gain,
-            _ => return None,
+            other => return self.parameters().get_real(other),
         })
     }
 
     fn get_integer(&self, value_reference: u32) -> Option<i32> {
-        match value_reference {
-            vr::WAVE_SEED => Some(self.parameters().wave_seed),
-            vr::LOADING_CONDITION => Some(self.parameters().loading_condition),
-            vr::WAVE_SPECTRUM => Some(self.parameters().wave_spectrum),
-            vr::WAVE_COMPONENTS => Some(self.parameters().wave_components),
-            _ => None,
-        }
+        self.parameters().get_integer(value_reference)
     }
 
     fn set_real(&mut self, value_reference: u32, value: f64) -> Result<(), String> {
@@ -70,42 +49,13 @@ impl Model for Ship {
             self.set_rudder_command(value);
             return Ok(());
         }
-        let mut p = self.parameters().clone();
-        let field = match value_reference {
-            vr::NOMOTO_GAIN => &mut p.nomoto_gain,
-            vr::NOMOTO_TIME_CONSTANT => &mut p.nomoto_time_constant,
-            vr::STEERING_TIME_CONSTANT => &mut p.steering_time_constant,
-            vr::RUDDER_LIMIT => &mut p.rudder_limit,
-            vr::RUDDER_RATE_LIMIT => &mut p.rudder_rate_limit,
-            vr::SIGNIFICANT_WAVE_HEIGHT => &mut p.significant_wave_height,
-            vr::WAVE_DAMPING => &mut p.wave_damping,
-            vr::WAVE_HEADING_GAIN => &mut p.wave_heading_gain,
-            vr::WAVE_YAW_GAIN => &mut p.wave_yaw_gain,
-            vr::INITIAL_HEADING => &mut p.initial_heading,
-            vr::INITIAL_YAW_RATE => &mut p.initial_yaw_rate,
-            vr::INTERNAL_STEP_SIZE => &mut p.internal_step_size,
-            vr::JONSWAP_GAMMA => &mut p.jonswap_gamma,
-            vr::SHIP_SPEED => &mut p.ship_speed,
-            vr::WAVE_DIRECTION => &mut p.wave_direction,
-            other => return Err(not_settable(other, self.get_real(other).is_some())),
-        };
-        check_real(value_reference, value)?;
-        *field = value;
-        self.set_parameters(p)
+        self.set_parameter(|p| p.set_real(value_reference, value))
+            .unwrap_or_else(|| Err(not_settable(value_reference, self.get_real(value_reference).is_some())))
     }
 
     fn set_integer(&mut self, value_reference: u32, value: i32) -> Result<(), String> {
-        let mut p: ShipParameters = self.parameters().clone();
-        let field = match value_reference {
-            vr::WAVE_SEED => &mut p.wave_seed,
-            vr::LOADING_CONDITION => &mut p.loading_condition,
-            vr::WAVE_SPECTRUM => &mut p.wave_spectrum,
-            vr::WAVE_COMPONENTS => &mut p.wave_components,
-            other => return Err(not_settable(other, false)),
-        };
-        check_integer(value_reference, value)?;
-        *field = value;
-        self.set_parameters(p)
+        self.set_parameter(|p| p.set_integer(value_reference, value))
+            .unwrap_or_else(|| Err(not_settable(value_reference, false)))
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
@@ -131,42 +81,19 @@ impl Model for Ship {
     }
 
     fn step(&mut self, _time: f64, step_size: f64) -> Result<(), String> {
-        self.advance(step_size)
-    }
-}
-
-fn not_settable(value_reference: u32, known: bool) -> String {
-    if known {
-        "is an output or calculated parameter and cannot be set".into()
-    } else {
-        format!("unknown value reference {value_reference}")
+        Ship::step(self, step_size)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi2_description::{Causality, StartValue};
-
-    fn description() -> fmi2_description::ModelDescription {
-        fmi2_description::parse(<Ship as Model>::MODEL_DESCRIPTION).unwrap()
-    }
+    use fmi2_export::testing;
 
     #[test]
     fn every_variable_of_the_description_answers() {
+        testing::check_every_variable_is_answered::<Ship>();
         let ship = <Ship as Model>::new();
-        for v in &description().variables {
-            let answered = match v.access_type() {
-                BaseType::Real => ship.get_real(v.value_reference).is_some(),
-                BaseType::Integer => ship.get_integer(v.value_reference).is_some(),
-                other => panic!("{}: unexpected type {other:?}", v.name),
-            };
-            assert!(
-                answered,
-                "{} (vr {}) has no value",
-                v.name, v.value_reference
-            );
-        }
         assert_eq!(ship.get_real(999), None);
         assert_eq!(ship.get_integer(999), None);
         assert_eq!(ship.get_integer(vr::WAVE_DAMPING), None);
@@ -177,33 +104,7 @@ mod tests {
     /// succeed and change nothing.
     #[test]
     fn defaults_are_the_start_values_of_the_description() {
-        let fresh = <Ship as Model>::new();
-        let mut applied = fresh.clone();
-        for v in &description().variables {
-            match &v.start {
-                Some(StartValue::Real(start)) => {
-                    assert_eq!(
-                        fresh.get_real(v.value_reference),
-                        Some(*start),
-                        "{}",
-                        v.name
-                    );
-                    applied.set_real(v.value_reference, *start).unwrap();
-                }
-                Some(StartValue::Integer(start)) => {
-                    assert_eq!(
-                        fresh.get_integer(v.value_reference),
-                        Some(*start),
-                        "{}",
-                        v.name
-                    );
-                    applied.set_integer(v.value_reference, *start).unwrap();
-                }
-                Some(other) => panic!("{}: unexpected start {other:?}", v.name),
-                None => {}
-            }
-        }
-        assert_eq!(applied, fresh);
+        testing::check_start_values_apply_unchanged::<Ship>();
     }
 
     #[test]
@@ -272,21 +173,7 @@ mod tests {
     /// parameters and inputs are.
     #[test]
     fn settable_variables_are_the_parameters_and_inputs() {
-        for v in &description().variables {
-            let mut ship = <Ship as Model>::new();
-            let settable = matches!(v.causality, Causality::Parameter | Causality::Input);
-            let result = match v.access_type() {
-                BaseType::Real => {
-                    let value = ship.get_real(v.value_reference).unwrap();
-                    ship.set_real(v.value_reference, value)
-                }
-                _ => {
-                    let value = ship.get_integer(v.value_reference).unwrap();
-                    ship.set_integer(v.value_reference, value)
-                }
-            };
-            assert_eq!(result.is_ok(), settable, "{}: {result:?}", v.name);
-        }
+        testing::check_settable_variables::<Ship>();
     }
 
     /// What `holds_initial_value` claims: before initialization every variable already
@@ -305,20 +192,10 @@ mod tests {
         }
         other.set_integer(vr::LOADING_CONDITION, 4).unwrap();
         other.set_integer(vr::WAVE_SEED, 77).unwrap();
-        for before in [<Ship as Model>::new(), other] {
-            let mut after = before.clone();
-            Model::initialize(&mut after, 12.5).unwrap();
-            for v in &description().variables {
-                let r = v.value_reference;
-                assert!(before.holds_initial_value(v.access_type(), r));
-                match v.access_type() {
-                    BaseType::Real => {
-                        assert_eq!(before.get_real(r), after.get_real(r), "{}", v.name)
-                    }
-                    _ => assert_eq!(before.get_integer(r), after.get_integer(r), "{}", v.name),
-                }
-            }
+        for v in &testing::description::<Ship>().variables {
+            assert!(other.holds_initial_value(v.access_type(), v.value_reference));
         }
+        testing::check_initial_values_before_initialization([<Ship as Model>::new(), other], 12.5);
     }
 
     /// Issue 12, defect 4, through the export layer: a steeringTimeConstant that breaks

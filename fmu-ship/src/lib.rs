@@ -9,17 +9,17 @@
 //! `Model` trait, and the export layer provides the C ABI.
 //!
 //! ```
-//! use fmu_ship::{Ship, ShipParameters};
+//! use fmu_ship::{Parameters, Ship};
 //!
-//! let mut ship = Ship::with_parameters(ShipParameters {
+//! let mut ship = Ship::with_parameters(Parameters {
 //!     significant_wave_height: 7.0, // Hs [m]
 //!     loading_condition: 4,         // Table 5: half load, 9.5 m
-//!     ..ShipParameters::default()   // the start values of NomotoShip.xml
+//!     ..Parameters::default()   // the start values of NomotoShip.xml
 //! })?;
 //! ship.initialize(0.0)?;
 //! ship.set_rudder_command(10.0_f64.to_radians());
 //! for _ in 0..600 {
-//!     ship.advance(0.1)?; // any step > 0
+//!     ship.step(0.1)?; // any step > 0
 //! }
 //! assert!(ship.rudder_angle() > 9.9_f64.to_radians());
 //! println!("heading {:.1} deg", ship.heading().to_degrees());
@@ -33,11 +33,11 @@ mod interface {
 pub mod dynamics;
 mod fmi;
 pub mod loading;
-#[cfg(test)]
-mod parameter_tests;
 pub mod parameters;
 pub mod ship;
 pub mod steering;
+#[cfg(test)]
+mod tests;
 
 // The seaway lives in the shared crate ship-waves; re-exported under the module names
 // it always had here, so `fmu_ship::waves` and friends keep working.
@@ -46,7 +46,7 @@ pub use ship_waves::{cells, harmonics, jonswap, noise, waves};
 pub use dynamics::{ShipDynamics, ShipState};
 pub use interface::{vr, GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
 pub use loading::{LoadingCondition, LOADING_CONDITIONS};
-pub use parameters::{CalculatedParameters, ShipParameters};
+pub use parameters::{CalculatedParameters, Parameters};
 pub use ship::Ship;
 pub use steering::SteeringMachine;
 pub use waves::LinearWaveModel;

@@ -5,13 +5,16 @@
 //! * [`jonswap`]: the JONSWAP spectrum and the frequencies of its harmonics;
 //! * [`harmonics`]: the JONSWAP sea as harmonics seen at their encounter frequencies;
 //! * [`noise`]: the deterministic Gaussian white noise that drives the linear model;
-//! * [`cells`]: the ship's clock in whole cells of the internal grid.
+//! * [`cells`]: the ship's clock in whole cells of the internal grid;
+//! * [`hull`]: what a hull in this sea needs besides its own equations: its sea and
+//!   clock ([`hull::Seaway`]), stepping through whole cells, RK4, the restored-state checks.
 //!
-//! Plain Rust, no FFI; the ships own their integration and decide how the wave output
+//! Plain Rust, no FFI; the ships own their equations and decide how the wave output
 //! y_w reaches their motion.
 
 pub mod cells;
 pub mod harmonics;
+pub mod hull;
 pub mod jonswap;
 pub mod noise;
 pub mod waves;

@@ -51,6 +51,19 @@ pub struct LinearWaveModel {
 }
 
 impl LinearWaveModel {
+    /// `Err` when a sea too small for f64 (0 < Hs < ~1e-154 m) made the peak frequency
+    /// infinite and the gain NaN: the rule every hull keeps on its calculated parameters.
+    pub fn check_finite(&self, significant_wave_height: f64) -> Result<(), String> {
+        if self.peak_frequency.is_finite() && self.gain.is_finite() {
+            Ok(())
+        } else {
+            Err(format!(
+                "significantWaveHeight {significant_wave_height} m gives no finite wave model (wavePeakFrequency {}, waveGain {}): use 0 for calm water",
+                self.peak_frequency, self.gain
+            ))
+        }
+    }
+
     /// The model fitted to a Pierson-Moskowitz sea of significant height Hs (0 = calm).
     pub fn for_sea(significant_wave_height: f64, damping: f64) -> Self {
         Self {
@@ -188,5 +201,13 @@ mod tests {
         assert_eq!(model.derivative(0.0, 0.0, 123.0), (0.0, 0.0));
         assert_eq!(model.output_variance(), 0.0);
         assert_eq!(pierson_moskowitz_spectrum(0.5, 0.0), 0.0);
+    }
+
+    #[test]
+    fn a_sea_too_small_for_f64_has_no_finite_model() {
+        LinearWaveModel::for_sea(0.0, 0.2567).check_finite(0.0).unwrap();
+        LinearWaveModel::for_sea(7.0, 0.2567).check_finite(7.0).unwrap();
+        let error = LinearWaveModel::for_sea(1e-200, 0.2567).check_finite(1e-200).unwrap_err();
+        assert!(error.starts_with("significantWaveHeight 0.0") && error.contains(" m gives no finite wave model"), "{error}");
     }
 }

@@ -1,11 +1,12 @@
 use super::*;
+use crate::parameters::JONSWAP;
 use crate::scale::MODEL_7M;
 
 fn sea(spectrum: i32) -> Kvlcc2Ship {
-    let mut ship = Kvlcc2Ship::with_parameters(Kvlcc2Parameters {
+    let mut ship = Kvlcc2Ship::with_parameters(Parameters {
         significant_wave_height: 7.0,
         wave_spectrum: spectrum,
-        ..Kvlcc2Parameters::default()
+        ..Parameters::default()
     })
     .unwrap();
     ship.initialize(0.0).unwrap();
@@ -22,9 +23,9 @@ fn communication_steps_do_not_change_the_trajectory() {
         short.set_rudder_command(0.2);
         long.set_rudder_command(0.2);
         for _ in 0..200 {
-            short.advance(0.05).unwrap();
+            short.step(0.05).unwrap();
         }
-        long.advance(10.0).unwrap();
+        long.step(10.0).unwrap();
         assert_eq!(short.state(), long.state());
         assert_eq!(short.time(), long.time());
     }
@@ -40,8 +41,8 @@ fn the_waves_reach_the_heading() {
         calm.initialize(0.0).unwrap();
         let mut largest: f64 = 0.0;
         for _ in 0..3000 {
-            ship.advance(0.1).unwrap();
-            calm.advance(0.1).unwrap();
+            ship.step(0.1).unwrap();
+            calm.step(0.1).unwrap();
             largest = largest.max(ship.wave_heading().abs());
             let difference = ship.continuous_heading() - ship.state().heading;
             assert!((difference - ship.wave_heading()).abs() < 1e-15);
@@ -62,16 +63,16 @@ fn the_waves_reach_the_heading() {
 #[test]
 fn the_default_internal_step_is_converged() {
     let run = |dt: f64| {
-        let mut ship = Kvlcc2Ship::with_parameters(Kvlcc2Parameters {
+        let mut ship = Kvlcc2Ship::with_parameters(Parameters {
             scale: MODEL_7M,
             internal_step_size: dt,
-            ..Kvlcc2Parameters::default()
+            ..Parameters::default()
         })
         .unwrap();
         ship.initialize(0.0).unwrap();
         ship.set_rudder_command(35.0_f64.to_radians());
         for _ in 0..600 {
-            ship.advance(0.1).unwrap();
+            ship.step(0.1).unwrap();
         }
         *ship.state()
     };
@@ -88,13 +89,13 @@ fn the_default_internal_step_is_converged() {
 fn parameters_are_fixed_after_initialization() {
     let mut ship = Kvlcc2Ship::new();
     ship.initialize(0.0).unwrap();
-    assert!(ship.set_parameters(Kvlcc2Parameters::default()).is_err());
-    assert!(ship.advance(0.0).is_err() && ship.advance(f64::NAN).is_err());
-    assert!(Kvlcc2Ship::new().advance(0.1).is_err());
-    let too_long = Kvlcc2Parameters {
+    assert!(ship.set_parameters(Parameters::default()).is_err());
+    assert!(ship.step(0.0).is_err() && ship.step(f64::NAN).is_err());
+    assert!(Kvlcc2Ship::new().step(0.1).is_err());
+    let too_long = Parameters {
         scale: MODEL_7M,
         steering_time_constant: 0.1, // 0.015 s at model scale
-        ..Kvlcc2Parameters::default()
+        ..Parameters::default()
     };
     let mut ship = Kvlcc2Ship::with_parameters(too_long).unwrap();
     let error = ship.initialize(0.0).unwrap_err();

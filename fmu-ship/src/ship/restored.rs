@@ -1,38 +1,26 @@
 //! The rules a ship read from a serialized FMU state must keep (the export layer's
-//! `Model::check_restored`): those that `set_parameters`, `initialize` and `advance`
+//! `Model::check_restored`): those that `set_parameters`, `initialize` and `step`
 //! keep, run again on its fields, so that an edited and re-sealed state is refused
-//! instead of hanging or silently corrupting a simulation.
+//! instead of hanging or silently corrupting a simulation. The sea's and the clock's
+//! part is shared with Kvlcc2Ship (`Seaway::check_restored`).
 
-use super::{finite_calculated, Ship};
-use crate::noise::LARGEST_STANDARD_NORMAL;
-use crate::parameters;
+use super::Ship;
+use crate::parameters::{self, CalculatedParameters};
 use fmi2_export::Restored;
 
 impl Ship {
     /// `Err` with the broken rule unless this ship is one the normal path can produce
     /// in the FMI state that `restored` describes.
     pub(crate) fn check_restored(&self, restored: Restored) -> Result<(), String> {
-        self.parameters.check()?;
-        if self.calculated != finite_calculated(&self.parameters)? {
+        self.parameters.validate()?;
+        if self.calculated != CalculatedParameters::finite(&self.parameters)? {
             return Err("the calculated parameters are not those of the parameters".into());
         }
         let dt = self.parameters.internal_step_size;
-        if self.initialized {
+        if self.seaway.initialized {
             parameters::check_step_size(&self.parameters, &self.calculated)?;
         }
-        if !(0.0..dt).contains(&self.cell_elapsed) {
-            return Err(format!(
-                "the time spent in the current noise cell, {} s, must be in [0, internalStepSize = {dt} s)",
-                self.cell_elapsed
-            ));
-        }
-        self.noise.check_state()?;
-        if !(self.noise_sample.abs() * dt.sqrt() <= LARGEST_STANDARD_NORMAL) {
-            return Err(format!(
-                "the noise sample {} is not a sample N(0, 1/internalStepSize) of the generator",
-                self.noise_sample
-            ));
-        }
+        self.seaway.check_restored(dt)?;
         if !self.state.is_finite() {
             return Err("the state is not finite".into());
         }
@@ -44,35 +32,17 @@ impl Ship {
             ));
         }
         match restored {
+            // set_parameters restarts the state from the parameters: before
+            // initialization the ship is the one its parameters give.
             Restored::BeforeInitialization => {
-                // set_parameters restarts the state from the parameters: before
-                // initialization the ship is the one its parameters give.
                 let mut fresh = Ship::with_parameters(self.parameters.clone())?;
                 fresh.rudder_command = self.rudder_command;
-                return if fresh == *self {
-                    Ok(())
-                } else {
-                    Err("before initialization the ship must be in the initial state of its parameters".into())
-                };
+                if fresh != *self {
+                    return Err("before initialization the ship must be in the initial state of its parameters".into());
+                }
             }
             Restored::Initialized { start_time, time } => {
-                if !self.initialized {
-                    return Err("the ship is not initialized, but its FMI state says it is".into());
-                }
-                if self.start_time != start_time {
-                    return Err(format!(
-                        "the ship started at {} s, the experiment at {start_time} s",
-                        self.start_time
-                    ));
-                }
-                // The ship counts whole cells, the host adds step sizes: they agree
-                // to far better than one internal step.
-                if !((self.time() - time).abs() <= dt) {
-                    return Err(format!(
-                        "the ship's clock {} s is not at the communication point {time} s",
-                        self.time()
-                    ));
-                }
+                self.seaway.check_restored_clock(dt, start_time, time)?
             }
             Restored::InError => {}
         }

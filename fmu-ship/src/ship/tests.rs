@@ -4,8 +4,8 @@ use super::*;
 use std::f64::consts::TAU;
 use crate::loading::LOADING_CONDITIONS;
 
-fn ship_with(change: impl FnOnce(&mut ShipParameters)) -> Ship {
-    let mut parameters = ShipParameters::default();
+fn ship_with(change: impl FnOnce(&mut Parameters)) -> Ship {
+    let mut parameters = Parameters::default();
     change(&mut parameters);
     let mut ship = Ship::with_parameters(parameters).unwrap();
     ship.initialize(0.0).unwrap();
@@ -58,7 +58,7 @@ fn steering_machine_ramps_then_relaxes_exponentially() {
     ship.set_rudder_command(command);
     let mut worst: f64 = 0.0;
     for i in 1..=400 {
-        ship.advance(0.1).unwrap();
+        ship.step(0.1).unwrap();
         let t = i as f64 * 0.1;
         let exact = if t <= switch_time {
             rate * t
@@ -78,7 +78,7 @@ fn rudder_respects_its_angle_and_rate_limits() {
     let mut previous = ship.rudder_angle();
     for i in 0..3000 {
         ship.set_rudder_command(if (i / 500) % 2 == 0 { 2.0 } else { -2.0 });
-        ship.advance(0.01).unwrap();
+        ship.step(0.01).unwrap();
         let angle = ship.rudder_angle();
         assert!(angle.abs() <= p.rudder_limit);
         assert!((angle - previous).abs() <= p.rudder_rate_limit * 0.01 * (1.0 + 1e-12));
@@ -99,7 +99,7 @@ fn constant_rudder_turn_follows_the_nomoto_solution() {
         ship.calculated().nomoto_time_constant,
     );
     for i in 1..=60 {
-        ship.advance(10.0).unwrap();
+        ship.step(10.0).unwrap();
         let time = i as f64 * 10.0;
         let decay = (-time / t).exp();
         let rate = k * rudder * (1.0 - decay);
@@ -117,7 +117,7 @@ fn constant_rudder_turn_follows_the_nomoto_solution() {
         assert!((ship.heading() - wrap_to_two_pi(heading)).abs() < 1e-10);
     }
     // 3.5 rad turned so far; another 600 s passes 2 pi.
-    ship.advance(600.0).unwrap();
+    ship.step(600.0).unwrap();
     assert!(
         ship.state().low_frequency_heading > TAU,
         "the internal heading is continuous"
@@ -142,7 +142,7 @@ fn the_nine_loading_conditions() {
         assert_eq!(c.loading_condition_speed, condition.ship_speed);
         ship.state.rudder_angle = 0.2;
         ship.set_rudder_command(0.2);
-        ship.advance(condition.nomoto_time_constant).unwrap();
+        ship.step(condition.nomoto_time_constant).unwrap();
         let expected = condition.nomoto_gain * 0.2 * (1.0 - (-1.0_f64).exp());
         let rate = ship.low_frequency_yaw_rate();
         assert!(
@@ -154,12 +154,12 @@ fn the_nine_loading_conditions() {
 }
 
 fn wave_response_variance(ship: &mut Ship, warm_up: f64, duration: f64) -> f64 {
-    ship.advance(warm_up).unwrap();
+    ship.step(warm_up).unwrap();
     let h = ship.parameters().internal_step_size;
     let steps = (duration / h).round() as usize;
     let mut sum_of_squares = 0.0;
     for _ in 0..steps {
-        ship.advance(h).unwrap();
+        ship.step(h).unwrap();
         sum_of_squares += ship.wave_elevation_response().powi(2);
     }
     sum_of_squares / steps as f64
@@ -191,15 +191,15 @@ fn communication_step_multiple_of_internal_step_is_bit_identical() {
     for i in 0..2000 {
         let command = command_at(i as f64 * 0.1);
         coarse.set_rudder_command(command);
-        coarse.advance(0.1).unwrap();
+        coarse.step(0.1).unwrap();
         fine.set_rudder_command(command);
         for _ in 0..10 {
-            fine.advance(0.01).unwrap();
+            fine.step(0.01).unwrap();
         }
         assert_eq!(bits(coarse.state()), bits(fine.state()), "step {i}");
     }
     assert_eq!(coarse, fine);
-    assert_eq!(coarse.cell_index, 20_000);
+    assert_eq!(coarse.seaway.cell_index, 20_000);
     assert!(coarse.state().wave_elevation_response != 0.0);
 }
 
@@ -214,11 +214,11 @@ fn other_communication_steps_give_a_consistent_trajectory() {
     reference.set_rudder_command(command);
     for _ in 0..20 {
         for _ in 0..100 {
-            odd.advance(0.037).unwrap();
+            odd.step(0.037).unwrap();
         }
-        reference.advance(3.7).unwrap();
-        assert_eq!(odd.cell_index, reference.cell_index);
-        assert!(odd.cell_elapsed < 1e-9 && reference.cell_elapsed == 0.0);
+        reference.step(3.7).unwrap();
+        assert_eq!(odd.seaway.cell_index, reference.seaway.cell_index);
+        assert!(odd.seaway.cell_elapsed < 1e-9 && reference.seaway.cell_elapsed == 0.0);
         let (a, b) = (odd.state(), reference.state());
         assert!((a.wave_elevation_response - b.wave_elevation_response).abs() < 1e-8);
         assert!((a.low_frequency_heading - b.low_frequency_heading).abs() < 1e-9);
@@ -231,7 +231,7 @@ fn other_communication_steps_give_a_consistent_trajectory() {
 fn seeds_choose_the_sea() {
     let run = |seed| {
         let mut ship = rough_sea(seed);
-        ship.advance(100.0).unwrap();
+        ship.step(100.0).unwrap();
         *ship.state()
     };
     assert_eq!(run(3), run(3));
@@ -250,7 +250,7 @@ fn calm_water_has_no_wave_motion() {
     let mut ship = ship_with(|p| p.wave_seed = 77);
     ship.set_rudder_command(0.05);
     for _ in 0..1000 {
-        ship.advance(0.1).unwrap();
+        ship.step(0.1).unwrap();
         assert_eq!(ship.wave_elevation_response(), 0.0);
         assert_eq!(ship.state().wave_elevation_integral, 0.0);
         assert_eq!(ship.wave_heading(), 0.0);
@@ -264,8 +264,8 @@ fn calm_water_has_no_wave_motion() {
 fn serde_round_trip_continues_bit_for_bit() {
     let mut ship = rough_sea(9);
     ship.set_rudder_command(0.1);
-    ship.advance(12.345).unwrap(); // leaves the ship inside a cell
-    assert!(ship.cell_elapsed > 0.0);
+    ship.step(12.345).unwrap(); // leaves the ship inside a cell
+    assert!(ship.seaway.cell_elapsed > 0.0);
     let json = serde_json::to_string(&ship).unwrap();
     let mut restored: Ship = serde_json::from_str(&json).unwrap();
     assert_eq!(restored, ship);
@@ -273,8 +273,8 @@ fn serde_round_trip_continues_bit_for_bit() {
         let command = command_at(i as f64);
         ship.set_rudder_command(command);
         restored.set_rudder_command(command);
-        ship.advance(0.07).unwrap();
-        restored.advance(0.07).unwrap();
+        ship.step(0.07).unwrap();
+        restored.step(0.07).unwrap();
     }
     assert_eq!(bits(ship.state()), bits(restored.state()));
     assert_eq!(restored, ship);
@@ -285,15 +285,15 @@ fn serde_round_trip_continues_bit_for_bit() {
 #[test]
 fn yaw_rate_is_the_derivative_of_the_heading() {
     let mut ship = rough_sea(1);
-    ship.advance(30.0).unwrap();
+    ship.step(30.0).unwrap();
     ship.calculated.waves.gain = 0.0; // the wave oscillator keeps ringing, noise-free
     let unwrapped = |s: &Ship| s.state().low_frequency_heading + s.wave_heading();
     let mut largest_rate: f64 = 0.0;
     for _ in 0..200 {
         let before = unwrapped(&ship);
-        ship.advance(0.01).unwrap();
+        ship.step(0.01).unwrap();
         let rate = ship.yaw_rate();
-        ship.advance(0.01).unwrap();
+        ship.step(0.01).unwrap();
         let difference = (unwrapped(&ship) - before) / 0.02;
         // Central-difference error h^2/6 * (third derivative ~ 0.02 rad * wp^3) ~ 1e-7.
         assert!((difference - rate).abs() < 1e-7, "{difference} vs {rate}");
@@ -319,27 +319,27 @@ fn initialization_sets_the_start_state() {
     assert_eq!(ship.wave_elevation_response(), 0.0);
     ship.initialize(50.0).unwrap();
     assert_eq!(ship.time(), 50.0);
-    ship.advance(1.0).unwrap();
+    ship.step(1.0).unwrap();
     assert!((ship.time() - 51.0).abs() < 1e-12);
 }
 
 #[test]
 fn stepping_needs_initialization_and_a_positive_step() {
     let mut ship = Ship::new();
-    assert!(ship.advance(0.1).is_err());
+    assert!(ship.step(0.1).is_err());
     ship.initialize(0.0).unwrap();
-    assert!(ship.advance(0.0).is_err());
-    assert!(ship.advance(-1.0).is_err());
-    assert!(ship.advance(f64::NAN).is_err());
-    ship.advance(1e-13).unwrap(); // below the boundary snap, still integrated
-    assert!(ship.cell_elapsed > 0.0);
+    assert!(ship.step(0.0).is_err());
+    assert!(ship.step(-1.0).is_err());
+    assert!(ship.step(f64::NAN).is_err());
+    ship.step(1e-13).unwrap(); // below the boundary snap, still integrated
+    assert!(ship.seaway.cell_elapsed > 0.0);
 }
 
 #[test]
 fn initialization_rejects_an_unstable_internal_step() {
-    let mut ship = Ship::with_parameters(ShipParameters {
+    let mut ship = Ship::with_parameters(Parameters {
         steering_time_constant: 0.001,
-        ..ShipParameters::default()
+        ..Parameters::default()
     })
     .unwrap();
     assert!(ship.initialize(0.0).is_err());

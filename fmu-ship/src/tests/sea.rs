@@ -1,18 +1,18 @@
 //! Tests of the ship in the JONSWAP sea (waveSpectrum = jonswap) and of the cell
 //! counting for long steps (issue 12, item 3), for both spectra.
 
-use super::*;
 use crate::harmonics::encounter_frequency;
 use crate::jonswap::jonswap_spectrum;
-use crate::parameters::LINEAR_MODEL;
+use crate::parameters::{Parameters, JONSWAP, LINEAR_MODEL};
+use crate::Ship;
 use crate::waves::GRAVITY;
 use std::f64::consts::PI;
 
-fn jonswap_ship(change: impl FnOnce(&mut ShipParameters)) -> Ship {
-    let mut parameters = ShipParameters {
+fn jonswap_ship(change: impl FnOnce(&mut Parameters)) -> Ship {
+    let mut parameters = Parameters {
         significant_wave_height: 7.0,
         wave_spectrum: JONSWAP,
-        ..ShipParameters::default()
+        ..Parameters::default()
     };
     change(&mut parameters);
     let mut ship = Ship::with_parameters(parameters).unwrap();
@@ -25,7 +25,7 @@ fn record(ship: &mut Ship, period: f64, duration: f64) -> Vec<f64> {
     let samples = (duration / period).round() as usize;
     (0..samples)
         .map(|_| {
-            ship.advance(period).unwrap();
+            ship.step(period).unwrap();
             ship.wave_elevation_response()
         })
         .collect()
@@ -195,7 +195,7 @@ fn the_encounter_shift() {
         }
         let (samples, derivative): (Vec<f64>, Vec<f64>) = (0..300_000)
             .map(|_| {
-                ship.advance(0.01).unwrap();
+                ship.step(0.01).unwrap();
                 let sea = ship.harmonics().unwrap();
                 (ship.wave_elevation_response(), sea.elevation_rate(along))
             })
@@ -257,7 +257,7 @@ fn a_turn_changes_the_encounter_frequencies() {
     let mut previous_peak = ship.peak_encounter_frequency();
     let start_peak = previous_peak;
     for cell in 1..=60_000 {
-        ship.advance(dt).unwrap();
+        ship.step(dt).unwrap();
         let along = speed * (ship.state().low_frequency_heading - direction).cos();
         distance += 0.5 * (previous_speed + along) * dt;
         previous_speed = along;
@@ -305,9 +305,9 @@ fn the_harmonic_sea_is_deterministic() {
         let command = 0.3 * (0.01 * i as f64).sin();
         coarse.set_rudder_command(command);
         fine.set_rudder_command(command);
-        coarse.advance(0.1).unwrap();
+        coarse.step(0.1).unwrap();
         for _ in 0..10 {
-            fine.advance(0.01).unwrap();
+            fine.step(0.01).unwrap();
         }
         assert_eq!(coarse.state(), fine.state(), "step {i}");
     }
@@ -338,14 +338,14 @@ fn long_steps_equal_short_steps_bit_for_bit() {
             ship
         };
         let (mut fine, mut hundreds, mut thousands, mut once) = (make(), make(), make(), make());
-        once.advance(10_000.0).unwrap();
+        once.step(10_000.0).unwrap();
         for thousand in 1..=10 {
             for _ in 0..10 {
-                hundreds.advance(100.0).unwrap();
+                hundreds.step(100.0).unwrap();
             }
-            thousands.advance(1_000.0).unwrap();
+            thousands.step(1_000.0).unwrap();
             for _ in 0..100_000 {
-                fine.advance(0.01).unwrap();
+                fine.step(0.01).unwrap();
             }
             assert_eq!(
                 hundreds, fine,
@@ -354,8 +354,8 @@ fn long_steps_equal_short_steps_bit_for_bit() {
             assert_eq!(thousands, fine, "spectrum {spectrum}, 1000 s steps");
         }
         assert_eq!(once, fine, "spectrum {spectrum}, one 10000 s step");
-        assert_eq!(fine.cell_index, 1_000_000);
-        assert_eq!(fine.cell_elapsed, 0.0);
+        assert_eq!(fine.seaway.cell_index, 1_000_000);
+        assert_eq!(fine.seaway.cell_elapsed, 0.0);
     }
 }
 
@@ -365,14 +365,14 @@ fn long_steps_equal_short_steps_bit_for_bit() {
 fn the_state_round_trip_includes_the_phases() {
     let mut ship = jonswap_ship(|p| p.wave_seed = 9);
     ship.set_rudder_command(0.2);
-    ship.advance(123.456).unwrap();
-    assert!(ship.cell_elapsed > 0.0);
+    ship.step(123.456).unwrap();
+    assert!(ship.seaway.cell_elapsed > 0.0);
     let json = serde_json::to_string(&ship).unwrap();
     let mut restored: Ship = serde_json::from_str(&json).unwrap();
     assert_eq!(restored, ship);
     for _ in 0..2000 {
-        ship.advance(0.07).unwrap();
-        restored.advance(0.07).unwrap();
+        ship.step(0.07).unwrap();
+        restored.step(0.07).unwrap();
     }
     assert_eq!(restored, ship);
     assert!(ship.heading() != 0.0);
@@ -385,7 +385,7 @@ fn the_state_round_trip_includes_the_phases() {
     linear.parameters.wave_spectrum = LINEAR_MODEL;
     assert!(linear.check_sea().is_err());
     let mut missing = restored;
-    missing.sea = None;
+    missing.seaway.sea = None;
     assert!(missing.check_sea().is_err());
     assert_eq!(
         jonswap_ship(|p| p.wave_spectrum = LINEAR_MODEL).check_sea(),
@@ -403,14 +403,14 @@ fn yaw_rate_is_the_derivative_of_the_heading_in_the_harmonic_sea() {
         p.internal_step_size = 0.001;
     });
     ship.set_rudder_command(0.3);
-    ship.advance(60.0).unwrap();
+    ship.step(60.0).unwrap();
     let unwrapped = |s: &Ship| s.state().low_frequency_heading + s.wave_heading();
     let mut largest_rate: f64 = 0.0;
     for _ in 0..3000 {
         let before = unwrapped(&ship);
-        ship.advance(0.001).unwrap();
+        ship.step(0.001).unwrap();
         let rate = ship.yaw_rate();
-        ship.advance(0.001).unwrap();
+        ship.step(0.001).unwrap();
         let difference = (unwrapped(&ship) - before) / 0.002;
         assert!((difference - rate).abs() < 1e-6, "{difference} vs {rate}");
         largest_rate = largest_rate.max((rate - ship.low_frequency_yaw_rate()).abs());
@@ -425,7 +425,7 @@ fn yaw_rate_is_the_derivative_of_the_heading_in_the_harmonic_sea() {
 fn calm_water_and_the_linear_model_have_no_harmonics() {
     let mut calm = jonswap_ship(|p| p.significant_wave_height = 0.0);
     assert!(calm.harmonics().is_none());
-    calm.advance(100.0).unwrap();
+    calm.step(100.0).unwrap();
     assert_eq!(calm.wave_elevation_response(), 0.0);
     assert_eq!(calm.peak_encounter_frequency(), 0.0);
     let linear = jonswap_ship(|p| p.wave_spectrum = LINEAR_MODEL);

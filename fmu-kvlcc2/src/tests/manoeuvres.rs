@@ -3,14 +3,15 @@
 //! by the plain model and asserted against the paper's figures, and the same
 //! manoeuvres at full scale. The manoeuvre logic is the minimum for these tests.
 
-use super::*;
+use crate::parameters::{self, Parameters};
+use crate::Kvlcc2Ship;
 use crate::scale::{FULL_SCALE, MODEL_7M};
 
 fn ship(scale: i32) -> Kvlcc2Ship {
-    let mut ship = Kvlcc2Ship::with_parameters(Kvlcc2Parameters {
+    let mut ship = Kvlcc2Ship::with_parameters(Parameters {
         scale,
         internal_step_size: 0.01,
-        ..Kvlcc2Parameters::default()
+        ..Parameters::default()
     })
     .unwrap();
     ship.initialize(0.0).unwrap();
@@ -38,7 +39,7 @@ pub fn turning_circle(scale: i32, rudder: f64) -> (f64, f64) {
     let (mut advance, mut tactical) = (None, None);
     let mut before = (0.0, 0.0, 0.0);
     while tactical.is_none() {
-        ship.advance(h).unwrap();
+        ship.step(h).unwrap();
         let s = ship.state();
         let now = (
             sign * s.heading.to_degrees(),
@@ -69,7 +70,7 @@ pub fn zig_zag(scale: i32, angle: f64, first: f64) -> (f64, f64) {
     let mut reversals = 0;
     let mut extreme = 0.0_f64;
     while overshoots.len() < 2 {
-        ship.advance(h).unwrap();
+        ship.step(h).unwrap();
         let psi = ship.state().heading.to_degrees();
         if side * psi >= angle && side * ship.rudder_command() > 0.0 {
             // Heading reached the execute angle: reverse the rudder.
@@ -106,7 +107,7 @@ fn the_self_propulsion_point_holds_the_approach_speed() {
         );
         assert_eq!((y, n), (0.0, 0.0));
         for _ in 0..1000 {
-            ship.advance(0.1).unwrap();
+            ship.step(0.1).unwrap();
         }
         assert!((ship.speed() / u0 - 1.0).abs() < 1e-9, "{}", ship.speed());
     }
@@ -117,7 +118,7 @@ fn starboard_rudder_increases_the_heading() {
     let mut ship = ship(FULL_SCALE);
     ship.set_rudder_command(10.0_f64.to_radians());
     for _ in 0..600 {
-        ship.advance(0.1).unwrap();
+        ship.step(0.1).unwrap();
     }
     assert!(ship.state().heading > 0.1 && ship.yaw_rate() > 0.0);
     assert!(

@@ -1,0 +1,4 @@
+//! Tests that span the crate: the validation manoeuvres of the MMG paper
+//! (`manoeuvres`).
+
+mod manoeuvres;
