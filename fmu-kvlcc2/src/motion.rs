@@ -21,7 +21,7 @@ use crate::rudder::{rudder_forces, RudderGeometry};
 use crate::steering::SteeringGear;
 use serde::{Deserialize, Serialize};
 use ship_waves::harmonics::WaveSamples;
-use ship_waves::hull::runge_kutta;
+use ship_waves::hull::{runge_kutta, Hull};
 use ship_waves::waves::LinearWaveModel;
 
 /// The continuous state.
@@ -105,6 +105,8 @@ pub struct ManoeuvringModel {
     pub waves: LinearWaveModel,
     /// w(t) = wave_yaw_gain y_w [rad/s^2 per m].
     pub wave_yaw_gain: f64,
+    /// chi [rad], the direction the waves travel towards.
+    pub wave_direction: f64,
 }
 
 impl ManoeuvringModel {
@@ -198,34 +200,6 @@ impl ManoeuvringModel {
         }
     }
 
-    /// One classic RK4 step in the linear model's sea (or calm water), then the stops.
-    pub fn runge_kutta_step(
-        &self,
-        state: &MotionState,
-        rudder_command: f64,
-        noise: f64,
-        step: f64,
-    ) -> MotionState {
-        self.limited(runge_kutta(&state.to_array(), step, |x, _| {
-            self.derivative(&MotionState::from_array(*x), rudder_command, noise).to_array()
-        }))
-    }
-
-    /// One RK4 step in a sea given as y_w at the start, middle and end of the step
-    /// (the harmonic sea); the wave states are left to the caller.
-    pub fn runge_kutta_step_in_sea(
-        &self,
-        state: &MotionState,
-        rudder_command: f64,
-        wave: WaveSamples,
-        step: f64,
-    ) -> MotionState {
-        self.limited(runge_kutta(&state.to_array(), step, |x, stage| {
-            self.ship_derivative(&MotionState::from_array(*x), rudder_command, wave.at(stage))
-                .to_array()
-        }))
-    }
-
     /// The state after an RK4 step, with the stops.
     #[inline(always)]
     fn limited(&self, x: [f64; STATES]) -> MotionState {
@@ -233,4 +207,48 @@ impl ManoeuvringModel {
         next.rudder_angle = self.steering_gear.limit_angle(next.rudder_angle);
         next
     }
+}
+
+impl Hull for ManoeuvringModel {
+    type State = MotionState;
+
+    /// One classic RK4 step in the linear model's sea (or calm water), then the stops.
+    fn runge_kutta_step(&self, state: &MotionState, rudder_command: f64, noise: f64, step: f64) -> MotionState {
+        self.limited(runge_kutta(&state.to_array(), step, |x, _| {
+            self.derivative(&MotionState::from_array(*x), rudder_command, noise).to_array()
+        }))
+    }
+
+    /// One RK4 step in a sea given as y_w at the start, middle and end of the step
+    /// (the harmonic sea); the wave states are left as they are.
+    fn runge_kutta_step_in_sea(&self, state: &MotionState, rudder_command: f64, wave: WaveSamples, step: f64) -> MotionState {
+        self.limited(runge_kutta(&state.to_array(), step, |x, stage| {
+            self.ship_derivative(&MotionState::from_array(*x), rudder_command, wave.at(stage)).to_array()
+        }))
+    }
+
+    /// The velocity along the waves at the heading predicted for the middle of the
+    /// step, psi + r step / 2.
+    fn along_wave_speed(&self, state: &MotionState, step: f64) -> f64 {
+        along_wave_speed(state, state.heading + 0.5 * step * state.yaw_rate, self.wave_direction)
+    }
+
+    fn wave_elevation_response(state: &MotionState) -> f64 {
+        state.wave_elevation_response
+    }
+
+    fn with_wave_elevation_response(state: MotionState, wave_elevation_response: f64) -> MotionState {
+        MotionState { wave_elevation_response, ..state }
+    }
+
+    fn is_finite(state: &MotionState) -> bool {
+        state.is_finite()
+    }
+}
+
+/// The ship's velocity along the waves' direction chi at heading psi,
+/// u cos(psi - chi) - vm sin(psi - chi) [m/s].
+pub fn along_wave_speed(state: &MotionState, heading: f64, wave_direction: f64) -> f64 {
+    let (sin, cos) = (heading - wave_direction).sin_cos();
+    state.surge_velocity * cos - state.sway_velocity * sin
 }

@@ -149,5 +149,6 @@ pub fn model(p: &Parameters, c: &CalculatedParameters) -> ManoeuvringModel {
         },
         waves: c.waves,
         wave_yaw_gain: c.wave_yaw_gain,
+        wave_direction: p.wave_direction,
     }
 }

@@ -13,11 +13,11 @@
 //! cell, cells counted as an integer, any communication step integrated segment by
 //! segment without crossing a cell boundary.
 
-use crate::motion::{ManoeuvringModel, MotionState};
+use crate::motion::{along_wave_speed, MotionState};
 use crate::parameters::{self, CalculatedParameters, Parameters};
 use serde::{Deserialize, Serialize};
-use ship_waves::harmonics::{HarmonicSea, WaveSamples};
-use ship_waves::hull::{Hull, SeaParameters, Seaway};
+use ship_waves::harmonics::HarmonicSea;
+use ship_waves::hull::{SeaParameters, Seaway};
 
 /// The most internal steps one call of [`Kvlcc2Ship::step`] takes.
 pub use ship_waves::hull::MAX_INTERNAL_STEPS_PER_CALL;
@@ -155,13 +155,9 @@ impl Kvlcc2Ship {
     /// turned at the encounter frequencies of the velocity and the heading predicted
     /// for the middle of each RK4 step.
     pub fn step(&mut self, step_size: f64) -> Result<(), String> {
-        let hull = Stepping {
-            model: parameters::model(&self.parameters, &self.calculated),
-            rudder_command: self.rudder_command,
-            wave_direction: self.parameters.wave_direction,
-        };
+        let model = parameters::model(&self.parameters, &self.calculated);
         let dt = self.parameters.internal_step_size;
-        self.seaway.step(&hull, &mut self.state, step_size, dt)
+        self.seaway.step(&model, &mut self.state, self.rudder_command, step_size, dt)
     }
 
     /// The ship's velocity along the waves' direction chi at its heading psi.
@@ -279,45 +275,3 @@ impl Kvlcc2Ship {
     }
 }
 
-/// The ship's velocity along the waves' direction chi at heading psi,
-/// u cos(psi - chi) - vm sin(psi - chi) [m/s].
-fn along_wave_speed(state: &MotionState, heading: f64, wave_direction: f64) -> f64 {
-    let (sin, cos) = (heading - wave_direction).sin_cos();
-    state.surge_velocity * cos - state.sway_velocity * sin
-}
-
-/// The MMG model as [`Seaway::step`] integrates it, with the rudder command held.
-struct Stepping {
-    model: ManoeuvringModel,
-    rudder_command: f64,
-    wave_direction: f64,
-}
-
-impl Hull for Stepping {
-    type State = MotionState;
-
-    fn step_in_noise(&self, state: &MotionState, noise: f64, step: f64) -> MotionState {
-        self.model.runge_kutta_step(state, self.rudder_command, noise, step)
-    }
-
-    fn step_in_sea(&self, state: &MotionState, wave: WaveSamples, step: f64) -> MotionState {
-        self.model.runge_kutta_step_in_sea(state, self.rudder_command, wave, step)
-    }
-
-    fn along_wave_speed(&self, state: &MotionState, step: f64) -> f64 {
-        let middle_heading = state.heading + 0.5 * step * state.yaw_rate;
-        along_wave_speed(state, middle_heading, self.wave_direction)
-    }
-
-    fn wave_elevation_response(state: &MotionState) -> f64 {
-        state.wave_elevation_response
-    }
-
-    fn with_wave_elevation_response(state: MotionState, y_w: f64) -> MotionState {
-        MotionState { wave_elevation_response: y_w, ..state }
-    }
-
-    fn is_finite(state: &MotionState) -> bool {
-        state.is_finite()
-    }
-}

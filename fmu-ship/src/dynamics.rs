@@ -13,7 +13,7 @@
 //! and x_w1 stays 0.
 
 use crate::harmonics::WaveSamples;
-use ship_waves::hull::runge_kutta;
+use ship_waves::hull::{runge_kutta, Hull};
 use crate::steering::SteeringMachine;
 use crate::waves::LinearWaveModel;
 use serde::{Deserialize, Serialize};
@@ -70,6 +70,9 @@ pub struct ShipDynamics {
     pub waves: LinearWaveModel,
     /// Gain from y_w to the yaw-acceleration disturbance w(t) of eq. 3 [1/(m s^2)].
     pub wave_yaw_gain: f64,
+    /// U [m/s] and chi [rad], for the encounter frequencies of the harmonic sea.
+    pub ship_speed: f64,
+    pub wave_direction: f64,
 }
 
 impl ShipDynamics {
@@ -114,15 +117,21 @@ impl ShipDynamics {
         }
     }
 
+    /// The state after an RK4 step, with the rudder angle limit.
+    #[inline(always)]
+    fn limited(&self, x: [f64; 5]) -> ShipState {
+        let mut next = ShipState::from_array(x);
+        next.rudder_angle = self.steering_machine.limit_angle(next.rudder_angle);
+        next
+    }
+}
+
+impl Hull for ShipDynamics {
+    type State = ShipState;
+
     /// One classic fourth-order Runge-Kutta step of length `step`, inputs held, then
     /// the rudder angle limit (see [`SteeringMachine::limit_angle`]).
-    pub fn runge_kutta_step(
-        &self,
-        state: &ShipState,
-        rudder_command: f64,
-        noise: f64,
-        step: f64,
-    ) -> ShipState {
+    fn runge_kutta_step(&self, state: &ShipState, rudder_command: f64, noise: f64, step: f64) -> ShipState {
         self.limited(runge_kutta(&state.to_array(), step, |x, _| {
             self.derivative(&ShipState::from_array(*x), rudder_command, noise).to_array()
         }))
@@ -130,27 +139,31 @@ impl ShipDynamics {
 
     /// The RK4 step of psi_LF, r_LF and delta in a sea given as y_w at the start,
     /// middle and end of the step (the harmonic sea, harmonics.rs); the wave states
-    /// are left as they are (the caller sets y_w to `wave.end`).
-    pub fn runge_kutta_step_in_sea(
-        &self,
-        state: &ShipState,
-        rudder_command: f64,
-        wave: WaveSamples,
-        step: f64,
-    ) -> ShipState {
+    /// are left as they are.
+    fn runge_kutta_step_in_sea(&self, state: &ShipState, rudder_command: f64, wave: WaveSamples, step: f64) -> ShipState {
         self.limited(runge_kutta(&state.to_array(), step, |x, stage| {
             let y_w = wave.at(stage);
-            self.low_frequency_derivative(&ShipState::from_array(*x), rudder_command, y_w)
-                .to_array()
+            self.low_frequency_derivative(&ShipState::from_array(*x), rudder_command, y_w).to_array()
         }))
     }
 
-    /// The state after an RK4 step, with the rudder angle limit.
-    #[inline(always)]
-    fn limited(&self, x: [f64; 5]) -> ShipState {
-        let mut next = ShipState::from_array(x);
-        next.rudder_angle = self.steering_machine.limit_angle(next.rudder_angle);
-        next
+    /// U cos(psi - chi) at the heading predicted for the middle of the step,
+    /// psi_LF + r_LF step / 2.
+    fn along_wave_speed(&self, state: &ShipState, step: f64) -> f64 {
+        let middle_heading = state.low_frequency_heading + 0.5 * step * state.low_frequency_yaw_rate;
+        self.ship_speed * (middle_heading - self.wave_direction).cos()
+    }
+
+    fn wave_elevation_response(state: &ShipState) -> f64 {
+        state.wave_elevation_response
+    }
+
+    fn with_wave_elevation_response(state: ShipState, wave_elevation_response: f64) -> ShipState {
+        ShipState { wave_elevation_response, ..state }
+    }
+
+    fn is_finite(state: &ShipState) -> bool {
+        state.is_finite()
     }
 }
 
@@ -169,6 +182,8 @@ mod tests {
             },
             waves: LinearWaveModel::for_sea(7.0, 0.2567),
             wave_yaw_gain: 0.001,
+            ship_speed: 6.945,
+            wave_direction: std::f64::consts::PI,
         }
     }
 

@@ -120,6 +120,8 @@ pub fn dynamics(parameters: &Parameters, calculated: &CalculatedParameters) -> S
         steering_machine: parameters.steering_machine(),
         waves: calculated.waves,
         wave_yaw_gain: parameters.wave_yaw_gain,
+        ship_speed: parameters.ship_speed,
+        wave_direction: parameters.wave_direction,
     }
 }
 

@@ -29,11 +29,11 @@
 //! hulls share, in ship-waves ([`ship_waves::hull`], where the reasons are), so that
 //! trajectories do not depend on the communication step.
 
-use crate::dynamics::{ShipDynamics, ShipState};
-use crate::harmonics::{HarmonicSea, WaveSamples};
+use crate::dynamics::ShipState;
+use crate::harmonics::HarmonicSea;
 use crate::parameters::{self, CalculatedParameters, Parameters};
 use serde::{Deserialize, Serialize};
-use ship_waves::hull::{Hull, SeaParameters, Seaway};
+use ship_waves::hull::{SeaParameters, Seaway};
 
 /// The most internal steps one call of [`Ship::step`] takes (see [`Ship::check_step`]).
 pub use ship_waves::hull::MAX_INTERNAL_STEPS_PER_CALL;
@@ -179,13 +179,9 @@ impl Ship {
     /// the encounter frequencies of the heading predicted for the middle of each RK4
     /// step, psi_LF + r_LF step / 2).
     pub fn step(&mut self, step_size: f64) -> Result<(), String> {
-        let hull = Stepping {
-            dynamics: parameters::dynamics(&self.parameters, &self.calculated),
-            rudder_command: self.rudder_command,
-            parameters: &self.parameters,
-        };
+        let dynamics = parameters::dynamics(&self.parameters, &self.calculated);
         let dt = self.parameters.internal_step_size;
-        self.seaway.step(&hull, &mut self.state, step_size, dt)
+        self.seaway.step(&dynamics, &mut self.state, self.rudder_command, step_size, dt)
     }
 
     /// Whether the harmonic sea is the one the parameters make, run on, or absent
@@ -277,38 +273,3 @@ impl Ship {
     }
 }
 
-/// The ship's equations as [`Seaway::step`] integrates them, with the rudder command held.
-struct Stepping<'a> {
-    dynamics: ShipDynamics,
-    rudder_command: f64,
-    parameters: &'a Parameters,
-}
-
-impl Hull for Stepping<'_> {
-    type State = ShipState;
-
-    fn step_in_noise(&self, state: &ShipState, noise: f64, step: f64) -> ShipState {
-        self.dynamics.runge_kutta_step(state, self.rudder_command, noise, step)
-    }
-
-    fn step_in_sea(&self, state: &ShipState, wave: WaveSamples, step: f64) -> ShipState {
-        self.dynamics.runge_kutta_step_in_sea(state, self.rudder_command, wave, step)
-    }
-
-    fn along_wave_speed(&self, state: &ShipState, step: f64) -> f64 {
-        let middle_heading = state.low_frequency_heading + 0.5 * step * state.low_frequency_yaw_rate;
-        self.parameters.along_wave_speed(middle_heading)
-    }
-
-    fn wave_elevation_response(state: &ShipState) -> f64 {
-        state.wave_elevation_response
-    }
-
-    fn with_wave_elevation_response(state: ShipState, y_w: f64) -> ShipState {
-        ShipState { wave_elevation_response: y_w, ..state }
-    }
-
-    fn is_finite(state: &ShipState) -> bool {
-        state.is_finite()
-    }
-}

@@ -101,14 +101,21 @@ impl SeaParameters {
 }
 
 /// The equations of a hull, as [`Seaway::step`] integrates them: one RK4 step in each
-/// kind of sea, with the hull's inputs held.
+/// kind of sea with the rudder command held, implemented by the hull's right-hand side.
 pub trait Hull {
     type State: Copy;
     /// One RK4 step of `step` in the linear model's sea (or calm water), the
     /// white-noise sample `noise` held.
-    fn step_in_noise(&self, state: &Self::State, noise: f64, step: f64) -> Self::State;
-    /// One RK4 step of `step` in a sea given as y_w at the start, middle and end of it.
-    fn step_in_sea(&self, state: &Self::State, wave: WaveSamples, step: f64) -> Self::State;
+    fn runge_kutta_step(&self, state: &Self::State, rudder_command: f64, noise: f64, step: f64) -> Self::State;
+    /// One RK4 step of `step` in a sea given as y_w at the start, middle and end of it;
+    /// the wave states are left as they are ([`Seaway::step`] sets y_w to `wave.end`).
+    fn runge_kutta_step_in_sea(
+        &self,
+        state: &Self::State,
+        rudder_command: f64,
+        wave: WaveSamples,
+        step: f64,
+    ) -> Self::State;
     /// The hull's speed along the waves' direction of travel [m/s] at the heading
     /// predicted for the middle of a step of `step`.
     fn along_wave_speed(&self, state: &Self::State, step: f64) -> f64;
@@ -182,10 +189,17 @@ impl Seaway {
     }
 
     /// Advances `state` by `step_size` > 0 (any value) through the cells of `dt`, with
-    /// the hull's inputs held: to the end of the current cell (a whole cell if at its
+    /// the rudder command held: to the end of the current cell (a whole cell if at its
     /// start), then whole cells, each into the next one with a new sample, then the
     /// rest.
-    pub fn step<H: Hull>(&mut self, hull: &H, state: &mut H::State, step_size: f64, dt: f64) -> Result<(), String> {
+    pub fn step<H: Hull>(
+        &mut self,
+        hull: &H,
+        state: &mut H::State,
+        rudder_command: f64,
+        step_size: f64,
+        dt: f64,
+    ) -> Result<(), String> {
         if !self.initialized {
             return Err("the ship must be initialized before it is stepped".into());
         }
@@ -195,12 +209,12 @@ impl Seaway {
         check_step(step_size, dt)?;
         let (boundaries, remainder) = split_into_cells(self.cell_elapsed, step_size, dt);
         if boundaries == 0 {
-            self.integrate(hull, state, step_size, false);
+            self.integrate(hull, state, rudder_command, step_size, false);
             self.cell_elapsed += step_size;
         } else {
             for crossed in 0..boundaries {
                 let whole = crossed > 0 || self.cell_elapsed == 0.0;
-                self.integrate(hull, state, if whole { dt } else { dt - self.cell_elapsed }, whole);
+                self.integrate(hull, state, rudder_command, if whole { dt } else { dt - self.cell_elapsed }, whole);
                 self.cell_index += 1;
                 self.cell_elapsed = 0.0;
                 if self.sea.is_none() {
@@ -208,7 +222,7 @@ impl Seaway {
                 }
             }
             if remainder > 0.0 {
-                self.integrate(hull, state, remainder, false);
+                self.integrate(hull, state, rudder_command, remainder, false);
                 self.cell_elapsed = remainder;
             }
         }
@@ -223,9 +237,9 @@ impl Seaway {
     /// linear model's sea (eq. 10 integrated with the hull) or in the harmonic sea (its
     /// phases turned at the encounter frequencies of the heading predicted for the
     /// middle of the step).
-    fn integrate<H: Hull>(&mut self, hull: &H, state: &mut H::State, step: f64, whole: bool) {
+    fn integrate<H: Hull>(&mut self, hull: &H, state: &mut H::State, rudder_command: f64, step: f64, whole: bool) {
         let Some(sea) = self.sea.as_mut() else {
-            *state = hull.step_in_noise(state, self.noise_sample, step);
+            *state = hull.runge_kutta_step(state, rudder_command, self.noise_sample, step);
             return;
         };
         let speed = hull.along_wave_speed(state, step);
@@ -235,7 +249,8 @@ impl Seaway {
             sea.advance_part_of_cell(speed, step)
         };
         let wave = WaveSamples { start: H::wave_elevation_response(state), middle, end };
-        *state = H::with_wave_elevation_response(hull.step_in_sea(state, wave, step), end);
+        let next = hull.runge_kutta_step_in_sea(state, rudder_command, wave, step);
+        *state = H::with_wave_elevation_response(next, end);
     }
 
     /// d y_w / dt without the white-noise feedthrough: the drift of eq. 10 for the
@@ -365,68 +380,4 @@ pub fn runge_kutta<const N: usize>(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// RK4 on x' = -x agrees with exp(-h) to O(h^5), and samples the stages in order.
-    #[test]
-    fn runge_kutta_is_fourth_order() {
-        let stages = std::cell::RefCell::new(Vec::new());
-        let next = runge_kutta(&[1.0], 0.1, |x, stage| {
-            stages.borrow_mut().push(stage);
-            [-x[0]]
-        });
-        assert!((next[0] - (-0.1_f64).exp()).abs() < 0.1_f64.powi(5) / 100.0);
-        assert_eq!(*stages.borrow(), [Stage::Start, Stage::Middle, Stage::Middle, Stage::End]);
-    }
-
-    #[test]
-    fn long_steps_are_refused() {
-        assert!(check_step(1e6, 0.01).is_ok());
-        assert!(check_step(1e6 + 1.0, 0.01).is_err());
-    }
-
-    fn linear_sea() -> SeaParameters {
-        SeaParameters {
-            wave_spectrum: LINEAR_MODEL,
-            significant_wave_height: 7.0,
-            jonswap_gamma: 3.3,
-            wave_components: 200,
-            wave_seed: 1,
-            internal_step_size: 0.01,
-            waves: LinearWaveModel::for_sea(7.0, 0.2567),
-        }
-    }
-
-    #[test]
-    fn a_restored_clock_keeps_its_rules() {
-        let (mut seaway, y_w) = Seaway::new(&linear_sea());
-        assert_eq!(y_w, 0.0);
-        assert!(seaway.sea.is_none() && seaway.noise_sample != 0.0);
-        seaway.check_restored(0.01).unwrap();
-        assert!(seaway.check_restored_clock(0.01, 0.0, 0.0).is_err());
-        seaway.initialized = true;
-        seaway.cell_index = 100;
-        seaway.check_restored_clock(0.01, 0.0, 1.0).unwrap();
-        assert!(seaway.check_restored_clock(0.01, 0.0, 1.02).is_err());
-        assert!(seaway.check_restored_clock(0.01, 0.5, 1.0).is_err());
-        seaway.cell_elapsed = 0.01;
-        assert!(seaway.check_restored(0.01).is_err());
-        seaway.cell_elapsed = 0.0;
-        seaway.noise_sample = 1e9;
-        assert!(seaway.check_restored(0.01).is_err());
-    }
-
-    #[test]
-    fn the_jonswap_sea_has_harmonics_and_the_linear_model_none() {
-        let jonswap = SeaParameters { wave_spectrum: JONSWAP, ..linear_sea() };
-        let (seaway, y_w) = Seaway::new(&jonswap);
-        let sea = seaway.sea.as_ref().unwrap();
-        assert_eq!(sea.frequencies().len(), 200);
-        assert_eq!((y_w, seaway.noise_sample), (sea.elevation(), 0.0));
-        seaway.check_sea(&jonswap, 10.0).unwrap();
-        assert!(seaway.check_sea(&linear_sea(), 10.0).is_err());
-        let calm = SeaParameters { waves: LinearWaveModel::for_sea(0.0, 0.2567), ..jonswap };
-        assert!(calm.harmonic_sea().is_none());
-    }
-}
+mod tests;
