@@ -345,3 +345,14 @@ fn initialization_rejects_an_unstable_internal_step() {
     assert!(ship.initialize(0.0).is_err());
     assert!(!ship.is_initialized());
 }
+
+/// A state that is no longer finite ends the step with an error (and a finite one
+/// does not).
+#[test]
+fn a_state_that_is_no_longer_finite_fails_the_step() {
+    let mut ship = ship_with(|_| {});
+    ship.step(0.1).unwrap();
+    ship.state.low_frequency_yaw_rate = f64::NAN;
+    let error = ship.step(0.1).unwrap_err();
+    assert!(error.starts_with("the state is no longer finite at t = 0.2"), "{error}");
+}

@@ -1,7 +1,8 @@
 //! Tests of the ship in the JONSWAP sea (waveSpectrum = jonswap) and of the cell
 //! counting for long steps (issue 12, item 3), for both spectra.
 
-use crate::harmonics::encounter_frequency;
+use crate::harmonics::{encounter_frequency, WaveSamples, RESYNC_CELLS};
+use ship_waves::hull::Hull;
 use crate::jonswap::jonswap_spectrum;
 use crate::parameters::{Parameters, JONSWAP, LINEAR_MODEL};
 use crate::Ship;
@@ -336,4 +337,32 @@ fn calm_water_and_the_linear_model_have_no_harmonics() {
         linear.peak_encounter_frequency(),
         linear.calculated().waves.peak_frequency
     );
+}
+
+/// One internal step in the harmonic sea is the RK4 step of the dynamics in the sea
+/// that the harmonics give at the along-wave speed of the heading predicted for the
+/// middle of the step, U cos(psi_LF + r_LF h / 2 - chi), starting from the y_w the
+/// state holds and ending on the sea's y_w, bit for bit.
+#[test]
+fn a_step_in_the_harmonic_sea_meets_the_sea_at_the_middle_heading() {
+    let mut ship = jonswap_ship(|p| p.initial_yaw_rate = 0.05);
+    ship.set_rudder_command(0.2);
+    ship.step(0.5).unwrap();
+    let (p, s) = (ship.parameters().clone(), *ship.state());
+    let h = p.internal_step_size;
+    let middle_heading = s.low_frequency_heading + 0.5 * h * s.low_frequency_yaw_rate;
+    let speed = p.ship_speed * (middle_heading - p.wave_direction).cos();
+    let mut sea = ship.harmonics().unwrap().clone();
+    let resync = ship.seaway.cell_index % RESYNC_CELLS == 0;
+    let (middle, end) = sea.advance_full_cell(speed, resync);
+    let wave = WaveSamples { start: s.wave_elevation_response, middle, end };
+    let dynamics = crate::parameters::dynamics(&p, ship.calculated());
+    let expected = dynamics.runge_kutta_step_in_sea(&s, 0.2, wave, h);
+    ship.step(h).unwrap();
+    let state = ship.state();
+    assert_eq!(state.low_frequency_heading.to_bits(), expected.low_frequency_heading.to_bits());
+    assert_eq!(state.low_frequency_yaw_rate.to_bits(), expected.low_frequency_yaw_rate.to_bits());
+    assert_eq!(state.rudder_angle.to_bits(), expected.rudder_angle.to_bits());
+    assert_eq!(state.wave_elevation_response.to_bits(), end.to_bits());
+    assert_eq!(ship.harmonics(), Some(&sea));
 }
