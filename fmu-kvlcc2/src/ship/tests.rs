@@ -104,3 +104,41 @@ fn parameters_are_fixed_after_initialization() {
         "{error}"
     );
 }
+
+/// A state that is no longer finite ends the step with an error.
+#[test]
+fn a_state_that_is_no_longer_finite_fails_the_step() {
+    let mut ship = Kvlcc2Ship::new();
+    ship.initialize(0.0).unwrap();
+    ship.step(0.1).unwrap();
+    ship.state.sway_velocity = f64::NAN;
+    let error = ship.step(0.1).unwrap_err();
+    assert!(error.starts_with("the state is no longer finite at t = 0.2"), "{error}");
+}
+
+/// One internal step in the harmonic sea is the RK4 step of the MMG model in the sea
+/// that the harmonics give at the ship's velocity along the waves at the heading
+/// predicted for the middle of the step, u cos(a) - vm sin(a), a = psi + r h / 2 - chi,
+/// starting from the y_w the state holds and ending on the sea's y_w, bit for bit.
+#[test]
+fn a_step_in_the_harmonic_sea_meets_the_sea_at_the_middle_heading() {
+    use ship_waves::harmonics::{WaveSamples, RESYNC_CELLS};
+    use ship_waves::hull::Hull;
+    let mut ship = sea(JONSWAP);
+    ship.set_rudder_command(0.3);
+    ship.step(30.0).unwrap();
+    let (p, s) = (ship.parameters().clone(), *ship.state());
+    assert!(s.yaw_rate.abs() > 1e-4 && s.sway_velocity.abs() > 1e-3, "{s:?}");
+    let h = p.internal_step_size;
+    let (sin, cos) = (s.heading + 0.5 * h * s.yaw_rate - p.wave_direction).sin_cos();
+    let speed = s.surge_velocity * cos - s.sway_velocity * sin;
+    let mut harmonics = ship.harmonics().unwrap().clone();
+    let resync = ship.seaway.cell_index % RESYNC_CELLS == 0;
+    let (middle, end) = harmonics.advance_full_cell(speed, resync);
+    let wave = WaveSamples { start: s.wave_elevation_response, middle, end };
+    let model = parameters::model(&p, ship.calculated());
+    let expected = model.runge_kutta_step_in_sea(&s, 0.3, wave, h);
+    ship.step(h).unwrap();
+    assert_eq!(*ship.state(), MotionState { wave_elevation_response: end, ..expected });
+    assert_eq!(ship.harmonics(), Some(&harmonics));
+}
