@@ -52,9 +52,7 @@ impl Model for Kvlcc2Ship {
 
     fn set_real(&mut self, value_reference: u32, value: f64) -> Result<(), String> {
         if value_reference == vr::RUDDER_COMMAND {
-            check_real(value_reference, value)?;
-            self.set_rudder_command(value);
-            return Ok(());
+            return check_real(value_reference, value).map(|()| self.set_rudder_command(value));
         }
         self.set_parameter(|p| p.set_real(value_reference, value))
             .unwrap_or_else(|| Err(not_settable(value_reference, self.get_real(value_reference).is_some())))

@@ -45,9 +45,7 @@ impl Model for Ship {
 
     fn set_real(&mut self, value_reference: u32, value: f64) -> Result<(), String> {
         if value_reference == vr::RUDDER_COMMAND {
-            check_real(value_reference, value)?;
-            self.set_rudder_command(value);
-            return Ok(());
+            return check_real(value_reference, value).map(|()| self.set_rudder_command(value));
         }
         self.set_parameter(|p| p.set_real(value_reference, value))
             .unwrap_or_else(|| Err(not_settable(value_reference, self.get_real(value_reference).is_some())))
@@ -63,9 +61,8 @@ impl Model for Ship {
     }
 
     /// Before initialization the ship already holds its initial state and calculated
-    /// parameters (`set_parameters` restarts the state from the initial values;
-    /// `initialize` only adds the internal-step rule), so in initialization mode every
-    /// value reads while that rule is broken (a test checks that the values agree).
+    /// parameters (`set_parameters` restarts the state; `initialize` only adds the
+    /// internal-step rule): every value reads while that rule is broken (tested).
     fn holds_initial_value(&self, _access: BaseType, _value_reference: u32) -> bool {
         true
     }
@@ -74,8 +71,7 @@ impl Model for Ship {
         Ship::check_restored(self, restored)
     }
 
-    /// `time` is not used: the ship keeps its own clock in whole noise cells (see
-    /// ship.rs), which is what makes trajectories independent of the step size.
+    /// `time` is not used: the ship keeps its own clock in whole noise cells.
     fn check_step(&self, _time: f64, step_size: f64) -> Result<(), String> {
         Ship::check_step(self, step_size)
     }

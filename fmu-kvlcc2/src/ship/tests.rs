@@ -1,5 +1,5 @@
 use super::*;
-use crate::parameters::JONSWAP;
+use crate::parameters::{Parameters, JONSWAP};
 use crate::scale::MODEL_7M;
 
 fn sea(spectrum: i32) -> Kvlcc2Ship {
@@ -141,4 +141,57 @@ fn a_step_in_the_harmonic_sea_meets_the_sea_at_the_middle_heading() {
     ship.step(h).unwrap();
     assert_eq!(*ship.state(), MotionState { wave_elevation_response: end, ..expected });
     assert_eq!(ship.harmonics(), Some(&harmonics));
+}
+
+/// One call takes at most 1e8 internal steps; and the ship says whether it is
+/// initialized.
+#[test]
+fn a_step_of_more_than_1e8_internal_steps_is_refused() {
+    let mut ship = Kvlcc2Ship::new();
+    assert!(!ship.is_initialized());
+    ship.initialize(0.0).unwrap();
+    assert!(ship.is_initialized());
+    let error = ship.check_step(5e6 * 1.5).unwrap_err();
+    assert!(error.starts_with("more than 1e8 internal steps of 0.05 s"), "{error}");
+    assert!(ship.step(5e6 * 1.5).is_err());
+    ship.check_step(5e6).unwrap();
+}
+
+/// In the harmonic sea, with the ship turning and drifting: the harmonic sea starts at
+/// its elevation; peakEncounterFrequency is |wp - wp^2 V / g| for the ship's velocity
+/// V = u cos(psi - chi) - vm sin(psi - chi) along the waves; yawRate is the derivative
+/// of the continuous heading (a central difference over 2 ms agrees).
+#[test]
+fn the_harmonic_sea_is_met_at_the_ship_s_own_velocity() {
+    let mut ship = Kvlcc2Ship::with_parameters(Parameters {
+        significant_wave_height: 7.0,
+        wave_spectrum: JONSWAP,
+        internal_step_size: 0.001,
+        ..Parameters::default()
+    })
+    .unwrap();
+    let elevation = ship.harmonics().unwrap().elevation();
+    assert!(elevation.abs() > 1e-3 && ship.wave_elevation_response() == elevation);
+    ship.initialize(0.0).unwrap();
+    assert_eq!(ship.wave_elevation_response(), elevation);
+    ship.set_rudder_command(0.6);
+    ship.step(60.0).unwrap();
+    let (s, p) = (*ship.state(), ship.parameters().clone());
+    assert!(s.sway_velocity.abs() > 0.1, "{s:?}");
+    let (sin, cos) = (s.heading - p.wave_direction).sin_cos();
+    let v = s.surge_velocity * cos - s.sway_velocity * sin;
+    let wp = ship.calculated().waves.peak_frequency;
+    let expected = (wp - wp * wp * v / ship_waves::waves::GRAVITY).abs();
+    assert!((ship.peak_encounter_frequency() - expected).abs() < 1e-12);
+    let mut largest: f64 = 0.0;
+    for _ in 0..500 {
+        let before = ship.continuous_heading();
+        ship.step(0.001).unwrap();
+        let rate = ship.yaw_rate();
+        ship.step(0.001).unwrap();
+        let difference = (ship.continuous_heading() - before) / 0.002;
+        assert!((difference - rate).abs() < 1e-6, "{difference} vs {rate}");
+        largest = largest.max((rate - ship.low_frequency_yaw_rate()).abs());
+    }
+    assert!(largest > 1e-4, "the wave heading must move: {largest}");
 }

@@ -356,3 +356,20 @@ fn a_state_that_is_no_longer_finite_fails_the_step() {
     let error = ship.step(0.1).unwrap_err();
     assert!(error.starts_with("the state is no longer finite at t = 0.2"), "{error}");
 }
+
+/// One call takes at most 1e8 internal steps: longer steps are refused before any work
+/// (through the model interface too), shorter ones are taken; and the ship says
+/// whether it is initialized.
+#[test]
+fn a_step_of_more_than_1e8_internal_steps_is_refused() {
+    let mut ship = Ship::new();
+    assert!(!ship.is_initialized());
+    ship.initialize(0.0).unwrap();
+    assert!(ship.is_initialized());
+    let error = ship.check_step(1e6 * 1.5).unwrap_err();
+    assert!(error.starts_with("more than 1e8 internal steps of 0.01 s"), "{error}");
+    assert!(ship.step(1e6 * 1.5).is_err());
+    assert!(fmi2_export::Model::check_step(&ship, 0.0, 1e6 * 1.5).is_err());
+    ship.check_step(1e6).unwrap();
+    assert_eq!(ship.time(), 0.0);
+}

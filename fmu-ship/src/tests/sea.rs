@@ -366,3 +366,16 @@ fn a_step_in_the_harmonic_sea_meets_the_sea_at_the_middle_heading() {
     assert_eq!(state.wave_elevation_response.to_bits(), end.to_bits());
     assert_eq!(ship.harmonics(), Some(&sea));
 }
+
+
+/// The harmonic sea starts where its harmonics are: y_w at the start is their sum, not
+/// the linear model's 0, before and after initialization.
+#[test]
+fn the_harmonic_sea_starts_at_its_elevation() {
+    let ship = jonswap_ship(|_| {});
+    let elevation = ship.harmonics().unwrap().elevation();
+    assert!(elevation.abs() > 1e-3, "{elevation}");
+    assert_eq!(ship.wave_elevation_response(), elevation);
+    let fresh = Ship::with_parameters(ship.parameters().clone()).unwrap();
+    assert_eq!(fresh.wave_elevation_response(), elevation);
+}
