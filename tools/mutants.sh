@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Mutation testing (issue 14) with cargo-mutants 27 over the crates of the FMUs:
-# fmi2-description, fmi2-export, fmu-ship, fmu-autopilot, fmu-pid-autopilot,
-# heading-control (.cargo/mutants.toml: what is examined and the equivalent mutants
-# excluded, each with its reason). Results in target/mutants/<crate>[-<k>of<n>]/.
+# fmi2-description, fmi2-export, ship-waves, fmu-ship, fmu-kvlcc2, fmu-autopilot,
+# fmu-pid-autopilot, heading-control (.cargo/mutants.toml: what is examined and the
+# equivalent mutants excluded, each with its reason). Results in target/mutants/<crate>[-<k>of<n>]/.
 #
 #   cargo install --locked cargo-mutants --version '^27'   # once
 #   bash tools/mutants.sh                          # every crate, whole (hours: ~3,500 mutants)
@@ -22,7 +22,7 @@ if ! cargo mutants --version >/dev/null 2>&1; then
 fi
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-1}"
 jobs="${MUTANTS_JOBS:-1}"
-crates=(fmi2-description fmi2-export fmu-ship fmu-autopilot fmu-pid-autopilot heading-control)
+crates=(fmi2-description fmi2-export ship-waves fmu-ship fmu-kvlcc2 fmu-autopilot fmu-pid-autopilot heading-control)
 if [ $# -ge 1 ]; then
     crates=("$1")
 fi
