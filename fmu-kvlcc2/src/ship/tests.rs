@@ -124,7 +124,16 @@ fn a_state_that_is_no_longer_finite_fails_the_step() {
 fn a_step_in_the_harmonic_sea_meets_the_sea_at_the_middle_heading() {
     use ship_waves::harmonics::{WaveSamples, RESYNC_CELLS};
     use ship_waves::hull::Hull;
-    let mut ship = sea(JONSWAP);
+    // A wave direction other than 0 and pi, where the sine and cosine of psi - chi and
+    // psi + chi agree.
+    let mut ship = Kvlcc2Ship::with_parameters(Parameters {
+        significant_wave_height: 7.0,
+        wave_spectrum: JONSWAP,
+        wave_direction: 1.0,
+        ..Parameters::default()
+    })
+    .unwrap();
+    ship.initialize(0.0).unwrap();
     ship.set_rudder_command(0.3);
     ship.step(30.0).unwrap();
     let (p, s) = (ship.parameters().clone(), *ship.state());
@@ -167,6 +176,7 @@ fn the_harmonic_sea_is_met_at_the_ship_s_own_velocity() {
         significant_wave_height: 7.0,
         wave_spectrum: JONSWAP,
         internal_step_size: 0.001,
+        wave_direction: 2.0,
         ..Parameters::default()
     })
     .unwrap();

@@ -345,7 +345,11 @@ fn calm_water_and_the_linear_model_have_no_harmonics() {
 /// state holds and ending on the sea's y_w, bit for bit.
 #[test]
 fn a_step_in_the_harmonic_sea_meets_the_sea_at_the_middle_heading() {
-    let mut ship = jonswap_ship(|p| p.initial_yaw_rate = 0.05);
+    // A wave direction other than 0 and pi, where cos(psi - chi) = cos(psi + chi).
+    let mut ship = jonswap_ship(|p| {
+        p.initial_yaw_rate = 0.05;
+        p.wave_direction = 1.0;
+    });
     ship.set_rudder_command(0.2);
     ship.step(0.5).unwrap();
     let (p, s) = (ship.parameters().clone(), *ship.state());
