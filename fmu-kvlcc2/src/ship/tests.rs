@@ -205,3 +205,15 @@ fn the_harmonic_sea_is_met_at_the_ship_s_own_velocity() {
     }
     assert!(largest > 1e-4, "the wave heading must move: {largest}");
 }
+
+/// The clock starts at the start time and counts whole internal steps.
+#[test]
+fn the_clock_counts_from_the_start_time() {
+    let mut ship = Kvlcc2Ship::new();
+    ship.initialize(12.5).unwrap();
+    assert_eq!(ship.time(), 12.5);
+    ship.step(1.0).unwrap();
+    assert!((ship.time() - 13.5).abs() < 1e-12, "{}", ship.time());
+    ship.step(0.02).unwrap(); // inside a cell of 0.05 s
+    assert!((ship.time() - 13.52).abs() < 1e-12, "{}", ship.time());
+}
