@@ -21,6 +21,7 @@ use crate::rudder::{rudder_forces, RudderGeometry};
 use crate::steering::SteeringGear;
 use serde::{Deserialize, Serialize};
 use ship_waves::harmonics::WaveSamples;
+use ship_waves::hull::{runge_kutta, Hull};
 use ship_waves::waves::LinearWaveModel;
 
 /// The continuous state.
@@ -75,11 +76,6 @@ impl MotionState {
         }
     }
 
-    fn advanced(self, rate: Self, step: f64) -> Self {
-        let (x, k) = (self.to_array(), rate.to_array());
-        Self::from_array(std::array::from_fn(|i| x[i] + step * k[i]))
-    }
-
     pub fn is_finite(&self) -> bool {
         self.to_array().iter().all(|x| x.is_finite())
     }
@@ -109,6 +105,8 @@ pub struct ManoeuvringModel {
     pub waves: LinearWaveModel,
     /// w(t) = wave_yaw_gain y_w [rad/s^2 per m].
     pub wave_yaw_gain: f64,
+    /// chi [rad], the direction the waves travel towards.
+    pub wave_direction: f64,
 }
 
 impl ManoeuvringModel {
@@ -202,47 +200,55 @@ impl ManoeuvringModel {
         }
     }
 
-    /// One classic RK4 step in the linear model's sea (or calm water), then the stops.
-    pub fn runge_kutta_step(
-        &self,
-        state: &MotionState,
-        rudder_command: f64,
-        noise: f64,
-        step: f64,
-    ) -> MotionState {
-        let f = |x: &MotionState| self.derivative(x, rudder_command, noise);
-        let k1 = f(state);
-        let k2 = f(&state.advanced(k1, step / 2.0));
-        let k3 = f(&state.advanced(k2, step / 2.0));
-        let k4 = f(&state.advanced(k3, step));
-        self.combine(state, [k1, k2, k3, k4], step)
-    }
-
-    /// One RK4 step in a sea given as y_w at the start, middle and end of the step
-    /// (the harmonic sea); the wave states are left to the caller.
-    pub fn runge_kutta_step_in_sea(
-        &self,
-        state: &MotionState,
-        rudder_command: f64,
-        wave: WaveSamples,
-        step: f64,
-    ) -> MotionState {
-        let f = |x: &MotionState, y_w| self.ship_derivative(x, rudder_command, y_w);
-        let k1 = f(state, wave.start);
-        let k2 = f(&state.advanced(k1, step / 2.0), wave.middle);
-        let k3 = f(&state.advanced(k2, step / 2.0), wave.middle);
-        let k4 = f(&state.advanced(k3, step), wave.end);
-        self.combine(state, [k1, k2, k3, k4], step)
-    }
-
+    /// The state after an RK4 step, with the stops.
     #[inline(always)]
-    fn combine(&self, state: &MotionState, k: [MotionState; 4], step: f64) -> MotionState {
-        let x = state.to_array();
-        let [k1, k2, k3, k4] = k.map(MotionState::to_array);
-        let mut next = MotionState::from_array(std::array::from_fn(|i| {
-            x[i] + step / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-        }));
+    fn limited(&self, x: [f64; STATES]) -> MotionState {
+        let mut next = MotionState::from_array(x);
         next.rudder_angle = self.steering_gear.limit_angle(next.rudder_angle);
         next
     }
+}
+
+impl Hull for ManoeuvringModel {
+    type State = MotionState;
+
+    /// One classic RK4 step in the linear model's sea (or calm water), then the stops.
+    fn runge_kutta_step(&self, state: &MotionState, rudder_command: f64, noise: f64, step: f64) -> MotionState {
+        self.limited(runge_kutta(&state.to_array(), step, |x, _| {
+            self.derivative(&MotionState::from_array(*x), rudder_command, noise).to_array()
+        }))
+    }
+
+    /// One RK4 step in a sea given as y_w at the start, middle and end of the step
+    /// (the harmonic sea); the wave states are left as they are.
+    fn runge_kutta_step_in_sea(&self, state: &MotionState, rudder_command: f64, wave: WaveSamples, step: f64) -> MotionState {
+        self.limited(runge_kutta(&state.to_array(), step, |x, stage| {
+            self.ship_derivative(&MotionState::from_array(*x), rudder_command, wave.at(stage)).to_array()
+        }))
+    }
+
+    /// The velocity along the waves at the heading predicted for the middle of the
+    /// step, psi + r step / 2.
+    fn along_wave_speed(&self, state: &MotionState, step: f64) -> f64 {
+        along_wave_speed(state, state.heading + 0.5 * step * state.yaw_rate, self.wave_direction)
+    }
+
+    fn wave_elevation_response(state: &MotionState) -> f64 {
+        state.wave_elevation_response
+    }
+
+    fn with_wave_elevation_response(state: MotionState, wave_elevation_response: f64) -> MotionState {
+        MotionState { wave_elevation_response, ..state }
+    }
+
+    fn is_finite(state: &MotionState) -> bool {
+        state.is_finite()
+    }
+}
+
+/// The ship's velocity along the waves' direction chi at heading psi,
+/// u cos(psi - chi) - vm sin(psi - chi) [m/s].
+pub fn along_wave_speed(state: &MotionState, heading: f64, wave_direction: f64) -> f64 {
+    let (sin, cos) = (heading - wave_direction).sin_cos();
+    state.surge_velocity * cos - state.sway_velocity * sin
 }

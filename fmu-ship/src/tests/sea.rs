@@ -1,18 +1,19 @@
 //! Tests of the ship in the JONSWAP sea (waveSpectrum = jonswap) and of the cell
 //! counting for long steps (issue 12, item 3), for both spectra.
 
-use super::*;
-use crate::harmonics::encounter_frequency;
+use crate::harmonics::{encounter_frequency, WaveSamples, RESYNC_CELLS};
+use ship_waves::hull::Hull;
 use crate::jonswap::jonswap_spectrum;
-use crate::parameters::LINEAR_MODEL;
+use crate::parameters::{Parameters, JONSWAP, LINEAR_MODEL};
+use crate::Ship;
 use crate::waves::GRAVITY;
 use std::f64::consts::PI;
 
-fn jonswap_ship(change: impl FnOnce(&mut ShipParameters)) -> Ship {
-    let mut parameters = ShipParameters {
+pub(super) fn jonswap_ship(change: impl FnOnce(&mut Parameters)) -> Ship {
+    let mut parameters = Parameters {
         significant_wave_height: 7.0,
         wave_spectrum: JONSWAP,
-        ..ShipParameters::default()
+        ..Parameters::default()
     };
     change(&mut parameters);
     let mut ship = Ship::with_parameters(parameters).unwrap();
@@ -25,7 +26,7 @@ fn record(ship: &mut Ship, period: f64, duration: f64) -> Vec<f64> {
     let samples = (duration / period).round() as usize;
     (0..samples)
         .map(|_| {
-            ship.advance(period).unwrap();
+            ship.step(period).unwrap();
             ship.wave_elevation_response()
         })
         .collect()
@@ -195,7 +196,7 @@ fn the_encounter_shift() {
         }
         let (samples, derivative): (Vec<f64>, Vec<f64>) = (0..300_000)
             .map(|_| {
-                ship.advance(0.01).unwrap();
+                ship.step(0.01).unwrap();
                 let sea = ship.harmonics().unwrap();
                 (ship.wave_elevation_response(), sea.elevation_rate(along))
             })
@@ -257,7 +258,7 @@ fn a_turn_changes_the_encounter_frequencies() {
     let mut previous_peak = ship.peak_encounter_frequency();
     let start_peak = previous_peak;
     for cell in 1..=60_000 {
-        ship.advance(dt).unwrap();
+        ship.step(dt).unwrap();
         let along = speed * (ship.state().low_frequency_heading - direction).cos();
         distance += 0.5 * (previous_speed + along) * dt;
         previous_speed = along;
@@ -294,105 +295,6 @@ fn a_turn_changes_the_encounter_frequencies() {
     assert!(start_peak - ship.peak_encounter_frequency() > 0.05);
 }
 
-/// The same seed gives the same sea; 0.1 s steps and 0.01 s steps are bit-identical;
-/// other seeds give other frequencies and phases.
-#[test]
-fn the_harmonic_sea_is_deterministic() {
-    let mut coarse = jonswap_ship(|p| p.wave_seed = 5);
-    let mut fine = jonswap_ship(|p| p.wave_seed = 5);
-    assert_eq!(coarse, fine);
-    for i in 0..3000 {
-        let command = 0.3 * (0.01 * i as f64).sin();
-        coarse.set_rudder_command(command);
-        fine.set_rudder_command(command);
-        coarse.advance(0.1).unwrap();
-        for _ in 0..10 {
-            fine.advance(0.01).unwrap();
-        }
-        assert_eq!(coarse.state(), fine.state(), "step {i}");
-    }
-    assert_eq!(coarse, fine);
-    let other = jonswap_ship(|p| p.wave_seed = 6);
-    assert_ne!(
-        other.harmonics().unwrap().frequencies(),
-        fine.harmonics().unwrap().frequencies()
-    );
-    let more = jonswap_ship(|p| {
-        p.wave_seed = 5;
-        p.wave_components = 300;
-    });
-    assert_eq!(more.harmonics().unwrap().frequencies().len(), 300);
-}
-
-/// Issue 12, item 3: one 100, 1000 or 10000 s step ends exactly where 10^4, 10^5 or
-/// 10^6 steps of 0.01 s do, bit for bit, for both spectra.
-#[test]
-fn long_steps_equal_short_steps_bit_for_bit() {
-    for spectrum in [LINEAR_MODEL, JONSWAP] {
-        let make = || {
-            let mut ship = jonswap_ship(|p| {
-                p.wave_spectrum = spectrum;
-                p.wave_seed = 8;
-            });
-            ship.set_rudder_command(0.05);
-            ship
-        };
-        let (mut fine, mut hundreds, mut thousands, mut once) = (make(), make(), make(), make());
-        once.advance(10_000.0).unwrap();
-        for thousand in 1..=10 {
-            for _ in 0..10 {
-                hundreds.advance(100.0).unwrap();
-            }
-            thousands.advance(1_000.0).unwrap();
-            for _ in 0..100_000 {
-                fine.advance(0.01).unwrap();
-            }
-            assert_eq!(
-                hundreds, fine,
-                "spectrum {spectrum}, 100 s steps, t = {thousand}000 s"
-            );
-            assert_eq!(thousands, fine, "spectrum {spectrum}, 1000 s steps");
-        }
-        assert_eq!(once, fine, "spectrum {spectrum}, one 10000 s step");
-        assert_eq!(fine.cell_index, 1_000_000);
-        assert_eq!(fine.cell_elapsed, 0.0);
-    }
-}
-
-/// The FMU state is the serialized ship: the phases and their rotations continue bit
-/// for bit from inside a cell.
-#[test]
-fn the_state_round_trip_includes_the_phases() {
-    let mut ship = jonswap_ship(|p| p.wave_seed = 9);
-    ship.set_rudder_command(0.2);
-    ship.advance(123.456).unwrap();
-    assert!(ship.cell_elapsed > 0.0);
-    let json = serde_json::to_string(&ship).unwrap();
-    let mut restored: Ship = serde_json::from_str(&json).unwrap();
-    assert_eq!(restored, ship);
-    for _ in 0..2000 {
-        ship.advance(0.07).unwrap();
-        restored.advance(0.07).unwrap();
-    }
-    assert_eq!(restored, ship);
-    assert!(ship.heading() != 0.0);
-    assert_eq!(restored.check_sea(), Ok(()));
-    // A state whose harmonics do not belong to its parameters is recognised.
-    let mut other_seed = restored.clone();
-    other_seed.parameters.wave_seed = 10;
-    assert!(other_seed.check_sea().is_err());
-    let mut linear = restored.clone();
-    linear.parameters.wave_spectrum = LINEAR_MODEL;
-    assert!(linear.check_sea().is_err());
-    let mut missing = restored;
-    missing.sea = None;
-    assert!(missing.check_sea().is_err());
-    assert_eq!(
-        jonswap_ship(|p| p.wave_spectrum = LINEAR_MODEL).check_sea(),
-        Ok(())
-    );
-}
-
 /// yawRate is the analytic derivative of the heading: a central difference agrees
 /// (over 2 ms, where its error, h^2/6 times the third derivative, is ~1e-8 rad/s in
 /// head seas at 6.9 m/s).
@@ -403,14 +305,14 @@ fn yaw_rate_is_the_derivative_of_the_heading_in_the_harmonic_sea() {
         p.internal_step_size = 0.001;
     });
     ship.set_rudder_command(0.3);
-    ship.advance(60.0).unwrap();
+    ship.step(60.0).unwrap();
     let unwrapped = |s: &Ship| s.state().low_frequency_heading + s.wave_heading();
     let mut largest_rate: f64 = 0.0;
     for _ in 0..3000 {
         let before = unwrapped(&ship);
-        ship.advance(0.001).unwrap();
+        ship.step(0.001).unwrap();
         let rate = ship.yaw_rate();
-        ship.advance(0.001).unwrap();
+        ship.step(0.001).unwrap();
         let difference = (unwrapped(&ship) - before) / 0.002;
         assert!((difference - rate).abs() < 1e-6, "{difference} vs {rate}");
         largest_rate = largest_rate.max((rate - ship.low_frequency_yaw_rate()).abs());
@@ -425,7 +327,7 @@ fn yaw_rate_is_the_derivative_of_the_heading_in_the_harmonic_sea() {
 fn calm_water_and_the_linear_model_have_no_harmonics() {
     let mut calm = jonswap_ship(|p| p.significant_wave_height = 0.0);
     assert!(calm.harmonics().is_none());
-    calm.advance(100.0).unwrap();
+    calm.step(100.0).unwrap();
     assert_eq!(calm.wave_elevation_response(), 0.0);
     assert_eq!(calm.peak_encounter_frequency(), 0.0);
     let linear = jonswap_ship(|p| p.wave_spectrum = LINEAR_MODEL);
@@ -435,4 +337,49 @@ fn calm_water_and_the_linear_model_have_no_harmonics() {
         linear.peak_encounter_frequency(),
         linear.calculated().waves.peak_frequency
     );
+}
+
+/// One internal step in the harmonic sea is the RK4 step of the dynamics in the sea
+/// that the harmonics give at the along-wave speed of the heading predicted for the
+/// middle of the step, U cos(psi_LF + r_LF h / 2 - chi), starting from the y_w the
+/// state holds and ending on the sea's y_w, bit for bit.
+#[test]
+fn a_step_in_the_harmonic_sea_meets_the_sea_at_the_middle_heading() {
+    // A wave direction other than 0 and pi, where cos(psi - chi) = cos(psi + chi).
+    let mut ship = jonswap_ship(|p| {
+        p.initial_yaw_rate = 0.05;
+        p.wave_direction = 1.0;
+    });
+    ship.set_rudder_command(0.2);
+    ship.step(0.5).unwrap();
+    let (p, s) = (ship.parameters().clone(), *ship.state());
+    let h = p.internal_step_size;
+    let middle_heading = s.low_frequency_heading + 0.5 * h * s.low_frequency_yaw_rate;
+    let speed = p.ship_speed * (middle_heading - p.wave_direction).cos();
+    let mut sea = ship.harmonics().unwrap().clone();
+    let resync = ship.seaway.cell_index % RESYNC_CELLS == 0;
+    let (middle, end) = sea.advance_full_cell(speed, resync);
+    let wave = WaveSamples { start: s.wave_elevation_response, middle, end };
+    let dynamics = crate::parameters::dynamics(&p, ship.calculated());
+    let expected = dynamics.runge_kutta_step_in_sea(&s, 0.2, wave, h);
+    ship.step(h).unwrap();
+    let state = ship.state();
+    assert_eq!(state.low_frequency_heading.to_bits(), expected.low_frequency_heading.to_bits());
+    assert_eq!(state.low_frequency_yaw_rate.to_bits(), expected.low_frequency_yaw_rate.to_bits());
+    assert_eq!(state.rudder_angle.to_bits(), expected.rudder_angle.to_bits());
+    assert_eq!(state.wave_elevation_response.to_bits(), end.to_bits());
+    assert_eq!(ship.harmonics(), Some(&sea));
+}
+
+
+/// The harmonic sea starts where its harmonics are: y_w at the start is their sum, not
+/// the linear model's 0, before and after initialization.
+#[test]
+fn the_harmonic_sea_starts_at_its_elevation() {
+    let ship = jonswap_ship(|_| {});
+    let elevation = ship.harmonics().unwrap().elevation();
+    assert!(elevation.abs() > 1e-3, "{elevation}");
+    assert_eq!(ship.wave_elevation_response(), elevation);
+    let fresh = Ship::with_parameters(ship.parameters().clone()).unwrap();
+    assert_eq!(fresh.wave_elevation_response(), elevation);
 }
