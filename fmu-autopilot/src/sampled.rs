@@ -41,7 +41,8 @@ use std::f64::consts::TAU;
 
 use crate::alarm::OffHeadingAlarm;
 use crate::angles::{smallest_signed_angle, unwrap_towards, wrap_to_two_pi};
-use crate::sampled::control_law::{limit_rudder, PdLaw, ServoLaw};
+use crate::sampled::control_law::{PdLaw, ServoLaw};
+use heading_control::rudder::limit_rudder;
 use crate::sampled::observer::DiscreteObserver;
 use crate::parameters::{Parameters, SteeringMode};
 use crate::reference::{DesiredHeading, ReferenceModel, ReferenceState};

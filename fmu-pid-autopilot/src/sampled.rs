@@ -24,6 +24,7 @@
 //! The controller works in turning rudder u = rudderDirection delta, so K > 0 for
 //! either hull.
 
+use heading_control::rudder::limit_rudder;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
@@ -96,17 +97,6 @@ pub struct ControllerState {
     /// The integral term for the next sample [rad of turning rudder].
     pub integral: f64,
     pub alarm: OffHeadingAlarm,
-}
-
-/// `value` clipped to +-limit, and whether it was clipped.
-pub fn limit_rudder(value: f64, limit: f64) -> (f64, bool) {
-    if value > limit {
-        (limit, true)
-    } else if value < -limit {
-        (-limit, true)
-    } else {
-        (value, false)
-    }
 }
 
 /// Sample number `index` with `design`; `previous` is the state the previous sample

@@ -17,4 +17,5 @@ pub mod alarm;
 pub mod angles;
 pub mod clock;
 pub mod reference;
+pub mod rudder;
 pub mod zoh;

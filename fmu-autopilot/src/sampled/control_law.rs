@@ -1,4 +1,5 @@
-//! The LADRC control law (eq. 16) and the rudder servo law (eqs. 30-33).
+//! The LADRC control law (eq. 16) and the rudder servo law (eqs. 30-33); the rudder
+//! limit between them is heading-control's `rudder::limit_rudder`.
 
 use serde::{Deserialize, Serialize};
 
@@ -32,17 +33,6 @@ impl PdLaw {
         let heading_error = smallest_signed_angle(z[0] - desired.heading);
         let rate_error = z[1] - desired.rate;
         (-self.kp * heading_error - self.kd * rate_error + desired.acceleration - z[2]) / self.b0
-    }
-}
-
-/// `demand` clipped to +-limit, and whether the clip is active.
-pub fn limit_rudder(demand: f64, limit: f64) -> (f64, bool) {
-    if demand > limit {
-        (limit, true)
-    } else if demand < -limit {
-        (-limit, true)
-    } else {
-        (demand, false)
     }
 }
 
@@ -98,14 +88,6 @@ mod tests {
         // The same situation one turn further round gives the same demand.
         let turned = [0.05 + std::f64::consts::TAU, 0.001, -2e-5];
         assert!((law.demand(&turned, &desired) - by_hand).abs() < 1e-9);
-    }
-
-    #[test]
-    fn limit_clips_and_reports() {
-        assert_eq!(limit_rudder(0.2, 0.5), (0.2, false));
-        assert_eq!(limit_rudder(0.7, 0.5), (0.5, true));
-        assert_eq!(limit_rudder(-0.7, 0.5), (-0.5, true));
-        assert_eq!(limit_rudder(0.5, 0.5), (0.5, false));
     }
 
     #[test]
