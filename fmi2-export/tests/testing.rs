@@ -26,9 +26,11 @@ fn a_model_whose_defaults_are_not_the_start_values_fails() {
 /// one fault chosen by `FAULT`: 0 none, 1 a wrong Integer default, 2 a wrong Boolean
 /// default, 3 an Integer it does not answer, 4 an Integer it answers but does not
 /// declare, 5 a NaN output after a step, 6 an Integer outside its bounds accepted, 7
-/// one refused but kept, 8 an Integer start and 9 a Real start outside the rules. It steps only from the time it has reached, so a checker that
+/// one refused but kept, 8 an Integer start and 9 a Real start outside the rules, 10 an
+/// output it lets be set, 11 an output it claims to hold before initialization although
+/// initialization changes it. It steps only from the time it has reached, so a checker that
 /// gets the time wrong fails too.
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 struct Faulty<const FAULT: u8> {
     count: i32,
     enabled: bool,
@@ -93,6 +95,7 @@ impl<const FAULT: u8> fmi2_export::Model for Faulty<FAULT> {
                 Ok(())
             }
             1 => Err(format!("must be >= 0, got {value}")),
+            0 if FAULT == 10 => Ok(()),
             _ => Err(format!("no settable Real {vr}")),
         }
     }
@@ -112,7 +115,13 @@ impl<const FAULT: u8> fmi2_export::Model for Faulty<FAULT> {
     }
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         self.time = start_time;
+        if FAULT == 11 {
+            self.level = 1.0;
+        }
         Ok(())
+    }
+    fn holds_initial_value(&self, _access: fmi2_description::BaseType, _value_reference: u32) -> bool {
+        FAULT == 11
     }
     fn check_restored(&self, _restored: fmi2_export::Restored) -> Result<(), String> {
         Ok(())
@@ -244,4 +253,35 @@ fn an_integer_start_outside_the_rules_fails() {
 #[should_panic(expected = "rate: the start value -0.5 must be >= 0")]
 fn a_real_start_outside_the_rules_fails() {
     testing::check_parameter_rules::<Faulty<9>>();
+}
+
+#[test]
+fn a_model_without_faults_passes_the_start_settable_and_initial_value_checks() {
+    testing::check_start_values_apply_unchanged::<Faulty<0>>();
+    testing::check_settable_variables::<Faulty<0>>();
+    testing::check_initial_values_before_initialization([Faulty::<0>::new_model()], 0.0);
+}
+
+#[test]
+#[should_panic(expected = "count: start Integer(3), the model has Some(Integer(0))")]
+fn a_default_that_is_not_the_start_fails_the_apply_check() {
+    testing::check_start_values_apply_unchanged::<Faulty<1>>();
+}
+
+#[test]
+#[should_panic(expected = "level: Ok(())")]
+fn a_settable_output_fails() {
+    testing::check_settable_variables::<Faulty<10>>();
+}
+
+#[test]
+#[should_panic(expected = "level: Some(Real(0.0)) before initialization, Some(Real(1.0)) after")]
+fn a_claimed_initial_value_that_initialization_changes_fails() {
+    testing::check_initial_values_before_initialization([Faulty::<11>::new_model()], 0.0);
+}
+
+impl<const FAULT: u8> Faulty<FAULT> {
+    fn new_model() -> Self {
+        <Self as fmi2_export::Model>::new()
+    }
 }
