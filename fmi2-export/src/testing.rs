@@ -142,17 +142,14 @@ pub fn breaking_values(variable: &fmi2_description::Variable) -> Vec<f64> {
 }
 
 /// Every numeric parameter's start value keeps its rules, and the model's own setter
-/// refuses each value that breaks them (`breaking_values`) and keeps the value it had:
-/// the rules of the XML are the model's rules, on the Rust path as on the FMI path.
+/// refuses each value that breaks them (`breaking_values`) with the rule's own words
+/// (`Variable::check_number`, which the generated `Parameters` use) and changes nothing
+/// of the model: the rules of the XML are the model's rules, on the Rust path as on the
+/// FMI path. (Inputs are the layer's to check: their rules are the bounds and
+/// finiteness, which it checks before any setter, see [`Model`].)
 pub fn check_parameter_rules<M: Model>() {
     let description = description::<M>();
-    let numeric = || {
-        description
-            .variables
-            .iter()
-            .filter(|v| v.causality == Causality::Parameter && v.access_type() != BaseType::Boolean)
-    };
-    for variable in numeric() {
+    for variable in description.variables.iter().filter(|v| v.causality == Causality::Parameter) {
         let start = match start_of(&variable.start) {
             Some(Value::Real(x)) => x,
             Some(Value::Integer(i)) => f64::from(i),
@@ -160,20 +157,23 @@ pub fn check_parameter_rules<M: Model>() {
         };
         variable.check_number(start).unwrap_or_else(|e| panic!("{}: the start value {start} {e}", variable.name));
     }
-    for variable in numeric() {
+    let numeric = description
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter && v.access_type() != BaseType::Boolean);
+    for variable in numeric {
         let access = variable.access_type();
         for bad in breaking_values(variable) {
             let mut model = with_start_values::<M>();
-            let before = get_one(&model, variable.value_reference, access);
+            let before = serde_json::to_string(&model).expect("serialize the model");
             let value = if access == BaseType::Real { Value::Real(bad) } else { Value::Integer(bad as i32) };
-            let result = set_one(&mut model, variable.value_reference, value);
-            assert!(result.is_err(), "{}: the model accepts {value:?}, which breaks its rule", variable.name);
-            let after = get_one(&model, variable.value_reference, access);
-            assert!(
-                matches!((before, after), (Some(a), Some(b)) if same(a, b)),
-                "{}: refusing {value:?} changed it from {before:?} to {after:?}",
-                variable.name
-            );
+            let rule = variable.check_number(bad).expect_err("a breaking value breaks the rule");
+            match set_one(&mut model, variable.value_reference, value) {
+                Ok(()) => panic!("{}: the model accepts {value:?}, which breaks its rule", variable.name),
+                Err(error) => assert_eq!(error, rule, "{}: refusing {value:?}", variable.name),
+            }
+            let after = serde_json::to_string(&model).expect("serialize the model");
+            assert!(before == after, "{}: refusing {value:?} changed the model from {before} to {after}", variable.name);
         }
     }
 }

@@ -28,8 +28,8 @@ fn a_model_whose_defaults_are_not_the_start_values_fails() {
 /// declare, 5 a NaN output after a step, 6 an Integer outside its bounds accepted, 7
 /// one refused but kept, 8 an Integer start and 9 a Real start outside the rules, 10 an
 /// output it lets be set, 11 an output it claims to hold before initialization although
-/// initialization changes it. It steps only from the time it has reached, so a checker that
-/// gets the time wrong fails too.
+/// initialization changes it, 12 a refusal in other words than its rule's. It steps only
+/// from the time it has reached, so a checker that gets the time wrong fails too.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 struct Faulty<const FAULT: u8> {
     count: i32,
@@ -62,6 +62,14 @@ macro_rules! faulty_description {
     };
 }
 
+impl<const FAULT: u8> Faulty<FAULT> {
+    /// The rule of the model description for `name`, as a generated `Parameters` keeps it.
+    fn rule(name: &str, value: f64) -> Result<(), String> {
+        let description = testing::description::<Self>();
+        description.variables.iter().find(|v| v.name == name).expect("a variable of the test model").check_number(value)
+    }
+}
+
 impl<const FAULT: u8> fmi2_export::Model for Faulty<FAULT> {
     const MODEL_DESCRIPTION: &'static str = match FAULT {
         8 => faulty_description!("12", "0.5"),
@@ -90,23 +98,20 @@ impl<const FAULT: u8> fmi2_export::Model for Faulty<FAULT> {
     }
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
         match vr {
-            1 if value >= 0.0 => {
-                self.rate = value;
-                Ok(())
-            }
-            1 => Err(format!("must be >= 0, got {value}")),
+            1 => Self::rule("rate", value).map(|()| self.rate = value),
             0 if FAULT == 10 => Ok(()),
             _ => Err(format!("no settable Real {vr}")),
         }
     }
     fn set_integer(&mut self, _vr: u32, value: i32) -> Result<(), String> {
-        let keeps_rule = (1..=9).contains(&value);
-        if FAULT == 7 || keeps_rule || FAULT == 6 {
+        let rule = Self::rule("count", f64::from(value));
+        if FAULT == 7 || rule.is_ok() || FAULT == 6 {
             self.count = value;
         }
-        match (keeps_rule, FAULT) {
-            (true, _) | (false, 6) => Ok(()),
-            (false, _) => Err(format!("must be >= 1 and <= 9, got {value}")),
+        match (rule, FAULT) {
+            (Ok(()), _) | (Err(_), 6) => Ok(()),
+            (Err(_), 12) => Err("not that".to_string()),
+            (Err(rule), _) => Err(rule),
         }
     }
     fn set_boolean(&mut self, _vr: u32, value: bool) -> Result<(), String> {
@@ -178,9 +183,17 @@ fn a_value_outside_the_bounds_accepted_fails() {
 }
 
 #[test]
-#[should_panic(expected = "count: refusing Integer(0) changed it from Some(Integer(3)) to Some(Integer(0))")]
+#[should_panic(expected = r#"count: refusing Integer(0) changed the model from {"count":3,"#)]
 fn a_refused_value_that_is_kept_fails() {
     testing::check_parameter_rules::<Faulty<7>>();
+}
+
+/// A refusal must name the broken rule in the model description's words, which the
+/// generated `Parameters` give.
+#[test]
+#[should_panic(expected = "count: refusing Integer(0)\n  left: \"not that\"\n right: \"must be >= 1 (min of the model description), got 0\"")]
+fn a_refusal_in_other_words_than_the_rule_fails() {
+    testing::check_parameter_rules::<Faulty<12>>();
 }
 
 #[test]
@@ -197,7 +210,7 @@ fn the_harness_sets_initializes_and_steps_from_the_time_reached() {
 }
 
 #[test]
-#[should_panic(expected = "set Integer 0 = 0: must be >= 1 and <= 9, got 0")]
+#[should_panic(expected = "set Integer 0 = 0: must be >= 1 (min of the model description), got 0")]
 fn the_harness_names_a_setting_the_model_refuses() {
     testing::Harness::<Faulty<0>>::initialized(&[], &[(0, 0)], &[], 0.1);
 }

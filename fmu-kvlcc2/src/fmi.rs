@@ -107,42 +107,15 @@ mod tests {
         testing::check_start_values_apply_unchanged::<Kvlcc2Ship>();
     }
 
+    /// The XML's rules of each parameter are `check_parameter_rules`' (in `check_model`
+    /// below) and the refused outputs and calculated parameters
+    /// `check_settable_variables`'; what is left is the input's own rule (the layer
+    /// refuses a non-finite value first) and a value reference that does not exist.
     #[test]
-    fn broken_rules_are_rejected_and_change_nothing() {
+    fn a_non_finite_rudder_command_and_unknown_references_are_refused_and_change_nothing() {
         let mut ship = <Kvlcc2Ship as Model>::new();
         let before = ship.clone();
-        for reference in [
-            vr::STEERING_TIME_CONSTANT,
-            vr::RUDDER_RATE_LIMIT,
-            vr::WAVE_DAMPING,
-        ] {
-            let error = ship.set_real(reference, 0.0).unwrap_err();
-            assert!(error.starts_with("must be > 0"), "{error}");
-        }
-        let error = ship.set_real(vr::INTERNAL_STEP_SIZE, 0.0).unwrap_err();
-        assert!(error.starts_with("must be >= 0.0001 s"), "{error}");
-        assert!(ship.set_real(vr::RUDDER_LIMIT, 0.0).is_err());
-        assert!(ship.set_real(vr::PROPELLER_SPEED, -1.0).is_err());
-        assert!(ship.set_real(vr::SIGNIFICANT_WAVE_HEIGHT, -1.0).is_err());
-        assert!(ship.set_integer(vr::SCALE, 0).is_err());
-        assert!(ship.set_integer(vr::SCALE, 3).is_err());
-        assert!(ship.set_integer(vr::WAVE_SPECTRUM, 3).is_err());
-        assert!(ship.set_integer(vr::WAVE_COMPONENTS, 99).is_err());
-        assert!(ship.set_real(vr::JONSWAP_GAMMA, 0.5).is_err());
-        assert!(ship.set_real(vr::WAVE_DIRECTION, 7.0).is_err());
-        assert!(ship.set_real(vr::INITIAL_HEADING, 63.0).is_err());
         assert!(ship.set_real(vr::RUDDER_COMMAND, f64::NAN).is_err());
-        for output in [
-            vr::HEADING,
-            vr::SPEED,
-            vr::SHIP_LENGTH,
-            vr::EFFECTIVE_PROPELLER_SPEED,
-        ] {
-            assert_eq!(
-                ship.set_real(output, 1.0),
-                Err("is an output or calculated parameter and cannot be set".to_string())
-            );
-        }
         assert!(ship.set_real(999, 1.0).is_err());
         assert_eq!(ship, before);
     }
