@@ -444,3 +444,79 @@ fn rebased_near_zero(mut state: ControllerState) -> ControllerState {
     }
     state
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn design(wave_filter: bool) -> Design {
+        Design::new(&Parameters { wave_filter, ..Parameters::default() })
+    }
+
+    /// The state after a few samples of a ship swinging about its heading.
+    fn state_after_samples(design: &Design) -> ControllerState {
+        let mut state: Option<ControllerState> = None;
+        for index in 0..20 {
+            let heading = 0.3 + 0.01 * (0.7 * index as f64).sin();
+            let inputs = Inputs { heading_setpoint: 0.4, heading, rudder_angle: 0.01 };
+            state = Some(sample(design, Some(design), state.as_ref(), &inputs, index).0);
+        }
+        state.unwrap()
+    }
+
+    fn edited(state: &ControllerState, edit: impl FnOnce(&mut WaveState)) -> ControllerState {
+        let mut edited = state.clone();
+        edit(edited.wave.as_mut().unwrap());
+        edited
+    }
+
+    /// `check_wave_state` (a restored FMU state) takes exactly the wave filter's memory
+    /// that the design can leave behind, and names what is wrong otherwise.
+    #[test]
+    fn a_restored_wave_state_must_be_one_the_design_leaves() {
+        let (on, off) = (design(true), design(false));
+        let filtered = state_after_samples(&on);
+        let plain = state_after_samples(&off);
+        assert_eq!(filtered.check_wave_state(&on), Ok(()));
+        assert_eq!(plain.check_wave_state(&off), Ok(()));
+        assert!(filtered.check_wave_state(&off).unwrap_err().contains("waveFilter is off"));
+        assert!(plain.check_wave_state(&on).unwrap_err().contains("no wave state"));
+
+        let not_finite = |state: ControllerState| {
+            assert_eq!(state.check_wave_state(&on), Err("the wave filter's state is not finite".to_string()));
+        };
+        for i in 0..STATES {
+            not_finite(edited(&filtered, |w| w.estimates[i] = f64::INFINITY));
+        }
+        for i in 0..2 {
+            not_finite(edited(&filtered, |w| w.measurement[i] = f64::NAN));
+        }
+        not_finite(edited(&filtered, |w| w.estimator.frequency = f64::NAN));
+
+        // The observer's and the estimator's frequency each in (0, 3], the top included.
+        let frequency = filtered.wave.as_ref().unwrap().observer.wave_frequency;
+        let outside = |state: ControllerState| {
+            let error = state.check_wave_state(&on).unwrap_err();
+            assert!(error.contains("is outside (0, 3]"), "{error}");
+        };
+        for bad in [0.0, -0.1, 3.0 + 1e-9] {
+            outside(edited(&filtered, |w| w.observer.wave_frequency = bad));
+            outside(edited(&filtered, |w| w.estimator.frequency = bad));
+        }
+        let at_the_top = edited(&filtered, |w| {
+            w.observer = on.wave_observer(3.0, false).unwrap();
+            w.estimator.frequency = 3.0;
+        });
+        assert_eq!(at_the_top.check_wave_state(&on), Ok(()));
+
+        // The observer must be the design's for its frequency, turning or not.
+        let turning = edited(&filtered, |w| w.observer = on.wave_observer(frequency, true).unwrap());
+        assert_eq!(turning.check_wave_state(&on), Ok(()));
+        let other_gain = Design::new(&Parameters { control_gain: 2.0 * on.parameters.control_gain, ..on.parameters.clone() });
+        let foreign = edited(&filtered, |w| w.observer = other_gain.wave_observer(frequency, false).unwrap());
+        assert_eq!(
+            foreign.check_wave_state(&on),
+            Err("the wave observer is not the one the design gives for its frequency".to_string())
+        );
+    }
+}
