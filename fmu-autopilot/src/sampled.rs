@@ -519,4 +519,23 @@ mod tests {
             Err("the wave observer is not the one the design gives for its frequency".to_string())
         );
     }
+
+    /// A turn for the wave observer's bandwidth and for the frequency estimator: a
+    /// reference moving faster than, or a setpoint further than, each threshold (either
+    /// sign), and not at the threshold itself.
+    #[test]
+    fn a_turn_is_the_reference_moving_or_the_setpoint_away() {
+        let degrees = f64::to_radians;
+        for (is_turn, rate, away) in [
+            (still_turning as fn(&ReferenceState, f64) -> bool, degrees(0.01), degrees(0.2)),
+            (turning, degrees(0.05), degrees(1.0)),
+        ] {
+            let at = |rate: f64, away: f64| is_turn(&ReferenceState { heading: 0.0, rate }, away);
+            assert!(!at(0.0, 0.0));
+            for sign in [1.0, -1.0] {
+                assert!(!at(sign * rate, 0.0) && at(sign * rate * 1.001, 0.0));
+                assert!(!at(0.0, sign * away) && at(0.0, sign * away * 1.001));
+            }
+        }
+    }
 }
