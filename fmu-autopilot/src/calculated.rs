@@ -290,6 +290,29 @@ mod tests {
         assert_eq!(off.wave_loop, WaveLoopAnalysis::not_computed());
     }
 
+    /// Each loop's sampled stability is its own sampling bound; the loop as implemented
+    /// needs both break points within theirs, so between the two bounds it is not
+    /// stable although one of them is.
+    #[test]
+    fn the_loops_are_stable_when_sampled_within_their_own_bounds() {
+        use crate::design::sampling_bound::{largest_sample_period, largest_sample_period_with};
+        let c = CalculatedParameters::new(&Parameters::default()).unwrap();
+        let [demand, heading] = [&c.implemented.at_rudder_demand, &c.implemented.at_heading].map(largest_sample_period);
+        let (low, high) = (demand.min(heading), demand.max(heading));
+        assert!(low < 0.95 * high, "the break points' bounds {demand} and {heading} s");
+        let between = 0.5 * (low + high);
+        assert!(!c.stable_when_sampled(between).implemented_loop);
+        assert!(c.stable_when_sampled(0.99 * low).implemented_loop);
+        assert!(!c.stable_when_sampled(high).implemented_loop);
+        let paper = largest_sample_period(&c.analysis.margins);
+        let wave = largest_sample_period_with(&c.wave_loop.margins, WAVE_FILTER_DELAY_SAMPLES);
+        for h in [0.99 * paper, paper, 0.99 * wave, wave] {
+            let stability = c.stable_when_sampled(h);
+            assert_eq!(stability.paper_loop, h < paper, "{h}");
+            assert_eq!(stability.wave_loop, h < wave, "{h}");
+        }
+    }
+
     /// autoTune designs on the paper's loop; its gains keep the wave loop within the
     /// constraints for the nine loading conditions (as nominal ships), in every mode,
     /// at the starting and at a low wave frequency: with the filter on it tunes

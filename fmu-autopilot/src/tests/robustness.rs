@@ -109,4 +109,8 @@ fn the_rust_api_keeps_the_auto_tune_rudder_rule_too() {
     let error = autopilot.set_parameters(lowered).unwrap_err();
     assert!(error.contains("turnRudderLimit"), "{error}");
     assert_eq!(autopilot.parameters().rudder_limit, crate::parameters::Parameters::default().rudder_limit);
+    // Down to turnRudderLimit itself is allowed.
+    lowered.rudder_limit = autopilot.parameters().turn_rudder_limit;
+    autopilot.set_parameters(lowered.clone()).unwrap();
+    assert_eq!(autopilot.parameters(), &lowered);
 }
