@@ -106,7 +106,7 @@ fn the_rust_api_keeps_the_auto_tune_rudder_rule_too() {
     autopilot.initialize(0.0).unwrap();
     let mut lowered = autopilot.parameters().clone();
     lowered.rudder_limit = autopilot.parameters().turn_rudder_limit * 0.5;
-    let error = autopilot.set_parameters(lowered).unwrap_err();
+    let error = autopilot.set_parameters(lowered.clone()).unwrap_err();
     assert!(error.contains("turnRudderLimit"), "{error}");
     assert_eq!(autopilot.parameters().rudder_limit, crate::parameters::Parameters::default().rudder_limit);
     // Down to turnRudderLimit itself is allowed.
