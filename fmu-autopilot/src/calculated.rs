@@ -13,7 +13,7 @@ use crate::design::implemented_loop::{ImplementedAnalysis, ImplementedLoop};
 use crate::design::sampling_bound::{stable_when_sampled, stable_when_sampled_with, warning, warning_with, WAVE_FILTER_DELAY_SAMPLES};
 use crate::design::loop_analysis::{max_control_bandwidth, Analysis, LoopModel};
 use crate::parameters::Parameters;
-use crate::sampled::wave_frequency::INITIAL_FREQUENCY;
+use crate::sampled::start_frequency;
 use crate::design::wave_loop::{WaveLoop, WaveLoopAnalysis};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -181,16 +181,6 @@ impl CalculatedParameters {
     }
 }
 
-/// The wave frequency the wave loop is analysed for: waveFrequency when given, else the
-/// online estimator's starting value.
-pub fn analysed_wave_frequency(parameters: &Parameters) -> f64 {
-    if parameters.wave_frequency > 0.0 {
-        parameters.wave_frequency
-    } else {
-        INITIAL_FREQUENCY
-    }
-}
-
 /// The loop with the wave filter for `gains` around the nominal ship.
 pub fn wave_loop_model(parameters: &Parameters, gains: &Gains) -> WaveLoop {
     let tuning = parameters;
@@ -200,7 +190,7 @@ pub fn wave_loop_model(parameters: &Parameters, gains: &Gains) -> WaveLoop {
         control_bandwidth: gains.control_bandwidth,
         control_gain: gains.control_gain,
         observer_bandwidth: parameters.mode().observer_bandwidth(),
-        wave_frequency: analysed_wave_frequency(parameters),
+        wave_frequency: start_frequency(parameters),
         servo_rate_limit: gains.servo_rate_limit,
         servo_gain: gains.servo_gain,
     }
@@ -256,6 +246,7 @@ fn check_wave_loop(model: &WaveLoop, analysis: &Result<WaveLoopAnalysis, String>
 mod tests {
     use super::*;
     use crate::parameters::SteeringMode;
+    use crate::sampled::wave_frequency::INITIAL_FREQUENCY;
 
     fn tuned(ship: (f64, f64), convergence_time: f64) -> Parameters {
         Parameters {

@@ -96,6 +96,16 @@ impl Design {
     }
 }
 
+/// The wave frequency the wave filter starts at, and the wave loop is analysed for
+/// (`calculated`): waveFrequency when given, else the online estimator's starting value.
+pub fn start_frequency(parameters: &Parameters) -> f64 {
+    if parameters.wave_frequency > 0.0 {
+        parameters.wave_frequency
+    } else {
+        INITIAL_FREQUENCY
+    }
+}
+
 /// What the wave filter carries from one sample to the next.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct WaveState {
@@ -119,8 +129,7 @@ const REDESIGN_FRACTION: f64 = 0.005;
 impl WaveState {
     /// At rest at the measured `heading`, or None if no observer can be designed.
     fn new(design: &Design, heading: f64) -> Option<Self> {
-        let p = &design.parameters;
-        let start = if p.wave_frequency > 0.0 { p.wave_frequency } else { INITIAL_FREQUENCY };
+        let start = start_frequency(&design.parameters);
         Some(Self {
             estimates: [heading, 0.0, 0.0, 0.0, 0.0, heading, 0.0],
             measurement: [heading, 0.0],
@@ -153,7 +162,7 @@ impl ControllerState {
             }
             // No wave observer can be designed for these parameters (WaveState::new): the
             // paper's LESO steers alone.
-            (None, true) if design.wave_observer(INITIAL_FREQUENCY, false).is_none() => Ok(()),
+            (None, true) if design.wave_observer(start_frequency(&design.parameters), false).is_none() => Ok(()),
             (None, true) => Err("waveFilter is on, but the controller has no wave state".into()),
             (Some(_), false) => Err("waveFilter is off, but the controller has a wave state".into()),
         }

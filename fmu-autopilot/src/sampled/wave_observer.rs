@@ -222,4 +222,23 @@ mod tests {
         assert!((x[1] - (0.001 + a * t)).abs() < 2e-4, "rate {}", x[1]);
         assert!((x[2] - f).abs() < 5e-6, "disturbance {} vs {f}", x[2]);
     }
+
+    /// A wave observer can be designed across the model description's ranges of
+    /// observerBandwidth, controlGain, waveFrequency and samplePeriod (a grid from end
+    /// to end): `WaveObserver::new` returning None, which a restored state without a
+    /// wave state is allowed for (`ControllerState::check_wave_state`), is a safeguard
+    /// no such parameters reach.
+    #[test]
+    fn an_observer_is_designed_across_the_parameter_ranges() {
+        for h in [0.001, 0.01, 0.1, 0.5, 1.0, 2.0, 5.0, 10.0, 30.0, 60.0] {
+            for i in 1..=100 {
+                let w0 = 0.03 * f64::from(i);
+                for wo in [0.0, 0.01, 0.09, 0.3, 1.0, 10.0, 100.0] {
+                    for b0 in [1e-9, 0.00065, 1.0] {
+                        assert!(WaveObserver::new(wo, b0, w0, h).is_some(), "wo {wo}, b0 {b0}, w0 {w0}, h {h}");
+                    }
+                }
+            }
+        }
+    }
 }
