@@ -547,4 +547,28 @@ mod tests {
             }
         }
     }
+
+    /// The wave observer is kept while it is the design's for the turn or its absence
+    /// and the wave frequency has moved by at most `REDESIGN_FRACTION`, and designed
+    /// anew otherwise.
+    #[test]
+    fn the_wave_observer_is_redesigned_when_the_frequency_or_the_turn_moves_it() {
+        let on = design(true);
+        let old = on.wave_observer(0.5, false).unwrap();
+        let kept = |frequency: f64, turning: bool| on.wave_observer_for(&old, frequency, turning) == old;
+        for within in [0.5, 0.5 * (1.0 + 0.8 * REDESIGN_FRACTION), 0.5 * (1.0 - 0.8 * REDESIGN_FRACTION)] {
+            assert!(kept(within, false), "{within}");
+        }
+        for outside in [0.5 * (1.0 + 1.2 * REDESIGN_FRACTION), 0.5 * (1.0 - 1.2 * REDESIGN_FRACTION), 0.7] {
+            let new = on.wave_observer_for(&old, outside, false);
+            assert_eq!(new, on.wave_observer(outside, false).unwrap(), "{outside}");
+        }
+        // A turn widens the bandwidth (normal mode: to the precise mode's), at the same
+        // frequency.
+        assert!(on.wave_observer_bandwidth(true) > on.wave_observer_bandwidth(false));
+        assert!(!kept(0.5, true));
+        assert_eq!(on.wave_observer_for(&old, 0.5, true), on.wave_observer(0.5, true).unwrap());
+        let turning = on.wave_observer(0.5, true).unwrap();
+        assert_eq!(on.wave_observer_for(&turning, 0.501, true), turning);
+    }
 }
