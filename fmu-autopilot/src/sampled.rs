@@ -262,6 +262,12 @@ struct Estimate {
 pub const SEAWAY_AMPLITUDE: f64 = 0.01 * std::f64::consts::PI / 180.0;
 pub const CALM_AMPLITUDE: f64 = 0.005 * std::f64::consts::PI / 180.0;
 
+/// In a seaway with wave motion of RMS `amplitude` [rad], after a sample in a seaway
+/// or not (`was`).
+fn in_seaway(amplitude: f64, was: bool) -> bool {
+    amplitude >= SEAWAY_AMPLITUDE || (was && amplitude >= CALM_AMPLITUDE)
+}
+
 fn estimate(design: &Design, previous: Option<&ControllerState>, inputs: &Inputs) -> Estimate {
     let Some(state) = previous else {
         // Bumpless start at the measured heading (taken in [0, 2 pi): an input of any
@@ -305,7 +311,7 @@ fn estimate(design: &Design, previous: Option<&ControllerState>, inputs: &Inputs
             let mut estimator = previous.estimator.clone();
             estimator.update(estimator_design, heading - estimates[0], heading - z[0], turning(&state.reference, setpoint));
             let amplitude = estimator.wave_amplitude(estimator_design);
-            let seaway = amplitude >= SEAWAY_AMPLITUDE || (previous.seaway && amplitude >= CALM_AMPLITUDE);
+            let seaway = in_seaway(amplitude, previous.seaway);
             let lf = |seaway: bool| if seaway { [estimates[0], estimates[1], estimates[2]] } else { z };
             let switch_offset = if seaway == previous.seaway {
                 0.0
@@ -570,5 +576,36 @@ mod tests {
         assert_eq!(on.wave_observer_for(&old, 0.5, true), on.wave_observer(0.5, true).unwrap());
         let turning = on.wave_observer(0.5, true).unwrap();
         assert_eq!(on.wave_observer_for(&turning, 0.501, true), turning);
+    }
+
+    /// In a seaway from 0.01 deg RMS of wave motion, back in calm water below 0.005
+    /// deg, and in between as before (docs/wave-filtering.md).
+    #[test]
+    fn the_seaway_starts_at_a_hundredth_of_a_degree_and_ends_at_half_that() {
+        let degrees = f64::to_radians;
+        for was in [false, true] {
+            assert!(in_seaway(degrees(0.01) * 1.001, was) && in_seaway(degrees(0.05), was));
+            assert!(!in_seaway(degrees(0.005) * 0.999, was) && !in_seaway(0.0, was));
+            assert_eq!(in_seaway(degrees(0.01) * 0.999, was), was);
+            assert_eq!(in_seaway(degrees(0.005) * 1.001, was), was);
+        }
+    }
+
+    /// A new setpoint input is taken at the sample that sees it, unwrapped the short way
+    /// from phi_d; an unchanged one keeps its unwrapped value.
+    #[test]
+    fn a_new_setpoint_is_taken_at_once_the_short_way() {
+        let off = design(false);
+        let inputs = |heading_setpoint: f64| Inputs { heading_setpoint, heading: 0.1, rudder_angle: 0.0 };
+        let (first, _) = sample(&off, None, None, &inputs(0.1), 0);
+        assert_eq!(first.setpoint, 0.1);
+        let (turned, _) = sample(&off, Some(&off), Some(&first), &inputs(TAU - 0.2), 1);
+        assert!((turned.setpoint + 0.2).abs() < 1e-12, "{}", turned.setpoint);
+        assert_eq!(turned.setpoint_input, TAU - 0.2);
+        // Kept while the input stays, wherever phi_d goes meanwhile.
+        let mut moved = turned.clone();
+        moved.reference.heading = 3.5;
+        let (kept, _) = sample(&off, Some(&off), Some(&moved), &inputs(TAU - 0.2), 2);
+        assert_eq!(kept.setpoint, turned.setpoint);
     }
 }
