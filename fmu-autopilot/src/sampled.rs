@@ -313,11 +313,9 @@ fn estimate(design: &Design, previous: Option<&ControllerState>, inputs: &Inputs
             let amplitude = estimator.wave_amplitude(estimator_design);
             let seaway = in_seaway(amplitude, previous.seaway);
             let lf = |seaway: bool| if seaway { [estimates[0], estimates[1], estimates[2]] } else { z };
-            let switch_offset = if seaway == previous.seaway {
-                0.0
-            } else {
-                design.law.demand(&lf(previous.seaway), &desired) - design.law.demand(&lf(seaway), &desired)
-            };
+            // Exactly 0 unless the choice of estimates switches.
+            let switch_offset =
+                design.law.demand(&lf(previous.seaway), &desired) - design.law.demand(&lf(seaway), &desired);
             let wave = WaveState {
                 estimates,
                 measurement: observer.filter(&previous.measurement, heading),
@@ -607,5 +605,37 @@ mod tests {
         moved.reference.heading = 3.5;
         let (kept, _) = sample(&off, Some(&off), Some(&moved), &inputs(TAU - 0.2), 2);
         assert_eq!(kept.setpoint, turned.setpoint);
+    }
+
+    /// Where the autopilot switches between the paper's LESO and the wave observer
+    /// (into a seaway as wave motion appears, and back as it dies away), the demand is
+    /// the one the previous sample's choice of estimates gives, so the switch is
+    /// bumpless; elsewhere no offset is added.
+    #[test]
+    fn the_switch_into_and_out_of_a_seaway_keeps_the_demand() {
+        let on = design(true);
+        let mut state: Option<ControllerState> = None;
+        let mut switches = Vec::new();
+        for index in 0..15_000u64 {
+            let t = index as f64 * on.parameters.sample_period;
+            let waves = if t < 300.0 { 0.05_f64.to_radians() * (0.6 * t).sin() } else { 0.0 };
+            let inputs = Inputs { heading_setpoint: 0.3, heading: 0.3 + waves, rudder_angle: 0.0 };
+            if let Some(previous) = state.as_ref() {
+                let was = previous.wave.as_ref().unwrap().seaway;
+                let now = estimate(&on, Some(previous), &inputs);
+                let wave = now.wave.as_ref().unwrap();
+                let choice = |seaway: bool| if seaway { [wave.estimates[0], wave.estimates[1], wave.estimates[2]] } else { now.z };
+                if wave.seaway == was {
+                    assert_eq!(now.switch_offset, 0.0, "sample {index}");
+                } else {
+                    let before = on.law.demand(&choice(was), &now.desired);
+                    assert_ne!(now.switch_offset, 0.0, "sample {index}: no jump to take up");
+                    assert!((now.demand + now.switch_offset - before).abs() < 1e-15, "sample {index}");
+                    switches.push(wave.seaway);
+                }
+            }
+            state = Some(sample(&on, Some(&on), state.as_ref(), &inputs, index).0);
+        }
+        assert_eq!(switches, [true, false]);
     }
 }
