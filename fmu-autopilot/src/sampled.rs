@@ -638,4 +638,60 @@ mod tests {
         }
         assert_eq!(switches, [true, false]);
     }
+
+    /// Samples of a ship 0.2 rad off its setpoint with `design`, and the inputs.
+    fn off_the_setpoint(design: &Design, samples: u64) -> (ControllerState, Inputs) {
+        let inputs = Inputs { heading_setpoint: 0.3, heading: 0.1, rudder_angle: 0.02 };
+        let mut state = sample(design, None, None, &inputs, 0).0;
+        for index in 1..samples {
+            state = sample(design, Some(design), Some(&state), &inputs, index).0;
+        }
+        (state, inputs)
+    }
+
+    fn with(design: &Design, change: impl FnOnce(&mut Parameters)) -> Design {
+        let mut parameters = design.parameters.clone();
+        change(&mut parameters);
+        Design::new(&parameters)
+    }
+
+    /// After a parameter change, the transfer offset decays by exactly e^{-wc h} a
+    /// sample while the parameters stay; a second change while it decays is bumpless
+    /// too: the demand is the one the parameters before it would give, offset included.
+    #[test]
+    fn the_transfer_offset_decays_and_a_second_change_is_bumpless_too() {
+        let first = design(false);
+        let (state, inputs) = off_the_setpoint(&first, 50);
+        let second = with(&first, |p| p.control_bandwidth *= 2.0);
+        let (mut changed, outputs) = sample(&second, Some(&first), Some(&state), &inputs, 50);
+        let (_, unchanged) = sample(&first, Some(&first), Some(&state), &inputs, 50);
+        assert!((outputs.rudder_demand - unchanged.rudder_demand).abs() < 1e-12);
+        assert!(changed.demand_offset.abs() > 1e-3 && outputs.rudder_demand.abs() < 0.5 * first.parameters.rudder_limit);
+
+        let third = with(&second, |p| p.observer_bandwidth *= 0.5);
+        let (_, keeps) = sample(&second, Some(&second), Some(&changed), &inputs, 51);
+        let (_, again) = sample(&third, Some(&second), Some(&changed), &inputs, 51);
+        assert!((again.rudder_demand - keeps.rudder_demand).abs() < 1e-12, "{} vs {}", again.rudder_demand, keeps.rudder_demand);
+
+        for index in 51..61 {
+            let (next, _) = sample(&second, Some(&second), Some(&changed), &inputs, index);
+            assert_eq!(next.demand_offset, changed.demand_offset * second.offset_decay, "sample {index}");
+            changed = next;
+        }
+    }
+
+    /// estimatedWaveHeading is the measured heading less the LF heading estimate with
+    /// the wave filter, 0 without.
+    #[test]
+    fn the_wave_heading_is_the_measurement_less_the_low_frequency_heading() {
+        let on = design(true);
+        let state = state_after_samples(&on);
+        let inputs = Inputs { heading_setpoint: 0.4, heading: 0.31, rudder_angle: 0.01 };
+        let (_, outputs) = sample(&on, Some(&on), Some(&state), &inputs, 20);
+        assert!(outputs.estimated_wave_heading.abs() > 1e-4);
+        assert!((outputs.estimated_wave_heading - (0.31 - outputs.estimated_low_frequency_heading)).abs() < 1e-15);
+        let off = design(false);
+        let (_, plain) = sample(&off, Some(&off), Some(&state_after_samples(&off)), &inputs, 20);
+        assert_eq!(plain.estimated_wave_heading, 0.0);
+    }
 }
