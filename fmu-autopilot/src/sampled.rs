@@ -614,6 +614,7 @@ mod tests {
     #[test]
     fn the_switch_into_and_out_of_a_seaway_keeps_the_demand() {
         let on = design(true);
+        let faster = with(&on, |p| p.control_bandwidth *= 1.5);
         let mut state: Option<ControllerState> = None;
         let mut switches = Vec::new();
         for index in 0..15_000u64 {
@@ -632,6 +633,10 @@ mod tests {
                     assert_ne!(now.switch_offset, 0.0, "sample {index}: no jump to take up");
                     assert!((now.demand + now.switch_offset - before).abs() < 1e-15, "sample {index}");
                     switches.push(wave.seaway);
+                    // A parameter change at the switch is bumpless too.
+                    let (_, kept) = sample(&on, Some(&on), Some(previous), &inputs, index);
+                    let (_, retuned) = sample(&faster, Some(&on), Some(previous), &inputs, index);
+                    assert!((retuned.rudder_demand - kept.rudder_demand).abs() < 1e-15, "sample {index}");
                 }
             }
             state = Some(sample(&on, Some(&on), state.as_ref(), &inputs, index).0);
@@ -693,5 +698,26 @@ mod tests {
         let off = design(false);
         let (_, plain) = sample(&off, Some(&off), Some(&state_after_samples(&off)), &inputs, 20);
         assert_eq!(plain.estimated_wave_heading, 0.0);
+    }
+
+    /// In a steady state (rudder at the demand, the observer converged), a change of b0
+    /// re-bases the disturbance estimate so that the demand stays as it was by itself:
+    /// no transfer offset is needed.
+    #[test]
+    fn a_change_of_b0_in_a_steady_state_needs_no_transfer_offset() {
+        let off = design(false);
+        let rudder = 0.05;
+        let inputs = Inputs { heading_setpoint: 0.3, heading: 0.3, rudder_angle: rudder };
+        let mut state = sample(&off, None, None, &inputs, 0).0;
+        for index in 1..3000 {
+            state = sample(&off, Some(&off), Some(&state), &inputs, index).0;
+        }
+        let (_, steady) = sample(&off, Some(&off), Some(&state), &inputs, 3000);
+        assert!((steady.rudder_demand - rudder).abs() < 1e-9, "{}", steady.rudder_demand);
+        let doubled = with(&off, |p| p.control_gain *= 2.0);
+        let (changed, outputs) = sample(&doubled, Some(&off), Some(&state), &inputs, 3000);
+        assert!((outputs.rudder_demand - rudder).abs() < 1e-9);
+        assert!(changed.demand_offset.abs() < 1e-9, "{}", changed.demand_offset);
+        assert!((changed.z[2] + doubled.parameters.control_gain * rudder).abs() < 1e-12, "{:?}", changed.z);
     }
 }
