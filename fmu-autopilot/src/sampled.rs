@@ -637,6 +637,8 @@ mod tests {
                     let (_, kept) = sample(&on, Some(&on), Some(previous), &inputs, index);
                     let (_, retuned) = sample(&faster, Some(&on), Some(previous), &inputs, index);
                     assert!((retuned.rudder_demand - kept.rudder_demand).abs() < 1e-15, "sample {index}");
+                    let carried = previous.demand_offset * on.offset_decay;
+                    assert!((kept.rudder_demand - (before + carried)).abs() < 1e-15, "sample {index}");
                 }
             }
             state = Some(sample(&on, Some(&on), state.as_ref(), &inputs, index).0);
@@ -719,5 +721,26 @@ mod tests {
         assert!((outputs.rudder_demand - rudder).abs() < 1e-9);
         assert!(changed.demand_offset.abs() < 1e-9, "{}", changed.demand_offset);
         assert!((changed.z[2] + doubled.parameters.control_gain * rudder).abs() < 1e-12, "{:?}", changed.z);
+    }
+
+    /// The same in a seaway, where the wave observer's disturbance estimate steers: it
+    /// is re-based as the LESO's is.
+    #[test]
+    fn a_change_of_b0_in_a_seaway_rebases_the_wave_observer_too() {
+        let on = design(true);
+        let rudder = 0.05;
+        let inputs = |index: u64| {
+            let t = index as f64 * on.parameters.sample_period;
+            Inputs { heading_setpoint: 0.3, heading: 0.3 + 0.5_f64.to_radians() * (0.6 * t).sin(), rudder_angle: rudder }
+        };
+        let mut state = sample(&on, None, None, &inputs(0), 0).0;
+        for index in 1..6000 {
+            state = sample(&on, Some(&on), Some(&state), &inputs(index), index).0;
+        }
+        assert!(state.wave.as_ref().unwrap().seaway);
+        let doubled = with(&on, |p| p.control_gain *= 2.0);
+        let (changed, outputs) = sample(&doubled, Some(&on), Some(&state), &inputs(6000), 6000);
+        assert!((outputs.rudder_demand - rudder).abs() < 0.02 * rudder, "{}", outputs.rudder_demand);
+        assert!(changed.demand_offset.abs() < 0.02 * rudder, "{}", changed.demand_offset);
     }
 }
