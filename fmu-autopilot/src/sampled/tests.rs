@@ -285,3 +285,22 @@ fn a_change_of_b0_in_a_seaway_rebases_the_wave_observer_too() {
     assert!((outputs.rudder_demand - rudder).abs() < 0.02 * rudder, "{}", outputs.rudder_demand);
     assert!(changed.demand_offset.abs() < 0.02 * rudder, "{}", changed.demand_offset);
 }
+
+/// rudderTravel adds up the measured rudder's movement either way, from the first
+/// sample on.
+#[test]
+fn the_rudder_travel_adds_up_the_measured_movement() {
+    let off = design(false);
+    let mut state: Option<ControllerState> = None;
+    let mut travelled = Vec::new();
+    for (index, rudder_angle) in [0.02, 0.1, 0.05, -0.15, -0.15].into_iter().enumerate() {
+        let inputs = Inputs { heading_setpoint: 0.3, heading: 0.3, rudder_angle };
+        let (next, outputs) = sample(&off, Some(&off), state.as_ref(), &inputs, index as u64);
+        travelled.push(outputs.rudder_travel);
+        state = Some(next);
+    }
+    let expected = [0.0, 0.08, 0.13, 0.33, 0.33];
+    for (travel, expected) in travelled.iter().zip(expected) {
+        assert!((travel - expected).abs() < 1e-15, "{travelled:?}");
+    }
+}
