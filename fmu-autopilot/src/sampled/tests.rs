@@ -304,3 +304,46 @@ fn the_rudder_travel_adds_up_the_measured_movement() {
         assert!((travel - expected).abs() < 1e-15, "{travelled:?}");
     }
 }
+
+/// Past `REBASE_TURNS` turns of the observer heading, every continuous heading (z1,
+/// phi_d, the unwrapped setpoint and the wave filter's headings) moves back by the same
+/// whole turns, and nothing else changes; short of it nothing moves.
+#[test]
+fn the_continuous_headings_move_back_together_by_whole_turns() {
+    let on = design(true);
+    let base = state_after_samples(&on);
+    let at = |turns: f64| {
+        let mut state = base.clone();
+        let shift = turns * TAU;
+        state.z[0] += shift;
+        state.reference.heading += shift;
+        state.setpoint += shift;
+        let wave = state.wave.as_mut().unwrap();
+        wave.estimates[0] += shift;
+        wave.estimates[5] += shift;
+        wave.measurement[0] += shift;
+        state
+    };
+    let headings = |s: &ControllerState| {
+        let w = s.wave.as_ref().unwrap();
+        [s.z[0], s.reference.heading, s.setpoint, w.estimates[0], w.estimates[5], w.measurement[0]]
+    };
+    for (turns, back) in [(3.0, 0.0), (-3.0, 0.0), (4.0, 4.0), (-4.0, -4.0), (7.0, 7.0)] {
+        let state = at(turns);
+        let rebased = rebased_near_zero(state.clone());
+        for (moved, before) in headings(&rebased).iter().zip(headings(&state)) {
+            assert!((moved - (before - back * TAU)).abs() < 1e-12, "{turns} turns: {moved} from {before}");
+        }
+        let mut rest = rebased.clone();
+        rest.z[0] = state.z[0];
+        rest.reference.heading = state.reference.heading;
+        rest.setpoint = state.setpoint;
+        let (w, v) = (rest.wave.as_mut().unwrap(), state.wave.as_ref().unwrap());
+        (w.estimates[0], w.estimates[5], w.measurement[0]) = (v.estimates[0], v.estimates[5], v.measurement[0]);
+        assert_eq!(rest, state, "{turns} turns: only the headings move");
+    }
+    // z1 at 3.5 turns rounds to 4: moved back.
+    let mut half = base.clone();
+    half.z[0] = 3.5 * TAU + 1e-9;
+    assert!((rebased_near_zero(half).z[0] - (-0.5 * TAU + 1e-9)).abs() < 1e-12);
+}
