@@ -281,6 +281,33 @@ mod tests {
         assert_eq!(off.wave_loop, WaveLoopAnalysis::not_computed());
     }
 
+    /// With autoTune, the parameters in use are the given ones with autoTune's five
+    /// gains in place of theirs; without, the given ones.
+    #[test]
+    fn the_tuned_gains_replace_exactly_the_five_gains() {
+        let given = tuned((0.0702, 377.0), 100.0);
+        let c = CalculatedParameters::new(&given).unwrap();
+        let g = &c.gains;
+        let in_use = c.apply(&given);
+        assert_eq!(
+            [in_use.observer_bandwidth, in_use.control_bandwidth, in_use.control_gain, in_use.servo_rate_limit, in_use.servo_gain],
+            [g.observer_bandwidth, g.control_bandwidth, g.control_gain, g.servo_rate_limit, g.servo_gain]
+        );
+        for (gain, given) in [
+            (g.observer_bandwidth, given.observer_bandwidth),
+            (g.control_bandwidth, given.control_bandwidth),
+            (g.control_gain, given.control_gain),
+            (g.servo_rate_limit, given.servo_rate_limit),
+            (g.servo_gain, given.servo_gain),
+        ] {
+            assert_ne!(gain, given, "autoTune chose another value than the default");
+        }
+        let back = Parameters { observer_bandwidth: given.observer_bandwidth, control_bandwidth: given.control_bandwidth, control_gain: given.control_gain, servo_rate_limit: given.servo_rate_limit, servo_gain: given.servo_gain, ..in_use };
+        assert_eq!(back, given);
+        let plain = CalculatedParameters::new(&Parameters::default()).unwrap();
+        assert_eq!(plain.apply(&Parameters::default()), Parameters::default());
+    }
+
     /// Each loop's sampled stability is its own sampling bound; the loop as implemented
     /// needs both break points within theirs, so between the two bounds it is not
     /// stable although one of them is.
