@@ -31,12 +31,6 @@ pub const DELAY_SAMPLES: f64 = 1.5;
 /// The same with the wave filter: its measurement low-pass adds a held sample, h/2.
 pub const WAVE_FILTER_DELAY_SAMPLES: f64 = 2.0;
 
-/// The delay the sampled controller adds to the continuous loop [s]: ZOH h/2 plus one
-/// sample h.
-pub fn sampling_delay(sample_period: f64) -> f64 {
-    DELAY_SAMPLES * sample_period
-}
-
 /// The highest gain crossover of `margins` (0 when there is none).
 fn highest_crossover(margins: &LoopMargins) -> f64 {
     margins
