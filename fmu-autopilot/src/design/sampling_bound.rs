@@ -106,6 +106,19 @@ mod tests {
         CalculatedParameters::new(&Parameters::default()).unwrap()
     }
 
+    /// A stable loop without a gain crossover has nothing to lag: no bound, whatever
+    /// its (empty) phase margin says; an unstable one none at all.
+    #[test]
+    fn a_loop_without_a_crossover_has_no_bound() {
+        let mut margins = calculated().analysis.margins;
+        margins.gain_crossovers.clear();
+        margins.phase_margin = crate::design::loop_analysis::Margin { value: 0.0, frequency: 0.0 };
+        assert_eq!(largest_sample_period_with(&margins, DELAY_SAMPLES), f64::INFINITY);
+        assert!(stable_when_sampled(&margins, 60.0));
+        margins.stable = false;
+        assert_eq!(largest_sample_period_with(&margins, DELAY_SAMPLES), 0.0);
+    }
+
     /// The bound for the paper's gains: PM / (1.5 w_c) of each loop.
     #[test]
     fn the_bound_is_the_phase_margin_over_the_delay_lag_at_crossover() {
