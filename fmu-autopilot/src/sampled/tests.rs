@@ -8,15 +8,21 @@ fn design(wave_filter: bool) -> Design {
     Design::new(&Parameters { wave_filter, ..Parameters::default() })
 }
 
+/// The state `samples` samples from the start with `design` and the inputs of each.
+fn run(design: &Design, samples: u64, inputs: impl Fn(u64) -> Inputs) -> ControllerState {
+    let mut state = sample(design, None, None, &inputs(0), 0).0;
+    for index in 1..samples {
+        state = sample(design, Some(design), Some(&state), &inputs(index), index).0;
+    }
+    state
+}
+
 /// The state after a few samples of a ship swinging about its heading.
 fn state_after_samples(design: &Design) -> ControllerState {
-    let mut state: Option<ControllerState> = None;
-    for index in 0..20 {
+    run(design, 20, |index| {
         let heading = 0.3 + 0.01 * (0.7 * index as f64).sin();
-        let inputs = Inputs { heading_setpoint: 0.4, heading, rudder_angle: 0.01 };
-        state = Some(sample(design, Some(design), state.as_ref(), &inputs, index).0);
-    }
-    state.unwrap()
+        Inputs { heading_setpoint: 0.4, heading, rudder_angle: 0.01 }
+    })
 }
 
 fn edited(state: &ControllerState, edit: impl FnOnce(&mut WaveState)) -> ControllerState {
@@ -191,11 +197,7 @@ fn the_switch_into_and_out_of_a_seaway_keeps_the_demand() {
 /// Samples of a ship 0.2 rad off its setpoint with `design`, and the inputs.
 fn off_the_setpoint(design: &Design, samples: u64) -> (ControllerState, Inputs) {
     let inputs = Inputs { heading_setpoint: 0.3, heading: 0.1, rudder_angle: 0.02 };
-    let mut state = sample(design, None, None, &inputs, 0).0;
-    for index in 1..samples {
-        state = sample(design, Some(design), Some(&state), &inputs, index).0;
-    }
-    (state, inputs)
+    (run(design, samples, |_| inputs), inputs)
 }
 
 fn with(design: &Design, change: impl FnOnce(&mut Parameters)) -> Design {
@@ -252,10 +254,7 @@ fn a_change_of_b0_in_a_steady_state_needs_no_transfer_offset() {
     let off = design(false);
     let rudder = 0.05;
     let inputs = Inputs { heading_setpoint: 0.3, heading: 0.3, rudder_angle: rudder };
-    let mut state = sample(&off, None, None, &inputs, 0).0;
-    for index in 1..3000 {
-        state = sample(&off, Some(&off), Some(&state), &inputs, index).0;
-    }
+    let state = run(&off, 3000, |_| inputs);
     let (_, steady) = sample(&off, Some(&off), Some(&state), &inputs, 3000);
     assert!((steady.rudder_demand - rudder).abs() < 1e-9, "{}", steady.rudder_demand);
     let doubled = with(&off, |p| p.control_gain *= 2.0);
@@ -275,10 +274,7 @@ fn a_change_of_b0_in_a_seaway_rebases_the_wave_observer_too() {
         let t = index as f64 * on.parameters.sample_period;
         Inputs { heading_setpoint: 0.3, heading: 0.3 + 0.5_f64.to_radians() * (0.6 * t).sin(), rudder_angle: rudder }
     };
-    let mut state = sample(&on, None, None, &inputs(0), 0).0;
-    for index in 1..6000 {
-        state = sample(&on, Some(&on), Some(&state), &inputs(index), index).0;
-    }
+    let state = run(&on, 6000, inputs);
     assert!(state.wave.as_ref().unwrap().seaway);
     let doubled = with(&on, |p| p.control_gain *= 2.0);
     let (changed, outputs) = sample(&doubled, Some(&on), Some(&state), &inputs(6000), 6000);
