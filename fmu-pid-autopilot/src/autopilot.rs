@@ -203,3 +203,54 @@ impl PidAutopilot {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn initialized() -> PidAutopilot {
+        let mut autopilot = PidAutopilot::new();
+        autopilot.initialize(2.5).unwrap();
+        autopilot
+    }
+
+    #[test]
+    fn the_clock_is_there_from_initialize_on() {
+        let fresh = PidAutopilot::new();
+        assert!(!fresh.is_initialized());
+        assert_eq!(fresh.next_sample_time(), None);
+        let mut autopilot = initialized();
+        assert!(autopilot.is_initialized());
+        assert_eq!(autopilot.next_sample_time(), Some(2.5));
+        // Samples at 2.5, 2.6 and 2.7 s lie in [2.5, 2.75).
+        autopilot.step(2.5, 0.25).unwrap();
+        assert_eq!(autopilot.samples_taken(), 3);
+        assert!((autopilot.next_sample_time().unwrap() - 2.8).abs() < 1e-12);
+    }
+
+    #[test]
+    fn inputs_are_read_and_checked_at_a_sample_only() {
+        let mut autopilot = initialized();
+        autopilot.step(2.5, 0.05).unwrap();
+        autopilot.inputs.heading = f64::NAN;
+        // No sample in [2.55, 2.6): the heading is not read, and the step is fine.
+        autopilot.step(2.55, 0.05).unwrap();
+        assert_eq!(autopilot.samples_taken(), 1);
+        // The next sample reads it: refused with the inputs' rule, nothing changed.
+        let before = serde_json::to_string(&autopilot).unwrap();
+        let error = autopilot.step(2.6, 0.1).unwrap_err();
+        assert!(error.starts_with("inputs must be finite"), "{error}");
+        assert_eq!(serde_json::to_string(&autopilot).unwrap(), before);
+    }
+
+    #[test]
+    fn check_step_refuses_what_step_refuses() {
+        let mut autopilot = initialized();
+        for (time, step_size) in [(2.5, -0.1), (f64::NAN, 0.1), (2.5, f64::INFINITY), (2.5, 1e9)] {
+            let refusal = autopilot.check_step(time, step_size).unwrap_err();
+            assert_eq!(autopilot.step(time, step_size), Err(refusal));
+        }
+        assert_eq!(autopilot.check_step(2.5, 100.0), Ok(()));
+        assert_eq!(autopilot.samples_taken(), 0, "check_step takes no sample");
+    }
+}

@@ -218,3 +218,82 @@ fn rebased_near_zero(mut state: ControllerState) -> ControllerState {
     }
     state
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_new_setpoint_is_taken_at_the_sample_that_first_sees_it() {
+        let design = Design::new(&Parameters::default());
+        let at_rest = Inputs { heading_setpoint: 0.1, heading: 0.1, rudder_angle: 0.0 };
+        let (mut state, _) = sample(&design, None, &at_rest, 0);
+        for index in 1..5 {
+            state = sample(&design, Some(&state), &at_rest, index).0;
+        }
+        // At rest on 0.1 rad, the setpoint to 0.1 - 0.3 rad the short way (across north):
+        // at once, r_d' = wn^2 (psi_r - psi_d) and delta_ff = T r_d' / K.
+        let p = &design.parameters;
+        let new = Inputs { heading_setpoint: 0.1 - 0.3 + TAU, ..at_rest };
+        let (next, outputs) = sample(&design, Some(&state), &new, 5);
+        let acceleration = p.reference_natural_frequency.powi(2) * -0.3;
+        let expected = p.ship_time_constant * acceleration / p.ship_gain;
+        assert!((outputs.feed_forward_rudder - expected).abs() < 1e-12, "{outputs:?}");
+        assert!((next.setpoint - (0.1 - 0.3)).abs() < 1e-12, "{}", next.setpoint);
+        // Held: the same setpoint at the next sample, psi_d on its way to it.
+        let (after, _) = sample(&design, Some(&next), &new, 6);
+        assert_eq!(after.setpoint, next.setpoint);
+        assert!(after.reference.heading < next.reference.heading);
+    }
+
+    /// A state a few samples into a run on 0.2 rad, its headings moved by `turns`.
+    fn at_turns(design: &Design, turns: f64) -> ControllerState {
+        let inputs = Inputs { heading_setpoint: 0.5, heading: 0.2, rudder_angle: 0.0 };
+        let (mut state, _) = sample(design, None, &inputs, 0);
+        for index in 1..20 {
+            state = sample(design, Some(&state), &inputs, index).0;
+        }
+        let shift = turns * TAU;
+        state.heading += shift;
+        state.reference.heading += shift;
+        state.setpoint += shift;
+        state
+    }
+
+    #[test]
+    fn the_continuous_headings_move_back_together_by_whole_turns() {
+        let design = Design::new(&Parameters::default());
+        let headings = |s: &ControllerState| [s.heading, s.reference.heading, s.setpoint];
+        for (turns, back) in [(3.0, 0.0), (-3.0, 0.0), (4.0, 4.0), (-4.0, -4.0), (7.0, 7.0)] {
+            let state = at_turns(&design, turns);
+            let rebased = rebased_near_zero(state.clone());
+            for (moved, before) in headings(&rebased).iter().zip(headings(&state)) {
+                assert!((moved - (before - back * TAU)).abs() < 1e-12, "{turns} turns: {moved} from {before}");
+            }
+            let mut rest = rebased.clone();
+            (rest.heading, rest.reference.heading, rest.setpoint) = (state.heading, state.reference.heading, state.setpoint);
+            assert_eq!(rest, state, "{turns} turns: only the headings move");
+        }
+    }
+
+    #[test]
+    fn the_filtered_yaw_rate_is_the_reference_rate_plus_the_filtered_error_rate() {
+        for wave_filter in [true, false] {
+            let design = Design::new(&Parameters { wave_filter, ..Parameters::default() });
+            let turning = Inputs { heading_setpoint: 1.0, heading: 0.0, rudder_angle: 0.0 };
+            let (mut state, _) = sample(&design, None, &turning, 0);
+            for index in 1..50 {
+                let inputs = Inputs { heading: 0.001 * index as f64, ..turning };
+                let (next, outputs) = sample(&design, Some(&state), &inputs, index);
+                let error_rate = match wave_filter {
+                    true => WaveFilter::output(&next.filter).1,
+                    false => (next.error - state.error) / design.parameters.sample_period,
+                };
+                let expected = outputs.heading_reference_rate + error_rate;
+                assert!((outputs.filtered_yaw_rate - expected).abs() < 1e-15, "{outputs:?}");
+                assert!(outputs.heading_reference_rate > 0.0 && error_rate != 0.0);
+                state = next;
+            }
+        }
+    }
+}

@@ -58,3 +58,29 @@ impl Outputs {
         .all(|x| x.is_finite())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_non_finite_real_output_is_enough() {
+        assert!(Outputs::default().all_finite());
+        for field in 0..9 {
+            let mut o = Outputs::default();
+            let x = [
+                &mut o.rudder_command,
+                &mut o.rudder_demand,
+                &mut o.heading_reference,
+                &mut o.heading_reference_rate,
+                &mut o.filtered_heading,
+                &mut o.filtered_yaw_rate,
+                &mut o.heading_error,
+                &mut o.integral_rudder,
+                &mut o.feed_forward_rudder,
+            ];
+            *x.into_iter().nth(field).unwrap() = f64::NAN;
+            assert!(!o.all_finite(), "field {field}");
+        }
+    }
+}

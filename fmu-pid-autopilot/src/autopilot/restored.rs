@@ -72,5 +72,11 @@ mod tests {
         broken.run.as_mut().unwrap().state = None;
         let error = broken.check_restored(Restored::Initialized { start_time: 0.0, time }).unwrap_err();
         assert!(error.contains("does not match the samples taken"), "{error}");
+
+        // A design whose gains are not those of its (valid) parameters.
+        let mut edited = run.clone();
+        edited.run.as_mut().unwrap().design.gains.proportional *= 2.0;
+        let error = edited.check_restored(Restored::Initialized { start_time: 0.0, time }).unwrap_err();
+        assert!(error.contains("is not the one its parameters give"), "{error}");
     }
 }

@@ -104,6 +104,19 @@ fn runs_through_the_model_trait() {
 }
 
 #[test]
+fn the_model_trait_checks_steps_and_restored_states_as_the_autopilot_does() {
+    let mut model = with_start_values();
+    let restored = fmi2_export::Restored::Initialized { start_time: 0.0, time: 0.0 };
+    let error = Model::check_restored(&model, restored).unwrap_err();
+    assert_eq!(Err(error), model.check_restored(restored));
+    Model::initialize(&mut model, 0.0).unwrap();
+    assert_eq!(Model::check_restored(&model, restored), Ok(()));
+    let error = Model::check_step(&model, 0.0, -0.1).unwrap_err();
+    assert_eq!(Err(error), model.check_step(0.0, -0.1));
+    assert_eq!(Model::check_step(&model, 0.0, 0.1), Ok(()));
+}
+
+#[test]
 fn the_gains_are_the_pole_placement_of_the_parameters() {
     let mut model = with_start_values();
     model.set_real(vr::SHIP_GAIN, 0.1663).unwrap();

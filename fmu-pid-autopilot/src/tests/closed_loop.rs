@@ -219,6 +219,16 @@ fn conditional_integration_stops_only_the_growth_into_the_limit() {
     );
     let _ = outputs;
     assert!(next.integral > -limit, "{}", next.integral);
+    // Clipped to starboard by the derivative term while a small positive error pulls
+    // the integral back out of the limit: that growth goes on too.
+    let mut turning = state.clone();
+    turning.integral = limit;
+    turning.heading = 0.01;
+    turning.error = 0.01;
+    turning.filter = [0.0, 0.0, 0.01, -0.01];
+    let (next, outputs) = sample(&design, Some(&turning), &Inputs { heading: 0.01, ..inputs }, 1);
+    assert!(outputs.rudder_limit_reached && outputs.rudder_command == limit);
+    assert!(next.integral < limit, "{}", next.integral);
     // Within the limit the integral grows by -Ki h e_f.
     let mut calm = state.clone();
     calm.integral = 0.0;
