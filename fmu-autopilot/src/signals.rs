@@ -71,3 +71,32 @@ impl Outputs {
         .all(|x| x.is_finite())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_non_finite_real_output_is_enough() {
+        assert!(Outputs::default().all_finite());
+        for field in 0..12 {
+            let mut o = Outputs::default();
+            let x = [
+                &mut o.rudder_command,
+                &mut o.rudder_demand,
+                &mut o.heading_reference,
+                &mut o.heading_reference_rate,
+                &mut o.estimated_heading,
+                &mut o.estimated_yaw_rate,
+                &mut o.estimated_disturbance,
+                &mut o.heading_error,
+                &mut o.estimated_wave_frequency,
+                &mut o.estimated_wave_heading,
+                &mut o.estimated_low_frequency_heading,
+                &mut o.rudder_travel,
+            ];
+            *x.into_iter().nth(field).unwrap() = f64::INFINITY;
+            assert!(!o.all_finite(), "field {field}");
+        }
+    }
+}

@@ -91,11 +91,8 @@ pub fn check_step_size(
     parameters: &Parameters,
     calculated: &CalculatedParameters,
 ) -> Result<(), String> {
-    let wave_period_scale = if calculated.waves.peak_frequency > 0.0 {
-        1.0 / calculated.waves.peak_frequency
-    } else {
-        f64::INFINITY
-    };
+    // In calm water wp = 0 (never -0) and 1/wp = +inf: no wave time scale.
+    let wave_period_scale = 1.0 / calculated.waves.peak_frequency;
     let shortest = parameters
         .steering_time_constant
         .min(calculated.nomoto_time_constant)
@@ -134,6 +131,26 @@ mod tests {
         let p = Parameters::default();
         assert_eq!(p.validate(), Ok(()));
         assert_eq!(check_step_size(&p, &CalculatedParameters::of(&p)), Ok(()));
+    }
+
+    #[test]
+    fn the_speed_along_the_waves_is_u_in_following_and_minus_u_in_head_seas() {
+        use std::f64::consts::{FRAC_PI_2, PI};
+        let p = Parameters { ship_speed: 7.0, wave_direction: 1.0, ..Parameters::default() };
+        for (heading, expected) in [(1.0, 7.0), (1.0 + PI, -7.0), (1.0 - PI, -7.0), (1.0 + FRAC_PI_2, 0.0)] {
+            assert!((p.along_wave_speed(heading) - expected).abs() < 1e-12, "heading {heading}");
+        }
+    }
+
+    #[test]
+    fn in_calm_water_the_step_is_bounded_by_the_ship_alone() {
+        let p = Parameters { significant_wave_height: 0.0, ..Parameters::default() };
+        let calculated = CalculatedParameters::of(&p);
+        assert_eq!(calculated.waves.peak_frequency, 0.0);
+        let shortest = p.steering_time_constant.min(calculated.nomoto_time_constant);
+        assert_eq!(check_step_size(&Parameters { internal_step_size: shortest, ..p.clone() }, &calculated), Ok(()));
+        let error = check_step_size(&Parameters { internal_step_size: 1.01 * shortest, ..p }, &calculated).unwrap_err();
+        assert!(error.contains(&format!("{shortest} s")), "{error}");
     }
 
     #[test]
