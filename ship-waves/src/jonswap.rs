@@ -105,12 +105,10 @@ pub fn harmonic_frequencies(
             while cell + 2 < CUMULATIVE_GRID_POINTS && cumulative[cell + 1] < target {
                 cell += 1;
             }
+            // The cumulative energy rises in every cell: S_J > 0 on [0.5 wp, 6 wp], where
+            // a cell holds at least 1e-7 of the total, far above the rounding.
             let (below, above) = (cumulative[cell], cumulative[cell + 1]);
-            let fraction = if above > below {
-                ((target - below) / (above - below)).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
+            let fraction = ((target - below) / (above - below)).clamp(0.0, 1.0);
             grid[cell] + fraction * spacing
         })
         .collect()
@@ -121,6 +119,31 @@ mod tests {
     use super::*;
     use crate::waves::pierson_moskowitz_b;
     use crate::waves::PIERSON_MOSKOWITZ_A;
+
+    #[test]
+    fn nothing_in_calm_water_and_at_no_frequency() {
+        for w in [0.0, -0.5] {
+            assert_eq!(pierson_moskowitz_spectrum(w, 7.0), 0.0);
+            assert_eq!(jonswap_spectrum(w, 7.0, 3.3), 0.0);
+        }
+        assert_eq!(pierson_moskowitz_spectrum(0.5, 0.0), 0.0);
+        assert!(pierson_moskowitz_spectrum(0.5, 7.0) > 0.0);
+    }
+
+    #[test]
+    fn the_peak_is_narrower_below_wp_than_above() {
+        // S_J / S_PM = alpha gamma^exp(-(w - wp)^2 / (2 sigma^2 wp^2)), sigma 0.07 below
+        // the peak and 0.09 above (DNV-RP-C205 3.5.5): at wp -+ 10 %, the exponent is
+        // exp(-0.5 (0.1 / 0.07)^2) below and exp(-0.5 (0.1 / 0.09)^2) above.
+        let (height, gamma) = (5.0, 3.3);
+        let wp = peak_frequency(height);
+        for (w, sigma) in [(0.9 * wp, 0.07), (wp, 0.07), (1.1 * wp, 0.09)] {
+            let ratio = jonswap_spectrum(w, height, gamma) / pierson_moskowitz_spectrum(w, height);
+            let offset: f64 = (w / wp - 1.0) / sigma;
+            let expected = normalisation(gamma) * gamma.powf((-0.5 * offset * offset).exp());
+            assert!((ratio - expected).abs() < 1e-12 * expected, "w/wp {}: {ratio} vs {expected}", w / wp);
+        }
+    }
 
     /// Midpoint rule of S_J over [0, upper].
     fn area(height: f64, gamma: f64, upper: f64) -> f64 {
@@ -216,5 +239,50 @@ mod tests {
             );
         }
         assert!(harmonic_frequencies(0.0, gamma, count, || 0.5).is_empty());
+    }
+
+    /// Each harmonic where its uniform number puts it in its band: the energy in range
+    /// below harmonic i is (i + u_i) / N of the energy in range, against a fine
+    /// Simpson quadrature of S_J (independent of the 4096-point grid it is drawn on).
+    #[test]
+    fn each_harmonic_sits_at_its_share_of_the_energy() {
+        for (height, gamma) in [(7.0, 3.3), (2.0, 1.0), (4.0, 7.0)] {
+            let wp = peak_frequency(height);
+            let (low, high) = (LOWEST_PEAK_MULTIPLE * wp, HIGHEST_PEAK_MULTIPLE * wp);
+            let intervals = 200_000;
+            let dw = (high - low) / intervals as f64;
+            let s = |w: f64| jonswap_spectrum(w, height, gamma);
+            let mut below = vec![0.0; intervals + 1];
+            for i in 0..intervals {
+                let w = low + i as f64 * dw;
+                below[i + 1] = below[i] + dw / 6.0 * (s(w) + 4.0 * s(w + dw / 2.0) + s(w + dw));
+            }
+            let fraction_below = |w: f64| {
+                let x = (w - low) / dw;
+                let i = (x.floor() as usize).min(intervals - 1);
+                (below[i] + (x - i as f64) * (below[i + 1] - below[i])) / below[intervals]
+            };
+            let count = 300;
+            let mut state = 0.61_f64;
+            let mut drawn = Vec::new();
+            let frequencies = harmonic_frequencies(height, gamma, count, || {
+                state = (state * 997.0 + 0.123).fract();
+                drawn.push(state);
+                state
+            });
+            let worst = frequencies
+                .iter()
+                .zip(&drawn)
+                .enumerate()
+                .map(|(i, (&w, u))| (fraction_below(w) - (i as f64 + u) / count as f64).abs())
+                .fold(0.0, f64::max);
+            assert!(worst < 3e-5, "Hs {height}, gamma {gamma}: {worst:e}");
+            // The ends of the range: the first band's lowest draw at 0.5 wp, the last
+            // band's highest at 6 wp.
+            let mut ends = [0.0, 0.0, 1.0 - 1e-15].into_iter();
+            let edge = harmonic_frequencies(height, gamma, 3, || ends.next().unwrap());
+            assert!((edge[0] / low - 1.0).abs() < 1e-12, "{} wp", edge[0] / wp);
+            assert!((edge[2] / high - 1.0).abs() < 1e-9, "{} wp", edge[2] / wp);
+        }
     }
 }

@@ -209,5 +209,34 @@ mod tests {
         LinearWaveModel::for_sea(7.0, 0.2567).check_finite(7.0).unwrap();
         let error = LinearWaveModel::for_sea(1e-200, 0.2567).check_finite(1e-200).unwrap_err();
         assert!(error.starts_with("significantWaveHeight 0.0") && error.contains(" m gives no finite wave model"), "{error}");
+        // Either one not finite is enough.
+        let model = LinearWaveModel::for_sea(7.0, 0.2567);
+        assert!(LinearWaveModel { gain: f64::NAN, ..model }.check_finite(7.0).is_err());
+        assert!(LinearWaveModel { peak_frequency: f64::INFINITY, ..model }.check_finite(7.0).is_err());
+    }
+
+    /// Without noise eq. 10 is x'' + 2 lambda wp x' + wp^2 x = 0: from x = 1 at rest,
+    /// x = e^{-lambda wp t} (cos wd t + lambda wp / wd sin wd t), wd = wp sqrt(1 - lambda^2);
+    /// integrated here with RK4 on the drift, against that closed form.
+    #[test]
+    fn the_drift_is_a_damped_oscillator_at_wp_and_the_noise_enters_through_kw() {
+        let model = LinearWaveModel::for_sea(5.0, 0.3);
+        let (wp, lambda) = (model.peak_frequency, model.damping);
+        let wd = wp * (1.0 - lambda * lambda).sqrt();
+        let h = 0.01;
+        let mut x = [1.0, 0.0];
+        for _ in 0..2000 {
+            x = crate::hull::runge_kutta(&x, h, |x, _| {
+                let (a, b) = model.drift(x[0], x[1]);
+                [a, b]
+            });
+        }
+        let t = 20.0;
+        let decay = (-lambda * wp * t).exp();
+        let expected = decay * ((wd * t).cos() + lambda * wp / wd * (wd * t).sin());
+        let expected_rate = -decay * wp * wp / wd * (wd * t).sin();
+        assert!((x[0] - expected).abs() < 1e-9 && (x[1] - expected_rate).abs() < 1e-9, "{x:?} vs {expected}, {expected_rate}");
+        let (d1, d2) = model.drift(0.2, -0.1);
+        assert_eq!(model.derivative(0.2, -0.1, 3.0), (d1, d2 + model.gain * 3.0));
     }
 }

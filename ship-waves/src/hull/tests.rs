@@ -61,3 +61,184 @@ fn the_jonswap_sea_has_harmonics_and_the_linear_model_none() {
     let calm = SeaParameters { waves: LinearWaveModel::for_sea(0.0, 0.2567), ..jonswap };
     assert!(calm.harmonic_sea().is_none());
 }
+
+/// A hull for the seaway's own tests: x = (time integrated, integral of the forcing,
+/// y_w). The forcing is the noise (plus the rudder command) in the linear model's sea
+/// and y_w at the RK4 stages in the harmonic sea (Simpson's rule over the step), so
+/// the second state is what the hull was driven with.
+struct Integrator {
+    speed: f64,
+}
+
+impl Hull for Integrator {
+    type State = [f64; 3];
+    fn runge_kutta_step(&self, x: &[f64; 3], rudder_command: f64, noise: f64, step: f64) -> [f64; 3] {
+        let [t, f] = runge_kutta(&[x[0], x[1]], step, |_, _| [1.0, noise + rudder_command]);
+        [t, f, x[2]]
+    }
+    fn runge_kutta_step_in_sea(&self, x: &[f64; 3], rudder_command: f64, wave: WaveSamples, step: f64) -> [f64; 3] {
+        let [t, f] = runge_kutta(&[x[0], x[1]], step, |_, stage| [1.0, wave.at(stage) + rudder_command]);
+        [t, f, x[2]]
+    }
+    fn along_wave_speed(&self, _: &[f64; 3], _: f64) -> f64 {
+        self.speed
+    }
+    fn wave_elevation_response(x: &[f64; 3]) -> f64 {
+        x[2]
+    }
+    fn with_wave_elevation_response(x: [f64; 3], y_w: f64) -> [f64; 3] {
+        [x[0], x[1], y_w]
+    }
+    fn is_finite(x: &[f64; 3]) -> bool {
+        x.iter().all(|v| v.is_finite())
+    }
+}
+
+fn started(parameters: &SeaParameters, start_time: f64) -> (Seaway, [f64; 3]) {
+    let (mut seaway, y_w) = Seaway::new(parameters);
+    seaway.initialized = true;
+    seaway.start_time = start_time;
+    (seaway, [0.0, 0.0, y_w])
+}
+
+#[test]
+fn stepping_before_initialization_by_a_bad_step_or_into_a_non_finite_state_is_refused() {
+    let hull = Integrator { speed: 0.0 };
+    let (mut fresh, _) = Seaway::new(&linear_sea());
+    let mut x = [0.0; 3];
+    let error = fresh.step(&hull, &mut x, 0.0, 0.01, 0.01).unwrap_err();
+    assert!(error.contains("must be initialized"), "{error}");
+    let (mut seaway, mut x) = started(&linear_sea(), 0.0);
+    let before = (seaway.clone(), x);
+    for step_size in [0.0, -0.01, f64::NAN, f64::INFINITY, 2e6] {
+        assert!(seaway.step(&hull, &mut x, 0.0, step_size, 0.01).is_err(), "{step_size}");
+        assert_eq!((seaway.clone(), x), before, "{step_size}");
+    }
+    let error = seaway.step(&hull, &mut x, f64::NAN, 0.01, 0.01).unwrap_err();
+    assert!(error.contains("no longer finite at t = 0.01 s"), "{error}");
+}
+
+#[test]
+fn the_linear_sea_holds_one_noise_sample_n_0_1_over_dt_a_cell() {
+    // The noise the hull integrates over 100 cells is the generator's first 100
+    // standard normals / sqrt(dt), each held for dt: sum z_k sqrt(dt).
+    let dt: f64 = 0.01;
+    let mut generator = NormalGenerator::new(seed_from_integer(linear_sea().wave_seed));
+    let draws: Vec<f64> = (0..101).map(|_| generator.next_standard_normal()).collect();
+    let expected: f64 = draws[..100].iter().map(|z| z * dt.sqrt()).sum();
+    let hull = Integrator { speed: 0.0 };
+    let (mut seaway, mut x) = started(&linear_sea(), 0.0);
+    for _ in 0..100 {
+        seaway.step(&hull, &mut x, 0.0, dt, dt).unwrap();
+    }
+    assert!((x[1] - expected).abs() < 1e-12, "{} vs {expected}", x[1]);
+    assert_eq!(seaway.noise_sample, draws[100] / dt.sqrt());
+    // Over many cells the samples have the variance 1/dt.
+    let samples: Vec<f64> = (0..20_000).map(|_| seaway.draw_noise_sample(dt)).collect();
+    let variance = samples.iter().map(|n| n * n).sum::<f64>() / samples.len() as f64;
+    assert!((variance * dt - 1.0).abs() < 0.05, "{}", variance * dt);
+}
+
+/// Every partition of 1 s into steps, regular or not, takes the same 100 cells of 0.01 s.
+fn partitions() -> Vec<Vec<f64>> {
+    let mut all: Vec<Vec<f64>> = [0.01, 0.0025, 0.004, 0.02, 0.05, 0.25, 1.0]
+        .iter()
+        .map(|&h: &f64| vec![h; (1.0 / h).round() as usize])
+        .collect();
+    all.push([0.003, 0.007].repeat(100));
+    all.push([0.0125, 0.0375, 0.15, 0.3].repeat(2));
+    all
+}
+
+#[test]
+fn any_partition_of_the_steps_crosses_the_same_cells_in_either_sea() {
+    for parameters in [linear_sea(), SeaParameters { wave_spectrum: JONSWAP, ..linear_sea() }] {
+        let hull = Integrator { speed: 3.0 };
+        let run = |steps: &[f64]| {
+            let (mut seaway, mut x) = started(&parameters, 100.0);
+            for &h in steps {
+                seaway.step(&hull, &mut x, 0.0, h, 0.01).unwrap();
+            }
+            (seaway, x)
+        };
+        let (reference, x_reference) = run(&partitions()[0]);
+        assert_eq!(reference.cell_index, 100);
+        assert!((reference.time(0.01) - 101.0).abs() < 1e-12);
+        assert!(x_reference[1] != 0.0);
+        for steps in partitions() {
+            let (seaway, x) = run(&steps);
+            let label = format!("{:?} with steps {:?}", parameters.wave_spectrum, &steps[..steps.len().min(2)]);
+            assert_eq!(seaway.cell_index, 100, "{label}");
+            assert!(seaway.cell_elapsed < 1e-9, "{label}");
+            assert!((seaway.time(0.01) - 101.0).abs() < 1e-9, "{label}");
+            assert!((x[0] - 1.0).abs() < 1e-12, "{label}: {}", x[0]);
+            assert!((x[1] - x_reference[1]).abs() < 1e-9, "{label}: {} vs {}", x[1], x_reference[1]);
+            assert!((x[2] - x_reference[2]).abs() < 1e-9, "{label}");
+            assert_eq!(seaway.noise_sample, reference.noise_sample, "{label}");
+        }
+        // Part of a cell: the time in it counts.
+        let (mut seaway, mut x) = started(&parameters, 100.0);
+        seaway.step(&hull, &mut x, 0.0, 0.0125, 0.01).unwrap();
+        assert_eq!(seaway.cell_index, 1);
+        assert!((seaway.cell_elapsed - 0.0025).abs() < 1e-15);
+        assert!((seaway.time(0.01) - 100.0125).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn in_the_harmonic_sea_the_hull_is_driven_by_y_w_at_each_stage() {
+    // The Simpson integral of the harmonic sum over the step, against its closed form
+    // a sum (sin phi_i(h) - sin phi_i(0)) / w_e,i at the along-wave speed.
+    let jonswap = SeaParameters { wave_spectrum: JONSWAP, ..linear_sea() };
+    let speed = 3.0;
+    let hull = Integrator { speed };
+    let (mut seaway, mut x) = started(&jonswap, 0.0);
+    let sea = seaway.sea.clone().unwrap();
+    let h = 0.01;
+    seaway.step(&hull, &mut x, 0.0, h, h).unwrap();
+    let exact: f64 = sea
+        .frequencies()
+        .iter()
+        .zip(sea.phases())
+        .map(|(&w, phase)| {
+            let we = encounter_frequency(w, speed);
+            ((phase + we * h).sin() - phase.sin()) / we
+        })
+        .sum::<f64>()
+        * sea.amplitude();
+    assert!((x[1] - exact).abs() < 1e-12, "{} vs {exact}", x[1]);
+    assert!((x[2] - seaway.sea.as_ref().unwrap().elevation()).abs() < 1e-12);
+    let samples = WaveSamples { start: 1.0, middle: 2.0, end: 3.0 };
+    assert_eq!([Stage::Start, Stage::Middle, Stage::End].map(|s| samples.at(s)), [1.0, 2.0, 3.0]);
+}
+
+#[test]
+fn the_harmonics_carry_the_linear_models_variance_in_equal_parts() {
+    let jonswap = SeaParameters { wave_spectrum: JONSWAP, wave_components: 150, ..linear_sea() };
+    let sea = jonswap.harmonic_sea().unwrap();
+    // N a^2 / 2 = Kw^2 / (4 lambda wp).
+    let wp = jonswap.waves.peak_frequency;
+    let variance = jonswap.waves.gain.powi(2) / (4.0 * jonswap.waves.damping * wp);
+    assert!((150.0 * sea.amplitude().powi(2) / 2.0 - variance).abs() < 1e-12 * variance);
+}
+
+#[test]
+fn the_rate_and_the_peak_encounter_frequency_of_each_sea() {
+    let linear = linear_sea();
+    let waves = linear.waves;
+    let (seaway, _) = Seaway::new(&linear);
+    // The linear model: its own drift, and wp itself whatever the speed.
+    assert_eq!(seaway.wave_elevation_rate(&waves, 0.3, -0.2, || unreachable!()), waves.drift(0.3, -0.2).1);
+    assert_eq!(seaway.peak_encounter_frequency(&waves, || unreachable!()), waves.peak_frequency);
+    let (seaway, _) = Seaway::new(&SeaParameters { wave_spectrum: JONSWAP, ..linear });
+    let sea = seaway.sea.as_ref().unwrap();
+    let rate: f64 = -sea.amplitude()
+        * sea.frequencies().iter().zip(sea.phases()).map(|(&w, p)| encounter_frequency(w, 4.0) * p.sin()).sum::<f64>();
+    assert!((seaway.wave_elevation_rate(&waves, 0.3, -0.2, || 4.0) - rate).abs() < 1e-12);
+    // Head seas (v = -6 m/s) raise it, following seas (+6 m/s) lower it.
+    let wp = waves.peak_frequency;
+    for v in [-6.0, 6.0, 40.0] {
+        let expected = (wp - wp * wp * v / 9.81).abs();
+        assert!((seaway.peak_encounter_frequency(&waves, || v) - expected).abs() < 1e-3 * expected, "{v}");
+    }
+}
