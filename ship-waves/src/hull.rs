@@ -212,9 +212,11 @@ impl Seaway {
             self.integrate(hull, state, rudder_command, step_size, false);
             self.cell_elapsed += step_size;
         } else {
-            for crossed in 0..boundaries {
-                let whole = crossed > 0 || self.cell_elapsed == 0.0;
-                self.integrate(hull, state, rudder_command, if whole { dt } else { dt - self.cell_elapsed }, whole);
+            for _ in 0..boundaries {
+                // To the end of the cell: a whole one when at its start (every cell
+                // after the first is).
+                let whole = self.cell_elapsed == 0.0;
+                self.integrate(hull, state, rudder_command, dt - self.cell_elapsed, whole);
                 self.cell_index += 1;
                 self.cell_elapsed = 0.0;
                 if self.sea.is_none() {

@@ -270,6 +270,7 @@ mod tests {
                 let mut estimator = FrequencyEstimator::new(start);
                 run(&mut estimator, sea(peak, 0.0175, 7 + i as u64), 0.0, 600.0, 0.1);
                 let error = estimator.frequency / peak - 1.0;
+                eprintln!("peak {peak} from {start}: error {:+.4}", error);
                 assert!(error.abs() < 0.1, "peak {peak}, from {start}: {}", estimator.frequency);
             }
         }
@@ -296,18 +297,22 @@ mod tests {
 
     #[test]
     fn amplitude_is_the_rms_of_the_wave_band_and_ignores_slow_drift() {
-        let mut estimator = FrequencyEstimator::new(0.5);
-        // 0.5 deg RMS of waves on top of a slowly decaying 10 deg offset.
+        // 0.5 deg RMS of waves on top of a slowly decaying 10 deg offset, in blocks of
+        // 1 s (h = 0.1 s) and of 1.2 s (three samples of 0.4 s).
         let rms = 0.5_f64.to_radians();
         let waves = sea(0.5, rms, 11);
         let drift = |t: f64| 10.0_f64.to_radians() * (-t / 100.0).exp();
-        let design = EstimatorDesign::new(0.1);
-        for k in 0..12_000 {
-            let t = k as f64 * 0.1;
-            estimator.update(&design, waves(t), waves(t) + drift(t), false);
+        for h in [0.1, 0.4] {
+            let mut estimator = FrequencyEstimator::new(0.5);
+            let design = EstimatorDesign::new(h);
+            for k in 0..(1200.0 / h) as usize {
+                let t = k as f64 * h;
+                estimator.update(&design, waves(t), waves(t) + drift(t), false);
+            }
+            let amplitude = estimator.wave_amplitude(&design);
+            assert!((amplitude / rms - 1.0).abs() < 0.25, "h {h}: {} deg", amplitude.to_degrees());
         }
-        let amplitude = estimator.wave_amplitude(&design);
-        assert!((amplitude / rms - 1.0).abs() < 0.25, "{} deg", amplitude.to_degrees());
+        let design = EstimatorDesign::new(0.1);
         // A slow swing alone (0.2 deg at 0.01 rad/s, twenty times the guard): below it.
         let mut calm = FrequencyEstimator::new(0.5);
         for k in 0..12_000 {
@@ -317,10 +322,30 @@ mod tests {
         assert!(calm.wave_amplitude(&design) < 0.5 * MINIMUM_WAVE_AMPLITUDE);
     }
 
+    /// The calm-water guard sits at 0.01 deg RMS of wave motion: half of it holds the
+    /// estimate, twice it lets the estimate follow the sea.
+    #[test]
+    fn the_calm_water_guard_is_at_0_01_deg_rms() {
+        for (times, moves) in [(0.5, false), (2.0, true)] {
+            let mut estimator = FrequencyEstimator::new(0.6);
+            run(&mut estimator, sea(0.8, times * 0.01_f64.to_radians(), 9), 0.0, 900.0, 0.1);
+            assert_eq!(estimator.frequency > 0.7, moves, "{times} x: {}", estimator.frequency);
+            assert_eq!(estimator.frequency == 0.6, !moves, "{times} x: {}", estimator.frequency);
+        }
+    }
+
     #[test]
     fn too_long_sample_periods_hold_the_estimate() {
         assert!(EstimatorDesign::new(0.1).can_estimate());
         assert!(!EstimatorDesign::new(3.0).can_estimate());
+        // One sample a block past 1.5 s: the highest bin, 1.5 rad/s, must stay below the
+        // Nyquist frequency pi / D, and at it is not seen.
+        assert!(EstimatorDesign::new(1.8).can_estimate());
+        assert!(EstimatorDesign::new(2.08).can_estimate(), "1.5 rad/s at 2.08 s: below pi / D");
+        assert!(!EstimatorDesign::new(2.2).can_estimate());
+        let at_nyquist = std::f64::consts::PI / frequency_of(BINS - 1);
+        assert_eq!(frequency_of(BINS - 1) * at_nyquist, std::f64::consts::PI);
+        assert!(!EstimatorDesign::new(at_nyquist).can_estimate());
         let mut estimator = FrequencyEstimator::new(0.6);
         run(&mut estimator, sea(0.5, 0.0175, 6), 0.0, 3000.0, 3.0);
         assert_eq!(estimator.frequency, 0.6);
