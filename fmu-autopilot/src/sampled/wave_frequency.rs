@@ -322,6 +322,60 @@ mod tests {
         assert!(calm.wave_amplitude(&design) < 0.5 * MINIMUM_WAVE_AMPLITUDE);
     }
 
+    /// An estimator whose averaged spectrum is `power(w)` at each bin.
+    fn with_powers(power: impl Fn(f64) -> f64) -> FrequencyEstimator {
+        let mut estimator = FrequencyEstimator::new(0.6);
+        estimator.powers = (0..BINS).map(|bin| power(frequency_of(bin))).collect();
+        estimator
+    }
+
+    /// The peak of a symmetric spectrum is its centre, between the bins: the smoothing
+    /// is symmetric and the parabola through the three bins around the largest finds
+    /// the vertex to a small fraction of a bin (0.01 rad/s).
+    #[test]
+    fn the_peak_is_found_between_the_bins() {
+        for centre in [0.3512, 0.4449, 0.6, 0.6234, 0.8791, 1.2468] {
+            for width in [0.02, 0.06] {
+                let estimator = with_powers(|w| (-((w - centre) / width).powi(2)).exp());
+                let peak = estimator.peak().unwrap();
+                assert!((peak - centre).abs() < 2e-4, "centre {centre}, width {width}: {peak}");
+            }
+        }
+        // Largest at either end of the bank, or outside the accepted range: none.
+        assert_eq!(with_powers(|w| w).peak(), None);
+        assert_eq!(with_powers(|w| -w).peak(), None);
+        for centre in [0.28, 1.33] {
+            assert_eq!(with_powers(|w| (-((w - centre) / 0.03).powi(2)).exp()).peak(), None, "{centre}");
+        }
+    }
+
+    /// A pure tone, a degree in amplitude, in blocks of 1 s and of 1.2 s: the estimate
+    /// settles on its frequency to a fraction of a bin.
+    #[test]
+    fn a_pure_tone_is_found_to_a_fraction_of_a_bin() {
+        for h in [0.1, 0.4] {
+            for tone in [0.4123, 0.6234, 0.9876] {
+                let mut estimator = FrequencyEstimator::new(0.6);
+                run(&mut estimator, |t| 1.0_f64.to_radians() * (tone * t).sin(), 0.0, 1500.0, h);
+                let error = estimator.frequency - tone;
+                eprintln!("h {h}, tone {tone}: error {error:+.5}");
+                assert!(error.abs() < 5e-4, "h {h}, tone {tone}: {}", estimator.frequency);
+            }
+        }
+    }
+
+    /// No estimate is taken before `WARM_UP` (120 s) of blocks: the 119th block leaves
+    /// the starting frequency, the 120th takes the first step towards the tone.
+    #[test]
+    fn the_first_estimate_comes_after_120_s() {
+        let tone = |t: f64| 1.0_f64.to_radians() * (0.9 * t).sin();
+        let mut estimator = FrequencyEstimator::new(0.6);
+        run(&mut estimator, tone, 0.0, 119.0, 0.1);
+        assert_eq!(estimator.frequency, 0.6);
+        run(&mut estimator, tone, 119.0, 1.0, 0.1);
+        assert!(estimator.frequency > 0.6, "{}", estimator.frequency);
+    }
+
     /// The calm-water guard sits at 0.01 deg RMS of wave motion: half of it holds the
     /// estimate, twice it lets the estimate follow the sea.
     #[test]
