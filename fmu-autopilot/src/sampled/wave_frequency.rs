@@ -364,6 +364,22 @@ mod tests {
         }
     }
 
+    /// The spectrum is a power: it does not depend on the phase of the wave motion
+    /// (the same tone 0.6 rad later gives the same powers around the peak).
+    #[test]
+    fn the_spectrum_does_not_depend_on_the_phase() {
+        let (mut sine, mut cosine) = (FrequencyEstimator::new(0.6), FrequencyEstimator::new(0.6));
+        let amplitude = 1.0_f64.to_radians();
+        run(&mut sine, |t| amplitude * (0.7 * t).sin(), 0.0, 1000.0, 0.1);
+        run(&mut cosine, |t| amplitude * (0.7 * t + 0.6).sin(), 0.0, 1000.0, 0.1);
+        let peak_bin = ((0.7 - LOWEST_BIN) / BIN_SPACING).round() as usize;
+        let worst = (peak_bin - 5..=peak_bin + 5)
+            .map(|bin| (sine.powers[bin] / cosine.powers[bin] - 1.0).abs())
+            .fold(0.0, f64::max);
+        eprintln!("phase dependence of the powers around the peak: {worst:e}");
+        assert!(worst < 2e-3, "{worst}");
+    }
+
     /// No estimate is taken before `WARM_UP` (120 s) of blocks: the 119th block leaves
     /// the starting frequency, the 120th takes the first step towards the tone.
     #[test]
@@ -395,7 +411,7 @@ mod tests {
         // One sample a block past 1.5 s: the highest bin, 1.5 rad/s, must stay below the
         // Nyquist frequency pi / D, and at it is not seen.
         assert!(EstimatorDesign::new(1.8).can_estimate());
-        assert!(EstimatorDesign::new(2.08).can_estimate(), "1.5 rad/s at 2.08 s: below pi / D");
+        assert!(EstimatorDesign::new(2.09).can_estimate(), "1.5 rad/s at 2.09 s: below pi / D");
         assert!(!EstimatorDesign::new(2.2).can_estimate());
         let at_nyquist = std::f64::consts::PI / frequency_of(BINS - 1);
         assert_eq!(frequency_of(BINS - 1) * at_nyquist, std::f64::consts::PI);
