@@ -342,8 +342,9 @@ mod tests {
             }
         }
         // Largest at either end of the bank, or outside the accepted range: none.
-        assert_eq!(with_powers(|w| w).peak(), None);
-        assert_eq!(with_powers(|w| -w).peak(), None);
+        let (lowest, highest) = (frequency_of(0), frequency_of(BINS - 1));
+        assert_eq!(with_powers(|w| (-(w - lowest) / 0.002).exp()).peak(), None);
+        assert_eq!(with_powers(|w| ((w - highest) / 0.002).exp()).peak(), None);
         for centre in [0.28, 1.33] {
             assert_eq!(with_powers(|w| (-((w - centre) / 0.03).powi(2)).exp()).peak(), None, "{centre}");
         }
