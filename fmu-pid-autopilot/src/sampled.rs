@@ -223,14 +223,20 @@ fn rebased_near_zero(mut state: ControllerState) -> ControllerState {
 mod tests {
     use super::*;
 
+    /// The state `samples` samples from the start with `design` and the same inputs.
+    fn run(design: &Design, samples: u64, inputs: &Inputs) -> ControllerState {
+        let mut state = sample(design, None, inputs, 0).0;
+        for index in 1..samples {
+            state = sample(design, Some(&state), inputs, index).0;
+        }
+        state
+    }
+
     #[test]
     fn a_new_setpoint_is_taken_at_the_sample_that_first_sees_it() {
         let design = Design::new(&Parameters::default());
         let at_rest = Inputs { heading_setpoint: 0.1, heading: 0.1, rudder_angle: 0.0 };
-        let (mut state, _) = sample(&design, None, &at_rest, 0);
-        for index in 1..5 {
-            state = sample(&design, Some(&state), &at_rest, index).0;
-        }
+        let state = run(&design, 5, &at_rest);
         // At rest on 0.1 rad, the setpoint to 0.1 - 0.3 rad the short way (across north):
         // at once, r_d' = wn^2 (psi_r - psi_d) and delta_ff = T r_d' / K.
         let p = &design.parameters;
@@ -248,11 +254,7 @@ mod tests {
 
     /// A state a few samples into a run on 0.2 rad, its headings moved by `turns`.
     fn at_turns(design: &Design, turns: f64) -> ControllerState {
-        let inputs = Inputs { heading_setpoint: 0.5, heading: 0.2, rudder_angle: 0.0 };
-        let (mut state, _) = sample(design, None, &inputs, 0);
-        for index in 1..20 {
-            state = sample(design, Some(&state), &inputs, index).0;
-        }
+        let mut state = run(design, 20, &Inputs { heading_setpoint: 0.5, heading: 0.2, rudder_angle: 0.0 });
         let shift = turns * TAU;
         state.heading += shift;
         state.reference.heading += shift;

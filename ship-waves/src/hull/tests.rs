@@ -216,9 +216,9 @@ fn in_the_harmonic_sea_the_hull_is_driven_by_y_w_at_each_stage() {
 fn the_harmonics_carry_the_linear_models_variance_in_equal_parts() {
     let jonswap = SeaParameters { wave_spectrum: JONSWAP, wave_components: 150, ..linear_sea() };
     let sea = jonswap.harmonic_sea().unwrap();
-    // N a^2 / 2 = Kw^2 / (4 lambda wp).
-    let wp = jonswap.waves.peak_frequency;
-    let variance = jonswap.waves.gain.powi(2) / (4.0 * jonswap.waves.damping * wp);
+    // N a^2 / 2 = Kw^2 / (4 lambda wp), the linear model's (waves.rs tests it against
+    // the integral of |h(jw)|^2).
+    let variance = jonswap.waves.output_variance();
     assert!((150.0 * sea.amplitude().powi(2) / 2.0 - variance).abs() < 1e-12 * variance);
 }
 
@@ -231,10 +231,11 @@ fn the_rate_and_the_peak_encounter_frequency_of_each_sea() {
     assert_eq!(seaway.wave_elevation_rate(&waves, 0.3, -0.2, || unreachable!()), waves.drift(0.3, -0.2).1);
     assert_eq!(seaway.peak_encounter_frequency(&waves, || unreachable!()), waves.peak_frequency);
     let (seaway, _) = Seaway::new(&SeaParameters { wave_spectrum: JONSWAP, ..linear });
-    let sea = seaway.sea.as_ref().unwrap();
-    let rate: f64 = -sea.amplitude()
-        * sea.frequencies().iter().zip(sea.phases()).map(|(&w, p)| encounter_frequency(w, 4.0) * p.sin()).sum::<f64>();
-    assert!((seaway.wave_elevation_rate(&waves, 0.3, -0.2, || 4.0) - rate).abs() < 1e-12);
+    // The harmonic sea: its own rate at the speed asked for (harmonics.rs tests it as
+    // the derivative of y_w).
+    let rate = seaway.sea.as_ref().unwrap().elevation_rate(4.0);
+    assert!(rate != 0.0 && rate != seaway.sea.as_ref().unwrap().elevation_rate(0.0));
+    assert_eq!(seaway.wave_elevation_rate(&waves, 0.3, -0.2, || 4.0), rate);
     // Head seas (v = -6 m/s) raise it, following seas (+6 m/s) lower it.
     let wp = waves.peak_frequency;
     for v in [-6.0, 6.0, 40.0] {
