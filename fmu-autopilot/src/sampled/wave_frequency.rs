@@ -350,6 +350,26 @@ mod tests {
         }
     }
 
+    /// The smoothing is a triangle over +-0.04 rad/s (weights 5, 4, 3, 2, 1 bins
+    /// away 0..4): a lone bin's power reaches the bins 4 away. So the parabola through
+    /// the bins either side of the largest sees a second line 0.05 rad/s away, and not
+    /// one 0.06 rad/s away. With a line of 1 and one of 0.5 five bins above it, the
+    /// smoothed bins around the first are 4, 5, 4.5, whose parabola has its vertex 1/6
+    /// of a bin above the first line.
+    #[test]
+    fn the_smoothing_reaches_0_04_rad_s() {
+        let line = 50;
+        let two_lines = |apart: usize| {
+            let mut estimator = FrequencyEstimator::new(0.6);
+            estimator.powers[line] = 1.0;
+            estimator.powers[line + apart] = 0.5;
+            estimator.peak().unwrap()
+        };
+        let pulled = (two_lines(5) - frequency_of(line)) / BIN_SPACING;
+        assert!((pulled - 1.0 / 6.0).abs() < 1e-9, "{pulled} bins");
+        assert_eq!(two_lines(6), frequency_of(line));
+    }
+
     /// A pure tone, a degree in amplitude, in blocks of 1 s and of 1.2 s: the estimate
     /// settles on its frequency to a fraction of a bin.
     #[test]
