@@ -11,12 +11,11 @@ pub const BOUNDARY_SNAP: f64 = 1e-9;
 pub fn split_into_cells(elapsed: f64, step: f64, cell: f64) -> (u64, f64) {
     let end = elapsed + step;
     let tolerance = (BOUNDARY_SNAP * cell).max(8.0 * f64::EPSILON * end);
+    // When end is within rounding of a boundary, end / cell may round up to it and the
+    // remainder is a rounding error below 0, far inside the tolerance: it snaps to 0
+    // below, the same as stepping back a cell and snapping up.
     let mut boundaries = (end / cell).floor();
     let mut remainder = end - boundaries * cell;
-    if remainder < 0.0 {
-        boundaries -= 1.0;
-        remainder += cell;
-    }
     if remainder >= cell - tolerance {
         boundaries += 1.0;
         remainder = 0.0;
@@ -52,5 +51,10 @@ mod tests {
         assert_eq!(boundaries, 0);
         assert!((remainder - (0.01 - 1e-10)).abs() < 1e-17, "{remainder}");
         assert_eq!(split_into_cells(0.0, 1e-10, 0.01), (0, 1e-10));
+        // An end whose quotient rounds up onto a boundary (0.35 / 0.01 is 35 in floating
+        // point, and 35 * 0.01 is above 0.35): on it, never a negative remainder.
+        assert!(0.35 - 35.0 * 0.01 < 0.0 && (0.35_f64 / 0.01).floor() == 35.0);
+        assert_eq!(split_into_cells(0.0, 0.35, 0.01), (35, 0.0));
+        assert_eq!(split_into_cells(0.3, 0.05, 0.01), (35, 0.0));
     }
 }
