@@ -228,4 +228,40 @@ mod tests {
             );
         }
     }
+
+    /// A state the generator can be in passes; one it cannot be in (all zero, where
+    /// the polar method never returns, or a spare beyond the method's largest
+    /// sample, or not a number) is refused, and says which.
+    #[test]
+    fn check_state_refuses_what_the_generator_cannot_reach() {
+        let mut g = NormalGenerator::new(5);
+        assert_eq!(g.check_state(), Ok(()));
+        g.next_standard_normal();
+        assert!(g.spare.is_some());
+        assert_eq!(g.check_state(), Ok(()));
+        for spare in [LARGEST_STANDARD_NORMAL, -LARGEST_STANDARD_NORMAL, 0.0] {
+            let edited = NormalGenerator { spare: Some(spare), ..g.clone() };
+            assert_eq!(edited.check_state(), Ok(()), "spare {spare}");
+        }
+        for spare in [12.02, -12.02, f64::NAN, f64::INFINITY] {
+            let edited = NormalGenerator { spare: Some(spare), ..g.clone() };
+            let refusal = edited.check_state().unwrap_err();
+            assert!(refusal.contains("spare noise sample"), "{refusal}");
+        }
+        let stuck = NormalGenerator { uniform: Xoshiro256StarStar { state: [0; 4] }, spare: None };
+        assert!(stuck.check_state().unwrap_err().contains("all zero"));
+        // One bit set anywhere is a state the generator can run from.
+        for word in 0..4 {
+            let mut state = [0; 4];
+            state[word] = 1 << 63;
+            let running = NormalGenerator { uniform: Xoshiro256StarStar::from_state(state), spare: None };
+            assert_eq!(running.check_state(), Ok(()), "word {word}");
+        }
+    }
+
+    #[test]
+    #[should_panic(expected = "must not be all zero")]
+    fn an_all_zero_state_is_refused() {
+        Xoshiro256StarStar::from_state([0; 4]);
+    }
 }

@@ -130,3 +130,109 @@ fn is_finite_looks_at_every_phase_and_rotation() {
         }
     }
 }
+
+/// The largest rotation change of each cell just below `TAYLOR_LIMIT`, cell after cell
+/// (0.1 s cells, a speed swept from -6.8 to 6.8 m/s and back by 0.034 m/s a cell,
+/// one way for longer than the resync period): the Taylor series keeps the rotations
+/// those of the speed between the resyncs, and the phases w_e t, to rounding. At
+/// 1e-3 rad the series' 3rd- to 5th-order terms are 2e-10 to 8e-18 of a rotation.
+#[test]
+fn taylor_updates_hold_at_the_limit() {
+    let cell = 0.1;
+    let mut taylor = sea(cell);
+    let largest_wavenumber = *taylor.wavenumber.last().unwrap();
+    let step = 0.95 * TAYLOR_LIMIT / (largest_wavenumber * 0.5 * cell);
+    let sweep = (13.6 / step) as u64;
+    let (mut speed, mut worst_rotation) = (-6.8_f64, 0.0_f64);
+    // The expected phases, summed with compensation (Kahan) so that the reference's
+    // own rounding stays below the checked error.
+    let mut phase = taylor.phases();
+    let mut lost = vec![0.0; phase.len()];
+    taylor.advance_full_cell(speed, true);
+    for i in 0..phase.len() {
+        phase[i] += encounter_frequency(taylor.frequency[i], speed) * cell;
+    }
+    for index in 1..4 * sweep {
+        speed += if (index / sweep) % 2 == 0 { step } else { -step };
+        taylor.advance_full_cell(speed, index % RESYNC_CELLS == 0);
+        for i in 0..phase.len() {
+            let w_e = encounter_frequency(taylor.frequency[i], speed);
+            let (sin, cos) = (w_e * 0.5 * cell).sin_cos();
+            worst_rotation = worst_rotation
+                .max((taylor.half_cell_cos[i] - cos).abs())
+                .max((taylor.half_cell_sin[i] - sin).abs());
+            let term = w_e * cell - lost[i];
+            let sum = phase[i] + term;
+            lost[i] = (sum - phase[i]) - term;
+            phase[i] = sum;
+        }
+    }
+    let mut worst_phase: f64 = 0.0;
+    for (i, now) in taylor.phases().iter().enumerate() {
+        let error = (now - phase[i] + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+            - std::f64::consts::PI;
+        worst_phase = worst_phase.max(error.abs());
+    }
+    println!("{sweep} cells a sweep: worst rotation error {worst_rotation:e}, phase error {worst_phase:e}");
+    assert!(worst_rotation < 5e-14, "rotation error {worst_rotation:e}");
+    assert!(worst_phase < 5e-12, "phase error {worst_phase:e}");
+}
+
+/// Changes of the speed beyond the Taylor limit (a jump of 14 m/s on 0.1 s cells:
+/// 0.36 rad for the largest harmonic), and the periodic resync, recompute the
+/// rotations from sin/cos: the phases stay w_e t to rounding.
+#[test]
+fn large_speed_changes_recompute_the_rotations() {
+    let mut jumping = sea(0.1);
+    let mut phase = jumping.phases();
+    for index in 0..1_000u64 {
+        let speed = if index % 2 == 0 { 7.0 } else { -7.0 };
+        jumping.advance_full_cell(speed, index % RESYNC_CELLS == 0);
+        for (i, &w) in jumping.frequency.iter().enumerate() {
+            phase[i] += encounter_frequency(w, speed) * 0.1;
+        }
+    }
+    for (i, now) in jumping.phases().iter().enumerate() {
+        let error = (now - phase[i] + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+            - std::f64::consts::PI;
+        assert!(error.abs() < 1e-11, "harmonic {i}: phase error {error:e}");
+    }
+}
+
+/// The resync renormalises the phasors: one restored a little off unit length (as
+/// `check_against` lets through, < 1e-9) is of unit length after the next resync.
+#[test]
+fn the_resync_renormalises_the_phasors() {
+    let mut restored = sea(0.01);
+    for i in 0..restored.frequency.len() {
+        restored.cos_phase[i] *= 1.0 + 4e-10;
+        restored.sin_phase[i] *= 1.0 + 4e-10;
+    }
+    assert_eq!(restored.check_against(&sea(0.01), 7.0), Ok(()));
+    restored.advance_full_cell(3.0, true);
+    for (c, s) in restored.cos_phase.iter().zip(&restored.sin_phase) {
+        assert!((c.hypot(*s) - 1.0).abs() < 1e-15, "|phasor| - 1 = {:e}", c.hypot(*s) - 1.0);
+    }
+}
+
+/// The full cell's sum has a fixed order, which the golden trajectories pin bit for
+/// bit: lane l sums the harmonics i = l mod 4 of the first n - n % 4, the last n % 4
+/// go to lane 0, and the lanes add as (0 + 1) + (2 + 3).
+#[test]
+fn the_full_cell_sum_has_its_fixed_order() {
+    for count in [150, 151, 153] {
+        let frequencies: Vec<f64> = (0..count).map(|i| 0.3 + 0.013 * i as f64).collect();
+        let mut state = 0.1_f64;
+        let mut sea = HarmonicSea::new(frequencies, 0.1, 0.01, || {
+            state = (state * 991.0 + 0.317).fract();
+            state
+        });
+        let (_, end) = sea.advance_full_cell(2.0, false);
+        let mut lanes = [0.0; 4];
+        for (i, c) in sea.cos_phase.iter().enumerate() {
+            lanes[if i < count / 4 * 4 { i % 4 } else { 0 }] += c;
+        }
+        let expected = 0.1 * ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3]));
+        assert_eq!(end.to_bits(), expected.to_bits(), "{count} harmonics: {end} vs {expected}");
+    }
+}
