@@ -112,3 +112,61 @@ pub fn not_settable(value_reference: u32, known: bool) -> String {
         format!("unknown value reference {value_reference}")
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde::Deserialize;
+
+    /// A model of Reals only, which takes every default of the trait.
+    #[derive(Clone, Serialize, Deserialize)]
+    struct RealsOnly;
+
+    impl Model for RealsOnly {
+        const MODEL_DESCRIPTION: &'static str = "";
+        fn new() -> Self {
+            RealsOnly
+        }
+        fn get_real(&self, _vr: u32) -> Option<f64> {
+            Some(1.0)
+        }
+        fn set_real(&mut self, _vr: u32, _value: f64) -> Result<(), String> {
+            Ok(())
+        }
+        fn initialize(&mut self, _start_time: f64) -> Result<(), String> {
+            Ok(())
+        }
+        fn check_restored(&self, _restored: Restored) -> Result<(), String> {
+            Ok(())
+        }
+        fn step(&mut self, _time: f64, _step_size: f64) -> Result<(), String> {
+            Ok(())
+        }
+    }
+
+    /// The defaults answer for a model without Integers or Booleans: none to read (the
+    /// layer then says the model does not provide the variable), none to set (the
+    /// rule says so), no initial value held before initialization, no warning, and
+    /// every step taken.
+    #[test]
+    fn the_defaults_are_a_model_without_integers_booleans_or_warnings() {
+        let mut model = RealsOnly::new();
+        for vr in [0, 1, 7] {
+            assert_eq!(model.get_integer(vr), None);
+            assert_eq!(model.get_boolean(vr), None);
+            assert_eq!(model.set_integer(vr, 1), Err("this model has no settable Integer variables".into()));
+            assert_eq!(model.set_boolean(vr, true), Err("this model has no settable Boolean variables".into()));
+            for access in [BaseType::Real, BaseType::Integer, BaseType::Boolean] {
+                assert!(!model.holds_initial_value(access, vr));
+            }
+        }
+        assert!(model.initialization_warnings().is_empty());
+        assert_eq!(model.check_step(0.0, 1e9), Ok(()));
+    }
+
+    #[test]
+    fn not_settable_says_why() {
+        assert_eq!(not_settable(7, true), "is an output or calculated parameter and cannot be set");
+        assert_eq!(not_settable(7, false), "unknown value reference 7");
+    }
+}

@@ -163,3 +163,22 @@ impl<'a> Reader<'a> {
         Some(u64::from_le_bytes(self.take(8)?.try_into().ok()?))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A registry never hands out a handle twice, nor 0 (NULL): 2^20 handles, each a
+    /// key of its own. (The handles mix the counter into the registry's address; a
+    /// mixing that could repeat, such as `salt | counter`, repeats here unless bits
+    /// 3..20 of the salt are all 0, one chance in 2^17.)
+    #[test]
+    fn handles_are_never_repeated_nor_null() {
+        let mut registry = Registry::<()>::default();
+        let count = 1 << 20;
+        for _ in 0..count {
+            assert!(!registry.insert(Box::new(())).is_null());
+        }
+        assert_eq!(registry.len(), count);
+    }
+}

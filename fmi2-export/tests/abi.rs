@@ -148,6 +148,54 @@ fn do_step_checks_its_arguments_and_the_stop_time() {
     }
 }
 
+/// A step may end on the stop time or within the communication-point tolerance past
+/// it (four ulp, a master's rounding), not beyond; a stop time equal to the start
+/// time is an experiment of no length.
+#[test]
+fn a_step_may_end_on_the_stop_time_and_within_its_tolerance() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    // The ulp of 10 from its bit pattern, independent of the layer.
+    let ulp = f64::from_bits(10f64.to_bits() + 1) - 10.0;
+    unsafe {
+        for (step, accepted) in [(10.0, true), (10.0 + 4.0 * ulp, true), (10.0 + 5.0 * ulp, false)] {
+            let c = ready(&f);
+            let status = abi::do_step::<C>(c, 0.0, step, 1);
+            assert_eq!(status == fmi2Status::fmi2OK, accepted, "a step of 10 + {} ulp", (step - 10.0) / ulp);
+            abi::free_instance::<C>(c);
+        }
+        let c = instantiate(&f);
+        ok(abi::setup_experiment::<C>(c, 0, 0.0, 2.0, 1, 2.0));
+        abi::free_instance::<C>(c);
+    }
+    assert_eq!(log.errors().len(), 1, "{:?}", log.errors());
+    assert!(log.errors()[0].contains("stopTime"));
+}
+
+/// A step whose output overflows fails: fmi2Error, a log line naming the output,
+/// and the error state (here y' = gain u with u = 1e300 and gain 10 over 1e9 s).
+#[test]
+fn a_step_that_gives_a_non_finite_output_fails_naming_it() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = instantiate(&f);
+    unsafe {
+        ok(abi::setup_experiment::<C>(c, 0, 0.0, 0.0, 0, 0.0));
+        ok(abi::enter_initialization_mode::<C>(c));
+        ok(set_real(c, 2, 10.0));
+        ok(set_real(c, 0, 1e300));
+        ok(abi::exit_initialization_mode::<C>(c));
+        ok(abi::do_step::<C>(c, 0.0, 1e7, 1));
+        assert!(get_real(c, 1).is_finite());
+        assert_eq!(abi::do_step::<C>(c, 1e7, 1e9, 1), fmi2Status::fmi2Error);
+        let errors = log.errors();
+        assert_eq!(errors.len(), 1, "{errors:?}");
+        assert!(errors[0].contains("gave a non-finite value of 'y'"), "{}", errors[0]);
+        assert_eq!(abi::component::<C>(c).unwrap().instance.state(), fmi2_export::State::Error);
+        abi::free_instance::<C>(c);
+    }
+}
+
 #[test]
 fn a_panic_in_the_model_becomes_an_error_not_an_abort() {
     let log = Log::default();
@@ -304,21 +352,51 @@ fn fmu_states_belong_to_their_instance_and_go_with_it() {
     let a = ready(&f);
     let b = ready(&f);
     unsafe {
+        let outstanding = |c| abi::component::<C>(c).unwrap().instance.outstanding_fmu_states();
+        assert_eq!(outstanding(a), 0);
         let mut state: fmi2FMUstate = std::ptr::null_mut();
         ok(abi::get_fmu_state::<C>(a, &mut state));
         let mut second: fmi2FMUstate = std::ptr::null_mut();
         ok(abi::get_fmu_state::<C>(a, &mut second));
+        assert_eq!((outstanding(a), outstanding(b)), (2, 0));
         assert_eq!(abi::set_fmu_state::<C>(b, state), fmi2Status::fmi2Error);
         assert!(log.errors()[0].contains("not a live FMU state of this instance"), "{:?}", log.errors());
         let mut freed = second;
         ok(abi::free_fmu_state::<C>(a, &mut freed));
         assert_eq!(abi::set_fmu_state::<C>(a, second), fmi2Status::fmi2Error, "freed");
         ok(abi::set_fmu_state::<C>(a, state));
-        let component = abi::component::<C>(a).unwrap();
-        assert_eq!(component.instance.outstanding_fmu_states(), 1);
+        assert_eq!(outstanding(a), 1);
         // The importer never frees `state`: fmi2FreeInstance does (valgrind sees no leak).
         abi::free_instance::<C>(a);
         abi::free_instance::<C>(b);
+    }
+}
+
+/// Every FMU state of an instance is its own: 100 taken at 100 communication points
+/// have 100 handles, and each brings back its own time and output.
+#[test]
+fn each_fmu_state_has_its_own_handle_and_content() {
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = ready(&f);
+    unsafe {
+        let mut states = Vec::new();
+        for _ in 0..100 {
+            let mut state: fmi2FMUstate = std::ptr::null_mut();
+            ok(abi::get_fmu_state::<C>(c, &mut state));
+            let time = abi::component::<C>(c).unwrap().instance.time();
+            states.push((state, time, get_real(c, 1)));
+            ok(abi::do_step::<C>(c, time, 0.05, 1));
+        }
+        let handles: std::collections::HashSet<usize> = states.iter().map(|s| s.0 as usize).collect();
+        assert_eq!(handles.len(), 100);
+        assert_eq!(abi::component::<C>(c).unwrap().instance.outstanding_fmu_states(), 100);
+        for &(state, time, y) in states.iter().rev() {
+            ok(abi::set_fmu_state::<C>(c, state));
+            assert_eq!(abi::component::<C>(c).unwrap().instance.time(), time);
+            assert_eq!(get_real(c, 1), y);
+        }
+        abi::free_instance::<C>(c);
     }
 }
 
