@@ -149,8 +149,9 @@ fn do_step_checks_its_arguments_and_the_stop_time() {
 }
 
 /// A step may end on the stop time or within the communication-point tolerance past
-/// it (four ulp, a master's rounding), not beyond; a stop time equal to the start
-/// time is an experiment of no length.
+/// it (four ulp, a master's rounding), not beyond, and the FMU state there round-trips
+/// through its serialization; a stop time equal to the start time is an experiment of
+/// no length.
 #[test]
 fn a_step_may_end_on_the_stop_time_and_within_its_tolerance() {
     let log = Log::default();
@@ -162,6 +163,14 @@ fn a_step_may_end_on_the_stop_time_and_within_its_tolerance() {
             let c = ready(&f);
             let status = abi::do_step::<C>(c, 0.0, step, 1);
             assert_eq!(status == fmi2Status::fmi2OK, accepted, "a step of 10 + {} ulp", (step - 10.0) / ulp);
+            if accepted {
+                let mut state: fmi2FMUstate = std::ptr::null_mut();
+                ok(abi::get_fmu_state::<C>(c, &mut state));
+                let bytes = serialize(c, state);
+                let mut copy: fmi2FMUstate = std::ptr::null_mut();
+                ok(abi::de_serialize_fmu_state::<C>(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut copy));
+                ok(abi::set_fmu_state::<C>(c, copy));
+            }
             abi::free_instance::<C>(c);
         }
         let c = instantiate(&f);

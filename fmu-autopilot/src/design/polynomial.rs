@@ -211,6 +211,8 @@ mod tests {
     #[test]
     fn arithmetic() {
         assert_eq!(multiply(&[1.0, 2.0], &[3.0, 1.0]), vec![3.0, 7.0, 2.0]);
+        // The empty polynomial (no coefficients) times any is the empty one.
+        assert!(multiply(&[], &[1.0, 2.0]).is_empty() && multiply(&[3.0], &[]).is_empty());
         assert_eq!(add(&[1.0], &[0.0, 2.0]), vec![1.0, 2.0]);
         assert_eq!(mirror(&[1.0, 2.0, 3.0, 4.0]), vec![1.0, -2.0, 3.0, -4.0]);
         assert_eq!(evaluate(&[1.0, 2.0, 3.0], 2.0), 17.0);
