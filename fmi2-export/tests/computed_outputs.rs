@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{callbacks, ok, Log};
+use common::{callbacks, ok, resealed, serialize_of, Log};
 use fmi2_export::ffi::*;
 use fmi2_export::{abi, Model, Restored};
 use serde::{Deserialize, Serialize};
@@ -53,12 +53,17 @@ impl Model for Doubler {
     }
 }
 
-fn instantiate(f: &fmi2CallbackFunctions) -> fmi2Component {
+/// An instance in initialization mode (start time 0, no stop time).
+fn in_initialization_mode(f: &fmi2CallbackFunctions) -> fmi2Component {
     let name = CString::new("doubler").unwrap();
     let guid = CString::new(fmi2_description::guid_of_template(Doubler::MODEL_DESCRIPTION)).unwrap();
-    let c = unsafe { abi::instantiate::<Doubler>(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), f, 0, 0) };
-    assert!(!c.is_null());
-    c
+    unsafe {
+        let c = abi::instantiate::<Doubler>(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), f, 0, 0);
+        assert!(!c.is_null());
+        ok(abi::setup_experiment::<Doubler>(c, 0, 0.0, 0.0, 0, 0.0));
+        ok(abi::enter_initialization_mode::<Doubler>(c));
+        c
+    }
 }
 
 #[test]
@@ -66,9 +71,7 @@ fn an_initialization_that_would_overflow_is_refused_naming_the_variable() {
     let log = Log::default();
     let f = callbacks(&log);
     unsafe {
-        let c = instantiate(&f);
-        ok(abi::setup_experiment::<Doubler>(c, 0, 0.0, 0.0, 0, 0.0));
-        ok(abi::enter_initialization_mode::<Doubler>(c));
+        let c = in_initialization_mode(&f);
         let (x, huge) = (0u32, 1e308);
         ok(abi::set_real::<Doubler>(c, &x, 1, &huge));
         assert_eq!(abi::exit_initialization_mode::<Doubler>(c), fmi2Status::fmi2Error);
@@ -95,24 +98,13 @@ fn a_restored_state_whose_output_would_not_be_finite_is_refused() {
     let log = Log::default();
     let f = callbacks(&log);
     unsafe {
-        let c = instantiate(&f);
-        ok(abi::setup_experiment::<Doubler>(c, 0, 0.0, 0.0, 0, 0.0));
-        ok(abi::enter_initialization_mode::<Doubler>(c));
+        let c = in_initialization_mode(&f);
         ok(abi::exit_initialization_mode::<Doubler>(c));
         let mut state: fmi2FMUstate = std::ptr::null_mut();
         ok(abi::get_fmu_state::<Doubler>(c, &mut state));
-        let mut size = 0;
-        ok(abi::serialized_fmu_state_size::<Doubler>(c, state, &mut size));
-        let mut bytes = vec![0 as fmi2Byte; size];
-        ok(abi::serialize_fmu_state::<Doubler>(c, state, bytes.as_mut_ptr(), size));
-        let bytes: Vec<u8> = bytes.into_iter().map(|b| b as u8).collect();
-        let with_x = |x: f64| {
-            let mut json: serde_json::Value = serde_json::from_slice(fmi2_export::serialized_payload(&bytes).unwrap()).unwrap();
-            json["model"]["x"] = serde_json::json!(x);
-            fmi2_export::with_serialized_payload(&bytes, &serde_json::to_vec(&json).unwrap()).unwrap()
-        };
+        let bytes = serialize_of::<Doubler>(c, state);
         for (x, accepted) in [(1e308, false), (4.0, true)] {
-            let edited = with_x(x);
+            let edited = resealed(&bytes, |json| json["model"]["x"] = serde_json::json!(x));
             let mut restored: fmi2FMUstate = std::ptr::null_mut();
             let status = abi::de_serialize_fmu_state::<Doubler>(c, edited.as_ptr() as *const fmi2Byte, edited.len(), &mut restored);
             assert_eq!(status == fmi2Status::fmi2OK, accepted, "x = {x}: {:?}", log.errors());

@@ -193,10 +193,15 @@ pub fn ready(functions: &fmi2CallbackFunctions) -> fmi2Component {
 
 /// The serialized form of FMU state `state` of `c`.
 pub fn serialize(c: fmi2Component, state: fmi2FMUstate) -> Vec<u8> {
+    serialize_of::<Counter>(c, state)
+}
+
+/// The same for an instance of any model `M`.
+pub fn serialize_of<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> Vec<u8> {
     let mut size = 0;
-    ok(unsafe { abi::serialized_fmu_state_size::<Counter>(c, state, &mut size) });
+    ok(unsafe { abi::serialized_fmu_state_size::<M>(c, state, &mut size) });
     let mut bytes = vec![0 as fmi2Byte; size];
-    ok(unsafe { abi::serialize_fmu_state::<Counter>(c, state, bytes.as_mut_ptr(), size) });
+    ok(unsafe { abi::serialize_fmu_state::<M>(c, state, bytes.as_mut_ptr(), size) });
     bytes.into_iter().map(|b| b as u8).collect()
 }
 

@@ -218,6 +218,8 @@ mod tests {
         assert_eq!(evaluate(&[1.0, 2.0, 3.0], 2.0), 17.0);
         let z = evaluate_complex(&[1.0, 0.0, 1.0], Complex::new(0.0, 1.0));
         assert!(z.norm() < 1e-15);
+        // 1 + 2 s + 3 s^2 at s = 1 + j: 1 + (2 + 2j) + 6j.
+        assert_eq!(evaluate_complex(&[1.0, 2.0, 3.0], Complex::new(1.0, 1.0)), Complex::new(3.0, 8.0));
     }
 
     #[test]
