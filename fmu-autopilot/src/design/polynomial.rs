@@ -253,6 +253,26 @@ mod tests {
         }
     }
 
+    /// Bisection narrows a wide bracket down to the last bits: x^2 - 2 on [0, 2] gives
+    /// sqrt(2) to an ulp, and a sign change at an end of the bracket is found there.
+    #[test]
+    fn bisection_finds_the_sign_change_to_full_precision() {
+        let root = bisect(&[-2.0, 0.0, 1.0], 0.0, 2.0);
+        assert!((root - std::f64::consts::SQRT_2).abs() <= f64::EPSILON * root, "{root}");
+        assert!((bisect(&[-1.0, 1.0], 0.0, 64.0) - 1.0).abs() <= f64::EPSILON, "x - 1 on [0, 64]");
+    }
+
+    /// Exact zeros at the bottom are roots at 0 and at the top are dropped, however
+    /// small the other coefficients: 1e-30 s^2 (s + 1), with a zero s^4 term, where
+    /// 1e-300 of the largest coefficient underflows to 0.
+    #[test]
+    fn roots_of_a_tiny_polynomial_with_zero_end_coefficients() {
+        let mut found: Vec<f64> = roots(&[0.0, 0.0, 1e-30, 1e-30, 0.0]).iter().map(|z| z.re).collect();
+        found.sort_by(f64::total_cmp);
+        assert_eq!(found.len(), 3, "{found:?}");
+        assert!((found[0] + 1.0).abs() < 1e-12 && found[1..] == [0.0, 0.0], "{found:?}");
+    }
+
     #[test]
     fn sign_changes_include_close_pairs_and_skip_complex_pairs() {
         // Odd roots at 0.01, 1, 1 + 1e-6 (a close pair) and 50; a negative root -2;
@@ -268,6 +288,18 @@ mod tests {
             assert!((f - e).abs() <= 1e-9 * e, "{f} vs {e}");
         }
         assert!(positive_sign_changes(&[1.0, 0.0, 1.0]).is_empty());
+        // A complex pair near a real root (1.05 +- 1e-5 j beside 1, at 10 % of its
+        // modulus): its two candidates refine to the root's crossing, which is one.
+        for scale_x in [1.0_f64, 50.0] {
+            let pair = [1.05f64.powi(2) + 1e-10, -2.1, 1.0];
+            let p = multiply(&[-1.0, 1.0], &pair);
+            let p: Vec<f64> = p.iter().enumerate().map(|(k, c)| c / scale_x.powi(k as i32)).collect();
+            let found = positive_sign_changes(&p);
+            assert_eq!(found.len(), 1, "x scaled by {scale_x}: {found:?}");
+            assert!((found[0] / scale_x - 1.0).abs() < 1e-12, "{found:?}");
+        }
+        // A root at 0 is no positive crossing: s (s - 1) crosses at 1 only.
+        assert_eq!(positive_sign_changes(&[0.0, -1.0, 1.0]), [1.0]);
         // An exact double root (a tangency) is at most reported as a pair of crossings
         // at the same place, never anywhere else.
         for x in positive_sign_changes(&from_roots(&[3.0, 3.0, 0.5])) {
