@@ -13,7 +13,9 @@ pub fn split_into_cells(elapsed: f64, step: f64, cell: f64) -> (u64, f64) {
     let tolerance = (BOUNDARY_SNAP * cell).max(8.0 * f64::EPSILON * end);
     // When end is within rounding of a boundary, end / cell may round up to it and the
     // remainder is a rounding error below 0, far inside the tolerance: it snaps to 0
-    // below, the same as stepping back a cell and snapping up.
+    // below, the same as stepping back a cell and snapping up. (This holds while the
+    // tolerance is below a cell, end / cell < 1 / (8 eps) = 5.6e14 cells: 177,000
+    // years of 0.01 s cells; the hulls' check_step bounds a call far below that.)
     let mut boundaries = (end / cell).floor();
     let mut remainder = end - boundaries * cell;
     if remainder >= cell - tolerance {

@@ -259,6 +259,23 @@ mod tests {
         }
     }
 
+    /// The polar method draws again for a pair at the centre (u = v = 0) or on the
+    /// unit circle (u^2 + v^2 = 1), where its factor is infinite or 0. No seed makes
+    /// one soon, but a restored state can: these two give U = 0.5, 0.5 (the centre)
+    /// and U = 0, 0.5 (u = -1, v = 0) as their first uniforms.
+    #[test]
+    fn pairs_at_the_centre_or_on_the_circle_are_drawn_again() {
+        for state in [[0, 0xcd00_0000_0000_0000, 0, 0], [0xcd00_0000_0000_0000, 0, 0, 0]] {
+            let mut uniform = Xoshiro256StarStar::from_state(state);
+            let (u, v) = (2.0 * uniform.next_unit_interval() - 1.0, 2.0 * uniform.next_unit_interval() - 1.0);
+            assert!(u * u + v * v == 0.0 || u * u + v * v == 1.0, "{state:x?}: u {u}, v {v}");
+            let mut g = NormalGenerator { uniform: Xoshiro256StarStar::from_state(state), spare: None };
+            let (first, second) = (g.next_standard_normal(), g.next_standard_normal());
+            assert!(first.is_finite() && first != 0.0, "{state:x?}: {first}");
+            assert!(second.is_finite() && second != 0.0, "{state:x?}: {second}");
+        }
+    }
+
     #[test]
     #[should_panic(expected = "must not be all zero")]
     fn an_all_zero_state_is_refused() {

@@ -254,7 +254,7 @@ mod tests {
     }
 
     /// Bisection narrows a wide bracket down to the last bits: x^2 - 2 on [0, 2] gives
-    /// sqrt(2) to an ulp, and a sign change at an end of the bracket is found there.
+    /// sqrt(2) to an ulp, and x - 1 on [0, 64] its root, which a midpoint hits exactly.
     #[test]
     fn bisection_finds_the_sign_change_to_full_precision() {
         let root = bisect(&[-2.0, 0.0, 1.0], 0.0, 2.0);
@@ -298,6 +298,12 @@ mod tests {
             assert_eq!(found.len(), 1, "x scaled by {scale_x}: {found:?}");
             assert!((found[0] / scale_x - 1.0).abs() < 1e-12, "{found:?}");
         }
+        // A closer pair, at 1000 (1000 and 1000.000001), which the eigenvalues give as
+        // a complex pair: its crossings are found, at any modulus.
+        let far = from_roots(&[1000.0, 1000.0 * (1.0 + 1e-9)]);
+        let found = positive_sign_changes(&far);
+        assert!(!found.is_empty(), "none from {:?}", roots(&far));
+        assert!(found.iter().all(|x| (x / 1000.0 - 1.0).abs() < 1e-8), "{found:?}");
         // A root at 0 is no positive crossing: s (s - 1) crosses at 1 only.
         assert_eq!(positive_sign_changes(&[0.0, -1.0, 1.0]), [1.0]);
         // An exact double root (a tangency) is at most reported as a pair of crossings

@@ -132,7 +132,7 @@ fn is_finite_looks_at_every_phase_and_rotation() {
 }
 
 /// The largest rotation change of each cell just below `TAYLOR_LIMIT`, cell after cell
-/// (0.1 s cells, a speed swept from -6.8 to 6.8 m/s and back by 0.034 m/s a cell,
+/// (0.1 s cells, a speed swept from -6.8 to 6.8 m/s and back by 0.037 m/s a cell,
 /// one way for longer than the resync period): the Taylor series keeps the rotations
 /// those of the speed between the resyncs, and the phases w_e t, to rounding. At
 /// 1e-3 rad the series' 3rd- to 5th-order terms are 2e-10 to 8e-18 of a rotation.
@@ -178,15 +178,15 @@ fn taylor_updates_hold_at_the_limit() {
     assert!(worst_phase < 5e-12, "phase error {worst_phase:e}");
 }
 
-/// Changes of the speed beyond the Taylor limit (a jump of 14 m/s on 0.1 s cells:
-/// 0.36 rad for the largest harmonic), and the periodic resync, recompute the
-/// rotations from sin/cos: the phases stay w_e t to rounding.
+/// Changes of the speed beyond the Taylor limit (jumps between 7, -7 and 0 m/s on
+/// 0.1 s cells: up to 0.36 rad for the largest harmonic), and the periodic resync,
+/// recompute the rotations from sin/cos: the phases stay w_e t to rounding.
 #[test]
 fn large_speed_changes_recompute_the_rotations() {
     let mut jumping = sea(0.1);
     let mut phase = jumping.phases();
     for index in 0..1_000u64 {
-        let speed = if index % 2 == 0 { 7.0 } else { -7.0 };
+        let speed = [7.0, -7.0, 0.0][(index % 3) as usize];
         jumping.advance_full_cell(speed, index % RESYNC_CELLS == 0);
         for (i, &w) in jumping.frequency.iter().enumerate() {
             phase[i] += encounter_frequency(w, speed) * 0.1;
@@ -196,6 +196,45 @@ fn large_speed_changes_recompute_the_rotations() {
         let error = (now - phase[i] + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
             - std::f64::consts::PI;
         assert!(error.abs() < 1e-11, "harmonic {i}: phase error {error:e}");
+    }
+}
+
+/// Every drop of the speed (0.0005 to 7 m/s, from 7 m/s, on 1 s cells) whose largest
+/// rotation change is beyond the Taylor limit recomputes the rotations: they are
+/// sin/cos of the new w_e dt / 2 to rounding, whatever the size of the drop. In the
+/// test sea (harmonics to 2.2 rad/s) and in one of a short wind sea's range (to
+/// 6 rad/s, where k = 3.7 rad/m).
+#[test]
+fn every_speed_drop_beyond_the_limit_recomputes_the_rotations() {
+    let cell = 1.0;
+    let short_sea = {
+        let frequencies: Vec<f64> = (0..150).map(|i| 0.5 + 5.5 * i as f64 / 149.0).collect();
+        let mut state = 0.3_f64;
+        HarmonicSea::new(frequencies, 0.1, cell, || {
+            state = (state * 991.0 + 0.317).fract();
+            state
+        })
+    };
+    for mut at_speed in [sea(cell), short_sea] {
+        at_speed.advance_full_cell(7.0, true);
+        let largest_wavenumber = *at_speed.wavenumber.last().unwrap();
+        let mut worst: f64 = 0.0;
+        for step in 1..=14_000 {
+            let drop = 0.0005 * step as f64;
+            if drop * largest_wavenumber * 0.5 * cell <= TAYLOR_LIMIT {
+                continue;
+            }
+            let mut dropped = at_speed.clone();
+            dropped.advance_full_cell(7.0 - drop, false);
+            for i in 0..dropped.frequency.len() {
+                let angle = encounter_frequency(dropped.frequency[i], 7.0 - drop) * 0.5 * cell;
+                let (sin, cos) = angle.sin_cos();
+                worst = worst
+                    .max((dropped.half_cell_cos[i] - cos).abs())
+                    .max((dropped.half_cell_sin[i] - sin).abs());
+            }
+        }
+        assert!(worst < 1e-15, "k up to {largest_wavenumber}: worst rotation error {worst:e}");
     }
 }
 
