@@ -278,3 +278,25 @@ fn full_load_paper_gains_margins() {
         "{upper} {lower}"
     );
 }
+
+/// The analysis refuses servo gains that are not finite and > 0, and the paper's
+/// loop numbers its own check refuses, naming the number.
+#[test]
+fn the_analysis_refuses_bad_servo_gains_and_loop_numbers() {
+    let good = implemented(FULL_LOAD.0, FULL_LOAD.1, 2.5, 0.05, 0.5, 0.0005, 0.05, 10.0);
+    assert!(good.analyse().is_ok());
+    for bad in [0.0, -0.05, f64::NAN, f64::INFINITY] {
+        let mut rate = good;
+        rate.servo_rate_limit = bad;
+        let refusal = rate.analyse().unwrap_err();
+        assert!(refusal.contains("servo rate limit must be finite and > 0"), "{refusal}");
+        let mut gain = good;
+        gain.servo_gain = bad;
+        let refusal = gain.analyse().unwrap_err();
+        assert!(refusal.contains("servo gain must be finite and > 0"), "{refusal}");
+        let mut loop_number = good;
+        loop_number.model.observer_bandwidth = bad;
+        let refusal = loop_number.analyse().unwrap_err();
+        assert!(refusal.contains("observer bandwidth must be finite and > 0"), "{refusal}");
+    }
+}
