@@ -1,12 +1,21 @@
 use super::*;
 
 fn sea(cell: f64) -> HarmonicSea {
-    let frequencies: Vec<f64> = (0..150).map(|i| 0.3 + 0.013 * i as f64).collect();
+    sea_of((0..150).map(|i| 0.3 + 0.013 * i as f64).collect(), cell)
+}
+
+/// Harmonics at `frequencies`, amplitude 0.1 m, phases from a fixed sequence.
+fn sea_of(frequencies: Vec<f64>, cell: f64) -> HarmonicSea {
     let mut state = 0.1_f64;
     HarmonicSea::new(frequencies, 0.1, cell, || {
         state = (state * 991.0 + 0.317).fract();
         state
     })
+}
+
+/// A phase difference wrapped into [-pi, pi).
+fn wrapped(difference: f64) -> f64 {
+    (difference + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
 }
 
 /// With v held, cell after cell, the phases are phi_i0 + w_e,i t (the recurrence
@@ -24,9 +33,7 @@ fn phases_turn_at_the_encounter_frequency() {
         for (i, phase) in recurrence.phases().iter().enumerate() {
             let w = recurrence.frequencies()[i];
             let expected = start[i] + encounter_frequency(w, speed) * t;
-            let error = (phase - expected + std::f64::consts::PI)
-                .rem_euclid(std::f64::consts::TAU)
-                - std::f64::consts::PI;
+            let error = wrapped(phase - expected);
             assert!(error.abs() < 1e-9, "v {speed}, w {w}: error {error}");
         }
     }
@@ -169,8 +176,7 @@ fn taylor_updates_hold_at_the_limit() {
     }
     let mut worst_phase: f64 = 0.0;
     for (i, now) in taylor.phases().iter().enumerate() {
-        let error = (now - phase[i] + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-            - std::f64::consts::PI;
+        let error = wrapped(now - phase[i]);
         worst_phase = worst_phase.max(error.abs());
     }
     println!("{sweep} cells a sweep: worst rotation error {worst_rotation:e}, phase error {worst_phase:e}");
@@ -193,8 +199,7 @@ fn large_speed_changes_recompute_the_rotations() {
         }
     }
     for (i, now) in jumping.phases().iter().enumerate() {
-        let error = (now - phase[i] + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-            - std::f64::consts::PI;
+        let error = wrapped(now - phase[i]);
         assert!(error.abs() < 1e-11, "harmonic {i}: phase error {error:e}");
     }
 }
@@ -207,14 +212,7 @@ fn large_speed_changes_recompute_the_rotations() {
 #[test]
 fn every_speed_drop_beyond_the_limit_recomputes_the_rotations() {
     let cell = 1.0;
-    let short_sea = {
-        let frequencies: Vec<f64> = (0..150).map(|i| 0.5 + 5.5 * i as f64 / 149.0).collect();
-        let mut state = 0.3_f64;
-        HarmonicSea::new(frequencies, 0.1, cell, || {
-            state = (state * 991.0 + 0.317).fract();
-            state
-        })
-    };
+    let short_sea = sea_of((0..150).map(|i| 0.5 + 5.5 * i as f64 / 149.0).collect(), cell);
     for mut at_speed in [sea(cell), short_sea] {
         at_speed.advance_full_cell(7.0, true);
         let largest_wavenumber = *at_speed.wavenumber.last().unwrap();
@@ -260,12 +258,7 @@ fn the_resync_renormalises_the_phasors() {
 #[test]
 fn the_full_cell_sum_has_its_fixed_order() {
     for count in [150, 151, 153] {
-        let frequencies: Vec<f64> = (0..count).map(|i| 0.3 + 0.013 * i as f64).collect();
-        let mut state = 0.1_f64;
-        let mut sea = HarmonicSea::new(frequencies, 0.1, 0.01, || {
-            state = (state * 991.0 + 0.317).fract();
-            state
-        });
+        let mut sea = sea_of((0..count).map(|i| 0.3 + 0.013 * i as f64).collect(), 0.01);
         let (_, end) = sea.advance_full_cell(2.0, false);
         let mut lanes = [0.0; 4];
         for (i, c) in sea.cos_phase.iter().enumerate() {
