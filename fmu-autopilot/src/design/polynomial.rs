@@ -304,6 +304,18 @@ mod tests {
         let found = positive_sign_changes(&far);
         assert!(!found.is_empty(), "none from {:?}", roots(&far));
         assert!(found.iter().all(|x| (x / 1000.0 - 1.0).abs() < 1e-8), "{found:?}");
+        // Beside a root at -2 the same pair does come back complex, with an imaginary
+        // part (2.7e-5) above 1e-4 / |z| and below 1e-4 |z|: the filter is relative to
+        // the modulus, so the pair is still refined to its crossing.
+        let beside = from_roots(&[1000.0, 1000.0 * (1.0 + 1e-9), -2.0]);
+        let pair: Vec<_> = roots(&beside).into_iter().filter(|z| z.re > 0.0).collect();
+        assert!(
+            pair.iter().all(|z| z.im.abs() > 1e-4 / z.norm() && z.im.abs() < 1e-4 * z.norm()),
+            "the case needs a complex pair between the two bounds: {pair:?}"
+        );
+        let found = positive_sign_changes(&beside);
+        assert!(!found.is_empty(), "none from {pair:?}");
+        assert!(found.iter().all(|x| (x / 1000.0 - 1.0).abs() < 1e-8), "{found:?}");
         // A root at 0 is no positive crossing: s (s - 1) crosses at 1 only.
         assert_eq!(positive_sign_changes(&[0.0, -1.0, 1.0]), [1.0]);
         // An exact double root (a tangency) is at most reported as a pair of crossings
