@@ -243,3 +243,72 @@ fn the_rate_and_the_peak_encounter_frequency_of_each_sea() {
         assert!((seaway.peak_encounter_frequency(&waves, || v) - expected).abs() < 1e-3 * expected, "{v}");
     }
 }
+
+/// A hull for the resync test: its speed along the waves rises by 1e-5 m/s at each
+/// call (once a cell when stepped cell by cell), so the harmonic sea turns its
+/// rotations by the Taylor update between resyncs.
+struct Accelerating {
+    calls: std::cell::Cell<u32>,
+}
+
+impl Accelerating {
+    fn next_speed(&self) -> f64 {
+        self.calls.set(self.calls.get() + 1);
+        3.0 + 1e-5 * f64::from(self.calls.get())
+    }
+}
+
+impl Hull for Accelerating {
+    type State = [f64; 3];
+    fn runge_kutta_step(&self, x: &[f64; 3], rudder_command: f64, noise: f64, step: f64) -> [f64; 3] {
+        Integrator { speed: 0.0 }.runge_kutta_step(x, rudder_command, noise, step)
+    }
+    fn runge_kutta_step_in_sea(&self, x: &[f64; 3], rudder_command: f64, wave: WaveSamples, step: f64) -> [f64; 3] {
+        Integrator { speed: 0.0 }.runge_kutta_step_in_sea(x, rudder_command, wave, step)
+    }
+    fn along_wave_speed(&self, _: &[f64; 3], _: f64) -> f64 {
+        self.next_speed()
+    }
+    fn wave_elevation_response(x: &[f64; 3]) -> f64 {
+        x[2]
+    }
+    fn with_wave_elevation_response(x: [f64; 3], y_w: f64) -> [f64; 3] {
+        [x[0], x[1], y_w]
+    }
+    fn is_finite(x: &[f64; 3]) -> bool {
+        x.iter().all(|v| v.is_finite())
+    }
+}
+
+#[test]
+fn the_seaway_resyncs_the_harmonic_sea_on_every_cell_index_multiple_of_resync_cells() {
+    // Cell by cell for three resync periods and a bit, against the same sea advanced
+    // directly under the documented rule (resync on k % RESYNC_CELLS == 0), bit for
+    // bit; other rules give other bits, so the comparison sees the rule.
+    let jonswap = SeaParameters { wave_spectrum: JONSWAP, wave_components: 50, ..linear_sea() };
+    let dt = jonswap.internal_step_size;
+    let cells = 3 * RESYNC_CELLS + 10;
+    let hull = Accelerating { calls: std::cell::Cell::new(0) };
+    let (mut seaway, mut x) = started(&jonswap, 0.0);
+    for _ in 0..cells {
+        seaway.step(&hull, &mut x, 0.0, dt, dt).unwrap();
+    }
+    assert_eq!(seaway.cell_index, cells);
+    let advanced_under = |resync: &dyn Fn(u64) -> bool| {
+        let speeds = Accelerating { calls: std::cell::Cell::new(0) };
+        let mut sea = jonswap.harmonic_sea().unwrap();
+        for index in 0..cells {
+            sea.advance_full_cell(speeds.next_speed(), resync(index));
+        }
+        sea
+    };
+    assert_eq!(seaway.sea.as_ref(), Some(&advanced_under(&|k| k % RESYNC_CELLS == 0)));
+    let other_rules: [(&str, &dyn Fn(u64) -> bool); 3] = [
+        ("never", &|_| false),
+        ("in the first period only", &|k| k < RESYNC_CELLS),
+        ("on every other cell", &|k| k % RESYNC_CELLS != 0),
+    ];
+    for (label, rule) in other_rules {
+        assert_ne!(seaway.sea.as_ref(), Some(&advanced_under(rule)), "{label}");
+    }
+}
