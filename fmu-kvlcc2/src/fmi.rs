@@ -145,6 +145,9 @@ mod tests {
             .unwrap();
         model.set_integer(vr::WAVE_SPECTRUM, 2).unwrap();
         model.set_real(vr::SIGNIFICANT_WAVE_HEIGHT, 0.15).unwrap();
+        for v in &testing::description::<Kvlcc2Ship>().variables {
+            assert!(model.holds_initial_value(v.access_type(), v.value_reference), "{}", v.name);
+        }
         testing::check_initial_values_before_initialization(
             [<Kvlcc2Ship as Model>::new(), other, model],
             12.5,
@@ -192,7 +195,7 @@ mod tests {
                 start_time: 0.0,
                 time: 12.3,
             };
-            restored.check_restored(at).unwrap();
+            Model::check_restored(&restored, at).unwrap();
             for _ in 0..50 {
                 ship.step(0.1).unwrap();
                 restored.step(0.1).unwrap();
@@ -200,7 +203,8 @@ mod tests {
             assert_eq!(restored, ship);
             let edited = text.replace("\"initialized\":true", "\"initialized\":false");
             let edited: Kvlcc2Ship = serde_json::from_str(&edited).unwrap();
-            assert!(edited.check_restored(at).is_err());
+            let error = Model::check_restored(&edited, at).unwrap_err();
+            assert_eq!(Err(error), edited.check_restored(at));
             let late = Restored::Initialized {
                 start_time: 0.0,
                 time: 20.0,
@@ -212,6 +216,17 @@ mod tests {
         fresh
             .check_restored(Restored::BeforeInitialization)
             .unwrap();
+    }
+
+    /// The layer asks before each step: a step of more cells than the clock counts is
+    /// refused (the seaway's rule, tested in ship-waves), one of a cell is not.
+    #[test]
+    fn the_layer_checks_a_step_by_the_ships_rule() {
+        let ship = <Kvlcc2Ship as Model>::new();
+        let dt = ship.get_real(vr::INTERNAL_STEP_SIZE).unwrap();
+        assert_eq!(Model::check_step(&ship, 0.0, dt), Ok(()));
+        let error = Model::check_step(&ship, 0.0, 1e7).unwrap_err();
+        assert_eq!(Err(error), ship.check_step(1e7));
     }
 
     #[test]
