@@ -42,3 +42,21 @@ impl Kinematics {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn at_rest_the_non_dimensional_velocities_are_zero_and_under_way_their_definitions() {
+        // A yaw rate with no speed (turning on the spot) has no r' = r L / U: 0, not NaN.
+        let rest = Kinematics::of(0.0, 0.0, 0.01, 320.0);
+        assert_eq!((rest.speed, rest.sway_dash, rest.yaw_rate_dash), (0.0, 0.0, 0.0));
+        // u = 4, vm = -3: U = 5, beta = atan(3 / 4), v'm = -0.6, r' = 0.01 x 320 / 5.
+        let moving = Kinematics::of(4.0, -3.0, 0.01, 320.0);
+        assert_eq!(moving.speed, 5.0);
+        assert!((moving.drift_angle - 0.75f64.atan()).abs() < 1e-15);
+        assert!((moving.sway_dash + 0.6).abs() < 1e-15);
+        assert!((moving.yaw_rate_dash - 0.64).abs() < 1e-15);
+    }
+}
