@@ -6,12 +6,12 @@
 //! ```text
 //! (m + mx) u' - (m + my) vm r - xG m r^2 = X            (eq. 4)
 //! (m + my) vm' + (m + mx) u r + xG m r'  = Y
-//! (IzG + xG^2 m + Jz) r' + xG m (vm' + u r) = N + (IzG + xG^2 m + Jz) w(t)
+//! (IzG + xG^2 m + Jz) r' + xG m (vm' + u r) = N           (then r' + w(t))
 //! psi' = r,  north' = u cos psi - vm sin psi,  east' = u sin psi + vm cos psi
 //! delta' = steering gear,  x_w1' = x_w2,  x_w2' = -wp^2 x_w1 - 2 lambda wp x_w2 + Kw n
 //! ```
 //!
-//! w(t) = waveYawGain y_w is NomotoShip's low-frequency wave yaw acceleration.
+//! w(t) = waveYawGain y_w is NomotoShip's wave yaw acceleration, added to r' (not a moment: vm' does not feel it).
 
 use crate::coefficients::MmgCoefficients;
 use crate::hull::hull_force_coefficients;
@@ -251,4 +251,49 @@ impl Hull for ManoeuvringModel {
 pub fn along_wave_speed(state: &MotionState, heading: f64, wave_direction: f64) -> f64 {
     let (sin, cos) = (heading - wave_direction).sin_cos();
     state.surge_velocity * cos - state.sway_velocity * sin
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ship::Kvlcc2Ship;
+
+    fn full_scale() -> ManoeuvringModel {
+        let ship = Kvlcc2Ship::new();
+        crate::parameters::model(ship.parameters(), ship.calculated())
+    }
+
+    /// The accelerations satisfy the three lines of eq. 4 multiplied back (a residual,
+    /// not the solve again), in a turn with drift and a rudder angle; w(t) is a yaw
+    /// acceleration added to r' alone.
+    #[test]
+    fn the_accelerations_satisfy_the_equations_of_motion() {
+        let model = full_scale();
+        let state = MotionState {
+            surge_velocity: 6.5,
+            sway_velocity: -0.6,
+            yaw_rate: 0.004,
+            rudder_angle: 0.35,
+            ..MotionState::default()
+        };
+        let [x, y, n] = model.forces(&state);
+        let [du, dv, dr] = model.accelerations(&state, 0.0);
+        let (u, v, r) = (state.surge_velocity, state.sway_velocity, state.yaw_rate);
+        let m = model.mass;
+        let (mx, my) = (m + model.added_mass_x, m + model.added_mass_y);
+        let xg_m = model.centre_of_gravity * m;
+        let surge = mx * du - my * v * r - xg_m * r * r - x;
+        let sway = my * dv + mx * u * r + xg_m * dr - y;
+        let yaw = model.yaw_inertia * dr + xg_m * (dv + u * r) - n;
+        // Each line to rounding of its largest term.
+        let largest = |terms: &[f64]| terms.iter().fold(0.0f64, |a, t| a.max(t.abs()));
+        assert!(surge.abs() < 1e-12 * largest(&[mx * du, my * v * r, x]), "{surge}");
+        assert!(sway.abs() < 1e-12 * largest(&[my * dv, mx * u * r, xg_m * dr, y]), "{sway}");
+        assert!(yaw.abs() < 1e-12 * largest(&[model.yaw_inertia * dr, xg_m * u * r, n]), "{yaw}");
+        // The centre of gravity's coupling is there and not negligible at this rounding.
+        assert!(xg_m * r * r > 1e-6 * x.abs() && xg_m * dr.abs() > 1e-6 * y.abs());
+        let [du_w, dv_w, dr_w] = model.accelerations(&state, 1e-4);
+        assert_eq!((du_w, dv_w), (du, dv));
+        assert!((dr_w - dr - 1e-4).abs() < 1e-16, "{}", dr_w - dr);
+    }
 }
