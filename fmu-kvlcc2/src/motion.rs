@@ -296,4 +296,54 @@ mod tests {
         assert_eq!((du_w, dv_w), (du, dv));
         assert!((dr_w - dr - 1e-4).abs() < 1e-16, "{}", dr_w - dr);
     }
+
+    /// The position moves with the velocity over ground: speed U = |(u, vm)|, course
+    /// psi + atan2(vm, u) (the heading less the drift angle); psi' = r.
+    #[test]
+    fn the_position_moves_along_the_course_at_the_speed() {
+        let model = full_scale();
+        for heading in [0.0, 0.5, 2.0, -2.8] {
+            let state = MotionState {
+                surge_velocity: 6.0,
+                sway_velocity: -0.5,
+                yaw_rate: 0.003,
+                heading,
+                ..MotionState::default()
+            };
+            let rate = model.ship_derivative(&state, 0.0, 0.0);
+            let over_ground = rate.north_position.hypot(rate.east_position);
+            assert!((over_ground - 6.0f64.hypot(0.5)).abs() < 1e-14, "{heading}: {over_ground}");
+            let course = rate.east_position.atan2(rate.north_position);
+            let expected = heading + (-0.5f64).atan2(6.0);
+            let error = (course - expected + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+            assert!(error.abs() < 1e-14, "{heading}: course {course} vs {expected}");
+            assert_eq!(rate.heading, 0.003);
+        }
+    }
+
+    /// In the linear model's sea the wave states follow eq. 10 of ship-waves:
+    /// x_w1' = x_w2 (= y_w), x_w2' = -wp^2 x_w1 - 2 lambda wp x_w2 + Kw n, and y_w
+    /// drives the yaw through w(t) = waveYawGain y_w.
+    #[test]
+    fn the_wave_states_follow_the_linear_model() {
+        let model = ManoeuvringModel {
+            waves: LinearWaveModel::for_sea(7.0, 0.2567),
+            wave_yaw_gain: 1e-4,
+            ..full_scale()
+        };
+        let w = model.waves;
+        assert!(w.peak_frequency > 0.0 && w.gain > 0.0);
+        let state = MotionState {
+            surge_velocity: 6.0,
+            wave_elevation_integral: 0.1,
+            wave_elevation_response: 0.3,
+            ..MotionState::default()
+        };
+        let rate = model.derivative(&state, 0.0, 2.0);
+        assert_eq!(rate.wave_elevation_integral, 0.3);
+        let expected = -w.peak_frequency.powi(2) * 0.1 - 2.0 * 0.2567 * w.peak_frequency * 0.3 + w.gain * 2.0;
+        assert!((rate.wave_elevation_response - expected).abs() < 1e-15, "{}", rate.wave_elevation_response);
+        let calm = model.derivative(&MotionState { wave_elevation_response: 0.0, ..state }, 0.0, 2.0);
+        assert!((rate.yaw_rate - calm.yaw_rate - 1e-4 * 0.3).abs() < 1e-16);
+    }
 }
