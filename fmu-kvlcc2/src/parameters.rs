@@ -152,3 +152,21 @@ pub fn model(p: &Parameters, c: &CalculatedParameters) -> ManoeuvringModel {
         wave_direction: p.wave_direction,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// propellerSpeed > 0 is the propeller speed in use; 0 (the default) asks for the
+    /// self-propulsion point of the chosen scale.
+    #[test]
+    fn a_positive_propeller_speed_is_used_and_zero_asks_for_self_propulsion() {
+        let default = Parameters::default();
+        assert_eq!(default.propeller_speed, 0.0);
+        let self_propelled = CalculatedParameters::of(&default).propeller_speed;
+        assert_eq!(self_propelled, self_propulsion_speed(&KVLCC2, &geometry_of(&default)));
+        assert!(self_propelled > 0.0);
+        let given = Parameters { propeller_speed: 1.3, ..default };
+        assert_eq!(CalculatedParameters::of(&given).propeller_speed, 1.3);
+    }
+}
