@@ -95,11 +95,8 @@ pub fn geometry_of(p: &Parameters) -> ShipGeometry {
 /// RK4 must resolve the fastest time scale of the model: internalStepSize <= the
 /// steering time constant at the chosen scale and <= 1 / wp.
 pub fn check_step_size(p: &Parameters, c: &CalculatedParameters) -> Result<(), String> {
-    let wave = if c.waves.peak_frequency > 0.0 {
-        1.0 / c.waves.peak_frequency
-    } else {
-        f64::INFINITY
-    };
+    // 1 / wp is +inf in calm water, where peak_frequency returns +0.
+    let wave = 1.0 / c.waves.peak_frequency;
     let shortest = c.steering_time_constant.min(wave);
     if p.internal_step_size <= shortest {
         Ok(())
@@ -168,5 +165,45 @@ mod tests {
         assert!(self_propelled > 0.0);
         let given = Parameters { propeller_speed: 1.3, ..default };
         assert_eq!(CalculatedParameters::of(&given).propeller_speed, 1.3);
+    }
+
+    /// The wave gains and the steering gear are Froude-scaled from full scale
+    /// (lambda = 320 m / L): heading gain x lambda, yaw-acceleration gain x lambda^2,
+    /// rate limit x sqrt(lambda), time constant / sqrt(lambda).
+    #[test]
+    fn the_model_scale_takes_the_full_scale_values_froude_scaled() {
+        let full = Parameters::default();
+        let model = Parameters { scale: crate::scale::MODEL_7M, ..full };
+        let (f, m) = (CalculatedParameters::of(&full), CalculatedParameters::of(&model));
+        let lambda = 320.0 / m.length;
+        assert_eq!(f.length, 320.0);
+        assert!(full.wave_heading_gain != 0.0 && full.wave_yaw_gain != 0.0 && lambda > 40.0);
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-14 * b.abs();
+        assert!(close(m.wave_heading_gain, full.wave_heading_gain * lambda));
+        assert!(close(m.wave_yaw_gain, full.wave_yaw_gain * lambda * lambda));
+        assert!(close(m.rudder_rate_limit, full.rudder_rate_limit * lambda.sqrt()));
+        assert!(close(m.steering_time_constant, full.steering_time_constant / lambda.sqrt()));
+        assert!(close(f.wave_heading_gain, full.wave_heading_gain) && close(f.wave_yaw_gain, full.wave_yaw_gain));
+    }
+
+    /// internalStepSize may not exceed the shortest time scale: the steering time
+    /// constant, and 1 / wp in a sea (none in calm water).
+    #[test]
+    fn the_internal_step_is_bounded_by_the_steering_gear_and_the_wave_period() {
+        let with_step = |p: &Parameters, h: f64| {
+            let p = Parameters { internal_step_size: h, ..*p };
+            check_step_size(&p, &CalculatedParameters::of(&p))
+        };
+        let calm = Parameters { significant_wave_height: 0.0, ..Parameters::default() };
+        let steering = CalculatedParameters::of(&calm).steering_time_constant;
+        assert!(with_step(&calm, steering).is_ok());
+        assert!(with_step(&calm, steering * (1.0 + 1e-12)).is_err());
+        // A sea whose 1 / wp is below the steering time constant: it binds.
+        let rough = Parameters { significant_wave_height: 0.5, ..calm };
+        let wave_period = 1.0 / LinearWaveModel::for_sea(0.5, rough.wave_damping).peak_frequency;
+        assert!(wave_period < steering, "{wave_period} vs {steering}");
+        assert!(with_step(&rough, wave_period).is_ok());
+        let error = with_step(&rough, wave_period * (1.0 + 1e-12)).unwrap_err();
+        assert!(error.contains("internalStepSize"), "{error}");
     }
 }
