@@ -206,4 +206,26 @@ mod tests {
         let error = with_step(&rough, wave_period * (1.0 + 1e-12)).unwrap_err();
         assert!(error.contains("internalStepSize"), "{error}");
     }
+
+    /// The masses of Table 1 made dimensional at each scale: m = rho nabla; mx, my =
+    /// m'x, m'y (1/2 rho L^2 d); the yaw inertia about midship = m ((L/4)^2 + xG^2)
+    /// (radius of gyration L/4 about G moved to midship) + J'z (1/2 rho L^4 d).
+    #[test]
+    fn the_masses_are_table_1_made_dimensional() {
+        for scale in [crate::scale::FULL_SCALE, crate::scale::MODEL_7M] {
+            let p = Parameters { scale, ..Parameters::default() };
+            let (model, g) = (model(&p, &CalculatedParameters::of(&p)), geometry_of(&p));
+            let (l, half_rho_d) = (g.length, 0.5 * g.water_density * g.draft);
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-14 * b.abs();
+            let mass = g.water_density * g.displacement;
+            assert!(close(model.mass, mass));
+            assert!(close(model.added_mass_x, KVLCC2.added_mass_x * half_rho_d * l * l));
+            assert!(close(model.added_mass_y, KVLCC2.added_mass_y * half_rho_d * l * l));
+            let about_midship = mass * ((0.25 * l).powi(2) + g.centre_of_gravity.powi(2));
+            let added = KVLCC2.added_inertia_z * half_rho_d * l.powi(4);
+            assert!(close(model.yaw_inertia, about_midship + added), "{scale}");
+            assert!(g.centre_of_gravity.powi(2) > 0.01 * (0.25 * l).powi(2), "xG matters");
+            assert!(close(model.force_scale, half_rho_d * l));
+        }
+    }
 }
