@@ -116,6 +116,21 @@ mod tests {
         }
         let model = geometry(MODEL_7M).unwrap();
         assert!((model.rudder_rate_limit.to_degrees() - 15.69).abs() < 0.01);
+        // Geometric similarity: every length in the ratio of the lengths, the area in
+        // its square, the volume in its cube.
+        let lambda = full.length / model.length;
+        for (name, at_full, at_model, power) in [
+            ("breadth", full.breadth, model.breadth, 1),
+            ("draft", full.draft, model.draft, 1),
+            ("xG", full.centre_of_gravity, model.centre_of_gravity, 1),
+            ("DP", full.propeller_diameter, model.propeller_diameter, 1),
+            ("HR", full.rudder_span, model.rudder_span, 1),
+            ("AR", full.rudder_area, model.rudder_area, 2),
+            ("nabla", full.displacement, model.displacement, 3),
+        ] {
+            let ratio = at_full / (at_model * lambda.powi(power));
+            assert!((ratio - 1.0).abs() < 1e-14, "{name}: {ratio}");
+        }
         assert!(geometry(0).is_none() && geometry(3).is_none());
     }
 }

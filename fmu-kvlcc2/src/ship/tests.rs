@@ -217,3 +217,24 @@ fn the_clock_counts_from_the_start_time() {
     ship.step(0.02).unwrap(); // inside a cell of 0.05 s
     assert!((ship.time() - 13.52).abs() < 1e-12, "{}", ship.time());
 }
+
+/// Initialization puts the ship straight ahead at U0 on initialHeading at the origin,
+/// the rudder amidships, in any sea.
+#[test]
+fn the_ship_starts_on_its_initial_heading_at_the_service_speed() {
+    for spectrum in [parameters::LINEAR_MODEL, JONSWAP] {
+        let mut ship = Kvlcc2Ship::with_parameters(Parameters {
+            initial_heading: 2.5,
+            wave_spectrum: spectrum,
+            ..Parameters::default()
+        })
+        .unwrap();
+        ship.initialize(0.0).unwrap();
+        let s = *ship.state();
+        assert_eq!(s.heading, 2.5);
+        assert_eq!(ship.low_frequency_heading(), 2.5);
+        assert_eq!(s.surge_velocity, ship.calculated().service_speed);
+        assert_eq!((s.sway_velocity, s.yaw_rate, s.rudder_angle), (0.0, 0.0, 0.0));
+        assert_eq!((s.north_position, s.east_position), (0.0, 0.0));
+    }
+}
