@@ -123,4 +123,20 @@ mod tests {
         let error = moved.check_restored(Restored::BeforeInitialization).unwrap_err();
         assert!(error.contains("the initial state of its parameters"), "{error}");
     }
+
+    /// The speed bound is ten times the approach speed, at either scale.
+    #[test]
+    fn the_speed_bound_is_ten_times_the_approach_speed() {
+        for scale in [crate::scale::FULL_SCALE, crate::scale::MODEL_7M] {
+            let mut ship = Kvlcc2Ship::with_parameters(crate::Parameters { scale, ..crate::Parameters::default() }).unwrap();
+            ship.initialize(0.0).unwrap();
+            let approach = ship.calculated.service_speed;
+            let at = Restored::Initialized { start_time: 0.0, time: 0.0 };
+            ship.state.surge_velocity = 9.99 * approach;
+            ship.check_restored(at).unwrap();
+            ship.state.surge_velocity = 10.01 * approach;
+            let error = ship.check_restored(at).unwrap_err();
+            assert!(error.contains("exceeds ten times the approach speed"), "{error}");
+        }
+    }
 }
