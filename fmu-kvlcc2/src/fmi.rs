@@ -229,6 +229,46 @@ mod tests {
         assert_eq!(Err(error), ship.check_step(1e7));
     }
 
+    /// Each output read through the layer is its definition on the state, in a
+    /// starboard turn through north (psi beyond 2 pi) in a JONSWAP sea.
+    #[test]
+    fn the_outputs_are_their_definitions_on_the_state() {
+        use std::f64::consts::TAU;
+        let mut ship = <Kvlcc2Ship as Model>::new();
+        ship.set_real(vr::INITIAL_HEADING, 6.2).unwrap();
+        ship.set_real(vr::SIGNIFICANT_WAVE_HEIGHT, 5.0).unwrap();
+        ship.set_integer(vr::WAVE_SPECTRUM, 2).unwrap();
+        Model::initialize(&mut ship, 0.0).unwrap();
+        ship.set_real(vr::RUDDER_COMMAND, 0.35).unwrap();
+        Model::step(&mut ship, 0.0, 100.0).unwrap();
+        let (s, c) = (*ship.state(), *ship.calculated());
+        assert!(s.heading > TAU && s.sway_velocity.abs() > 0.1 && s.wave_elevation_response.abs() > 1e-3, "{s:?}");
+        let wave_heading = c.wave_heading_gain * s.wave_elevation_response;
+        for (reference, expected) in [
+            (vr::LOW_FREQUENCY_HEADING, s.heading - TAU),
+            (vr::WAVE_HEADING, wave_heading),
+            (vr::HEADING, s.heading + wave_heading - TAU),
+            (vr::CONTINUOUS_HEADING, s.heading + wave_heading),
+            (vr::WAVE_YAW_ACCELERATION, c.wave_yaw_gain * s.wave_elevation_response),
+            (vr::WAVE_ELEVATION_RESPONSE, s.wave_elevation_response),
+            (vr::LOW_FREQUENCY_YAW_RATE, s.yaw_rate),
+            (vr::RUDDER_ANGLE, s.rudder_angle),
+            (vr::SURGE_VELOCITY, s.surge_velocity),
+            (vr::SWAY_VELOCITY, s.sway_velocity),
+            (vr::SPEED, s.surge_velocity.hypot(s.sway_velocity)),
+            (vr::DRIFT_ANGLE, (-s.sway_velocity).atan2(s.surge_velocity)),
+            (vr::NORTH_POSITION, s.north_position),
+            (vr::EAST_POSITION, s.east_position),
+        ] {
+            let value = ship.get_real(reference).unwrap();
+            assert!((value - expected).abs() <= 1e-12 * expected.abs(), "{reference}: {value} vs {expected}");
+        }
+        // The turn is to starboard with the bow inside it: r > 0, beta > 0, and the
+        // ship has moved from the origin.
+        assert!(s.yaw_rate > 0.0 && ship.get_real(vr::DRIFT_ANGLE).unwrap() > 0.0);
+        assert!(s.north_position.hypot(s.east_position) > 100.0);
+    }
+
     #[test]
     fn the_model_keeps_its_model_description() {
         // Every variable answered, defaults = XML start values, steps and serializes.
