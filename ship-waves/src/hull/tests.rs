@@ -65,9 +65,22 @@ fn the_jonswap_sea_has_harmonics_and_the_linear_model_none() {
 /// A hull for the seaway's own tests: x = (time integrated, integral of the forcing,
 /// y_w). The forcing is the noise (plus the rudder command) in the linear model's sea
 /// and y_w at the RK4 stages in the harmonic sea (Simpson's rule over the step), so
-/// the second state is what the hull was driven with.
+/// the second state is what the hull was driven with. Its speed along the waves rises
+/// by `rise` at each call (once a cell when stepped cell by cell).
 struct Integrator {
     speed: f64,
+    rise: f64,
+    calls: std::cell::Cell<u32>,
+}
+
+impl Integrator {
+    fn at(speed: f64) -> Self {
+        Self::accelerating(speed, 0.0)
+    }
+
+    fn accelerating(speed: f64, rise: f64) -> Self {
+        Self { speed, rise, calls: std::cell::Cell::new(0) }
+    }
 }
 
 impl Hull for Integrator {
@@ -81,7 +94,8 @@ impl Hull for Integrator {
         [t, f, x[2]]
     }
     fn along_wave_speed(&self, _: &[f64; 3], _: f64) -> f64 {
-        self.speed
+        self.calls.set(self.calls.get() + 1);
+        self.speed + self.rise * f64::from(self.calls.get())
     }
     fn wave_elevation_response(x: &[f64; 3]) -> f64 {
         x[2]
@@ -103,7 +117,7 @@ fn started(parameters: &SeaParameters, start_time: f64) -> (Seaway, [f64; 3]) {
 
 #[test]
 fn stepping_before_initialization_by_a_bad_step_or_into_a_non_finite_state_is_refused() {
-    let hull = Integrator { speed: 0.0 };
+    let hull = Integrator::at(0.0);
     let (mut fresh, _) = Seaway::new(&linear_sea());
     let mut x = [0.0; 3];
     let error = fresh.step(&hull, &mut x, 0.0, 0.01, 0.01).unwrap_err();
@@ -126,7 +140,7 @@ fn the_linear_sea_holds_one_noise_sample_n_0_1_over_dt_a_cell() {
     let mut generator = NormalGenerator::new(seed_from_integer(linear_sea().wave_seed));
     let draws: Vec<f64> = (0..101).map(|_| generator.next_standard_normal()).collect();
     let expected: f64 = draws[..100].iter().map(|z| z * dt.sqrt()).sum();
-    let hull = Integrator { speed: 0.0 };
+    let hull = Integrator::at(0.0);
     let (mut seaway, mut x) = started(&linear_sea(), 0.0);
     for _ in 0..100 {
         seaway.step(&hull, &mut x, 0.0, dt, dt).unwrap();
@@ -153,7 +167,7 @@ fn partitions() -> Vec<Vec<f64>> {
 #[test]
 fn any_partition_of_the_steps_crosses_the_same_cells_in_either_sea() {
     for parameters in [linear_sea(), SeaParameters { wave_spectrum: JONSWAP, ..linear_sea() }] {
-        let hull = Integrator { speed: 3.0 };
+        let hull = Integrator::at(3.0);
         let run = |steps: &[f64]| {
             let (mut seaway, mut x) = started(&parameters, 100.0);
             for &h in steps {
@@ -191,7 +205,7 @@ fn in_the_harmonic_sea_the_hull_is_driven_by_y_w_at_each_stage() {
     // a sum (sin phi_i(h) - sin phi_i(0)) / w_e,i at the along-wave speed.
     let jonswap = SeaParameters { wave_spectrum: JONSWAP, ..linear_sea() };
     let speed = 3.0;
-    let hull = Integrator { speed };
+    let hull = Integrator::at(speed);
     let (mut seaway, mut x) = started(&jonswap, 0.0);
     let sea = seaway.sea.clone().unwrap();
     let h = 0.01;
@@ -244,61 +258,26 @@ fn the_rate_and_the_peak_encounter_frequency_of_each_sea() {
     }
 }
 
-/// A hull for the resync test: its speed along the waves rises by 1e-5 m/s at each
-/// call (once a cell when stepped cell by cell), so the harmonic sea turns its
-/// rotations by the Taylor update between resyncs.
-struct Accelerating {
-    calls: std::cell::Cell<u32>,
-}
-
-impl Accelerating {
-    fn next_speed(&self) -> f64 {
-        self.calls.set(self.calls.get() + 1);
-        3.0 + 1e-5 * f64::from(self.calls.get())
-    }
-}
-
-impl Hull for Accelerating {
-    type State = [f64; 3];
-    fn runge_kutta_step(&self, x: &[f64; 3], rudder_command: f64, noise: f64, step: f64) -> [f64; 3] {
-        Integrator { speed: 0.0 }.runge_kutta_step(x, rudder_command, noise, step)
-    }
-    fn runge_kutta_step_in_sea(&self, x: &[f64; 3], rudder_command: f64, wave: WaveSamples, step: f64) -> [f64; 3] {
-        Integrator { speed: 0.0 }.runge_kutta_step_in_sea(x, rudder_command, wave, step)
-    }
-    fn along_wave_speed(&self, _: &[f64; 3], _: f64) -> f64 {
-        self.next_speed()
-    }
-    fn wave_elevation_response(x: &[f64; 3]) -> f64 {
-        x[2]
-    }
-    fn with_wave_elevation_response(x: [f64; 3], y_w: f64) -> [f64; 3] {
-        [x[0], x[1], y_w]
-    }
-    fn is_finite(x: &[f64; 3]) -> bool {
-        x.iter().all(|v| v.is_finite())
-    }
-}
-
 #[test]
 fn the_seaway_resyncs_the_harmonic_sea_on_every_cell_index_multiple_of_resync_cells() {
-    // Cell by cell for three resync periods and a bit, against the same sea advanced
+    // Cell by cell for three resync periods and a bit, the speed rising every cell (so
+    // the rotations take the Taylor update between resyncs), against the same sea advanced
     // directly under the documented rule (resync on k % RESYNC_CELLS == 0), bit for
     // bit; other rules give other bits, so the comparison sees the rule.
     let jonswap = SeaParameters { wave_spectrum: JONSWAP, wave_components: 50, ..linear_sea() };
     let dt = jonswap.internal_step_size;
     let cells = 3 * RESYNC_CELLS + 10;
-    let hull = Accelerating { calls: std::cell::Cell::new(0) };
+    let hull = Integrator::accelerating(3.0, 1e-5);
     let (mut seaway, mut x) = started(&jonswap, 0.0);
     for _ in 0..cells {
         seaway.step(&hull, &mut x, 0.0, dt, dt).unwrap();
     }
     assert_eq!(seaway.cell_index, cells);
     let advanced_under = |resync: &dyn Fn(u64) -> bool| {
-        let speeds = Accelerating { calls: std::cell::Cell::new(0) };
+        let speeds = Integrator::accelerating(3.0, 1e-5);
         let mut sea = jonswap.harmonic_sea().unwrap();
         for index in 0..cells {
-            sea.advance_full_cell(speeds.next_speed(), resync(index));
+            sea.advance_full_cell(speeds.along_wave_speed(&[0.0; 3], dt), resync(index));
         }
         sea
     };
