@@ -207,6 +207,13 @@ fn crossovers_and_bandwidth_match_a_dense_sweep() {
             })
             .fold(f64::MAX, f64::min);
         assert!((a.margins.phase_margin.value - pm).abs() < 1e-9, "{m:?}");
+        // L/(1+L) (eq. 38) against the state-space loop's, across the band and at the
+        // bandwidth, where its magnitude is 1/sqrt 2.
+        for w in [1e-3, 0.03, a.bandwidth, 3.0 * a.bandwidth] {
+            let (ours, theirs) = (m.complementary_sensitivity_at(w), l(w) / (l(w) + 1.0));
+            assert!((ours - theirs).norm() <= 1e-9 * theirs.norm(), "{m:?} at {w}: {ours} vs {theirs}");
+        }
+        assert_close(m.complementary_sensitivity_at(a.bandwidth).norm(), 0.5f64.sqrt(), 1e-9, "|T| at the bandwidth");
     }
 }
 
