@@ -290,3 +290,32 @@ fn eq_29_uses_0_09_rad_for_small_changes() {
     );
     assert!(max_control_bandwidth(0.1, 0.3, 0.0).is_finite());
 }
+
+/// The loop's numbers must be finite and > 0, but the ship gain, which may be negative
+/// (rudderDirection) and must be finite and non-zero; a refusal names the number.
+#[test]
+fn the_analysis_refuses_numbers_that_mean_nothing() {
+    let good = model(0.0702, 107.0, 0.05, 0.5, 0.00065);
+    good.check().unwrap();
+    LoopModel { ship_gain: -0.0702, ..good }.check().unwrap();
+    for bad in [0.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        let error = LoopModel { ship_gain: bad, ..good }.analyse().unwrap_err();
+        assert!(error.contains("ship gain must be finite and non-zero"), "{bad}: {error}");
+    }
+    type Edit = fn(&mut LoopModel, f64);
+    let edits: [(Edit, &str); 5] = [
+        (|m, v| m.ship_time_constant = v, "ship time constant"),
+        (|m, v| m.steering_time_constant = v, "steering time constant"),
+        (|m, v| m.control_bandwidth = v, "control bandwidth"),
+        (|m, v| m.observer_bandwidth = v, "observer bandwidth"),
+        (|m, v| m.control_gain = v, "control gain"),
+    ];
+    for (edit, name) in edits {
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            let mut m = good;
+            edit(&mut m, bad);
+            let error = m.check().unwrap_err();
+            assert!(error.contains(&format!("{name} must be finite and > 0")), "{name} {bad}: {error}");
+        }
+    }
+}
