@@ -105,7 +105,7 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 7 -->
-    <ScalarVariable name="waveYawAcceleration" valueReference="6" causality="output" variability="continuous" initial="calculated" description="Low-frequency wave yaw-acceleration disturbance w(t) = waveYawGain * y_w added to the yaw equation (the gain Froude-scaled to the chosen scale)">
+    <ScalarVariable name="waveYawAcceleration" valueReference="6" causality="output" variability="continuous" initial="calculated" description="Low-frequency wave yaw-acceleration disturbance w(t) = waveYawGain * y_w added to the yaw acceleration r' (the gain Froude-scaled to the chosen scale)">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- 8 -->

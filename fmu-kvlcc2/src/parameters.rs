@@ -95,8 +95,13 @@ pub fn geometry_of(p: &Parameters) -> ShipGeometry {
 /// RK4 must resolve the fastest time scale of the model: internalStepSize <= the
 /// steering time constant at the chosen scale and <= 1 / wp.
 pub fn check_step_size(p: &Parameters, c: &CalculatedParameters) -> Result<(), String> {
-    // 1 / wp is +inf in calm water, where peak_frequency returns +0.
-    let wave = 1.0 / c.waves.peak_frequency;
+    // Calm water has no wave time scale: wp is 0 there, and may be -0.0 in a restored
+    // state (equal to +0.0 for the calculated parameters' check), where 1 / wp is -inf.
+    let wave = if c.waves.peak_frequency > 0.0 {
+        1.0 / c.waves.peak_frequency
+    } else {
+        f64::INFINITY
+    };
     let shortest = c.steering_time_constant.min(wave);
     if p.internal_step_size <= shortest {
         Ok(())
@@ -205,6 +210,13 @@ mod tests {
         assert!(with_step(&rough, wave_period).is_ok());
         let error = with_step(&rough, wave_period * (1.0 + 1e-12)).unwrap_err();
         assert!(error.contains("internalStepSize"), "{error}");
+        // A restored calm state may hold wp = -0.0 (serde keeps the sign; it equals
+        // +0.0): still no wave time scale.
+        let mut restored = CalculatedParameters::of(&calm);
+        restored.waves.peak_frequency = -0.0;
+        assert_eq!(restored, CalculatedParameters::of(&calm));
+        let at_steering = Parameters { internal_step_size: steering, ..calm };
+        assert!(check_step_size(&at_steering, &restored).is_ok());
     }
 
     /// The masses of Table 1 made dimensional at each scale: m = rho nabla; mx, my =

@@ -310,7 +310,8 @@ mod tests {
         let beside = from_roots(&[1000.0, 1000.0 * (1.0 + 1e-9), -2.0]);
         let pair: Vec<_> = roots(&beside).into_iter().filter(|z| z.re > 0.0).collect();
         assert!(
-            pair.iter().all(|z| z.im.abs() > 1e-4 / z.norm() && z.im.abs() < 1e-4 * z.norm()),
+            pair.len() == 2
+                && pair.iter().all(|z| z.im.abs() > 1e-4 / z.norm() && z.im.abs() < 1e-4 * z.norm()),
             "the case needs a complex pair between the two bounds: {pair:?}"
         );
         let found = positive_sign_changes(&beside);

@@ -136,7 +136,7 @@ mod tests {
             ship.check_restored(at).unwrap();
             ship.state.surge_velocity = 10.01 * approach;
             let error = ship.check_restored(at).unwrap_err();
-            assert!(error.contains("exceeds ten times the approach speed"), "{error}");
+            assert!(error.starts_with("the speed ") && error.ends_with("exceeds ten times the approach speed"), "{error}");
         }
     }
 }

@@ -285,7 +285,7 @@ fn the_seaway_resyncs_the_harmonic_sea_on_every_cell_index_multiple_of_resync_ce
     let other_rules: [(&str, &dyn Fn(u64) -> bool); 3] = [
         ("never", &|_| false),
         ("in the first period only", &|k| k < RESYNC_CELLS),
-        ("on every other cell", &|k| k % RESYNC_CELLS != 0),
+        ("on every cell but the multiples", &|k| k % RESYNC_CELLS != 0),
     ];
     for (label, rule) in other_rules {
         assert_ne!(seaway.sea.as_ref(), Some(&advanced_under(rule)), "{label}");

@@ -319,3 +319,19 @@ fn the_analysis_refuses_numbers_that_mean_nothing() {
         }
     }
 }
+
+/// `loop_margins` takes any loop: one whose L is imaginary all along the axis (N even,
+/// D odd: L = (1 + s^2) / (s (2 + s^2))) never crosses the negative real axis, not even
+/// where L is 0 (w = 1) or infinite (w = sqrt 2); and a double integrator under a pure
+/// gain (L = 1/s^2) has its closed-loop poles on the axis (+-j): it is not stable, and
+/// has no gain margins.
+#[test]
+fn loop_margins_of_two_edge_loops() {
+    let imaginary = loop_margins(&[1.0, 0.0, 1.0], &[0.0, 2.0, 0.0, 1.0]).unwrap();
+    assert!(imaginary.stable, "{imaginary:?}");
+    assert!(imaginary.phase_crossovers.is_empty(), "{:?}", imaginary.phase_crossovers);
+    let double_integrator = loop_margins(&[1.0], &[0.0, 0.0, 1.0]).unwrap();
+    assert!(!double_integrator.stable, "{double_integrator:?}");
+    assert!(double_integrator.largest_pole_real_part.abs() < 1e-12);
+    assert_eq!((double_integrator.gain_margin, double_integrator.lower_gain_margin), (None, None));
+}
