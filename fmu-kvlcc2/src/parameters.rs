@@ -159,6 +159,11 @@ pub fn model(p: &Parameters, c: &CalculatedParameters) -> ManoeuvringModel {
 mod tests {
     use super::*;
 
+    /// Equal to rounding (1e-14 relative).
+    fn close(a: f64, b: f64) -> bool {
+        (a - b).abs() <= 1e-14 * b.abs()
+    }
+
     /// propellerSpeed > 0 is the propeller speed in use; 0 (the default) asks for the
     /// self-propulsion point of the chosen scale.
     #[test]
@@ -183,7 +188,6 @@ mod tests {
         let lambda = 320.0 / m.length;
         assert_eq!(f.length, 320.0);
         assert!(full.wave_heading_gain != 0.0 && full.wave_yaw_gain != 0.0 && lambda > 40.0);
-        let close = |a: f64, b: f64| (a - b).abs() <= 1e-14 * b.abs();
         assert!(close(m.wave_heading_gain, full.wave_heading_gain * lambda));
         assert!(close(m.wave_yaw_gain, full.wave_yaw_gain * lambda * lambda));
         assert!(close(m.rudder_rate_limit, full.rudder_rate_limit * lambda.sqrt()));
@@ -228,7 +232,6 @@ mod tests {
             let p = Parameters { scale, ..Parameters::default() };
             let (model, g) = (model(&p, &CalculatedParameters::of(&p)), geometry_of(&p));
             let (l, half_rho_d) = (g.length, 0.5 * g.water_density * g.draft);
-            let close = |a: f64, b: f64| (a - b).abs() <= 1e-14 * b.abs();
             let mass = g.water_density * g.displacement;
             assert!(close(model.mass, mass));
             assert!(close(model.added_mass_x, KVLCC2.added_mass_x * half_rho_d * l * l));

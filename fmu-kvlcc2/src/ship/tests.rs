@@ -2,15 +2,15 @@ use super::*;
 use crate::parameters::{Parameters, JONSWAP};
 use crate::scale::MODEL_7M;
 
-fn sea(spectrum: i32) -> Kvlcc2Ship {
-    let mut ship = Kvlcc2Ship::with_parameters(Parameters {
-        significant_wave_height: 7.0,
-        wave_spectrum: spectrum,
-        ..Parameters::default()
-    })
-    .unwrap();
+/// A ship of these parameters, initialized at 0.
+fn initialized(parameters: Parameters) -> Kvlcc2Ship {
+    let mut ship = Kvlcc2Ship::with_parameters(parameters).unwrap();
     ship.initialize(0.0).unwrap();
     ship
+}
+
+fn sea(spectrum: i32) -> Kvlcc2Ship {
+    initialized(Parameters { significant_wave_height: 7.0, wave_spectrum: spectrum, ..Parameters::default() })
 }
 
 /// As NomotoShip: any communication step that is a multiple of internalStepSize gives
@@ -223,13 +223,7 @@ fn the_clock_counts_from_the_start_time() {
 #[test]
 fn the_ship_starts_on_its_initial_heading_at_the_service_speed() {
     for spectrum in [parameters::LINEAR_MODEL, JONSWAP] {
-        let mut ship = Kvlcc2Ship::with_parameters(Parameters {
-            initial_heading: 2.5,
-            wave_spectrum: spectrum,
-            ..Parameters::default()
-        })
-        .unwrap();
-        ship.initialize(0.0).unwrap();
+        let ship = initialized(Parameters { initial_heading: 2.5, wave_spectrum: spectrum, ..Parameters::default() });
         let s = *ship.state();
         assert_eq!(s.heading, 2.5);
         assert_eq!(ship.low_frequency_heading(), 2.5);
