@@ -116,6 +116,16 @@ impl WaveLoopAnalysis {
     }
 }
 
+/// The sweep's frequencies: `GRID_PER_DECADE` a decade, log-spaced, from
+/// `LOWEST_FREQUENCY` to `HIGHEST_FREQUENCY`.
+pub fn frequency_grid() -> Vec<f64> {
+    let decades = (HIGHEST_FREQUENCY / LOWEST_FREQUENCY).log10();
+    let points = (decades * GRID_PER_DECADE as f64).ceil() as usize;
+    (0..=points)
+        .map(|i| LOWEST_FREQUENCY * 10f64.powf(decades * i as f64 / points as f64))
+        .collect()
+}
+
 /// The observer's continuous model (A, B) of the module comment.
 struct ObserverModel {
     a: DMatrix<f64>,
@@ -213,11 +223,10 @@ impl WaveLoop {
         (l.re.is_finite() && l.im.is_finite()).then_some(l)
     }
 
-    /// The closed loop's state matrix with the actuator gain multiplied by
-    /// `actuator_factor`: x = (r, psi, delta, q1, q2 (the computed low-pass), the
-    /// observer's 7 states), ship T r' = K delta - r, psi' = r; actuator
-    /// delta' = a (factor delta_d - delta).
-    pub fn closed_loop_matrix(&self, gain: &DVector<f64>, actuator_factor: f64) -> DMatrix<f64> {
+    /// The closed loop's state matrix: x = (r, psi, delta, q1, q2 (the computed
+    /// low-pass), the observer's 7 states), ship T r' = K delta - r, psi' = r;
+    /// actuator delta' = a (delta_d - delta).
+    pub fn closed_loop_matrix(&self, gain: &DVector<f64>) -> DMatrix<f64> {
         let (k, t, a) = (self.ship_gain, self.ship_time_constant, self.actuator_bandwidth());
         let wf = MEASUREMENT_LOW_PASS;
         let model = self.observer_model();
@@ -229,7 +238,7 @@ impl WaveLoop {
         m[(1, 0)] = 1.0;
         m[(2, 2)] = -a;
         for j in 0..STATES {
-            m[(2, X + j)] = -a * actuator_factor * law[j];
+            m[(2, X + j)] = -a * law[j];
         }
         m[(3, 4)] = 1.0;
         m[(4, 3)] = -wf * wf;
@@ -278,11 +287,8 @@ impl WaveLoop {
             self.open_loop_at(&gain, w)
                 .ok_or_else(|| format!("wave loop analysis: L(jw) not computable at {w} rad/s"))
         };
-        let decades = (HIGHEST_FREQUENCY / LOWEST_FREQUENCY).log10();
-        let points = (decades * GRID_PER_DECADE as f64).ceil() as usize;
-        let grid: Vec<f64> = (0..=points)
-            .map(|i| LOWEST_FREQUENCY * 10f64.powf(decades * i as f64 / points as f64))
-            .collect();
+        let grid = frequency_grid();
+        let points = grid.len() - 1;
         let values = grid.iter().map(|&w| l(w)).collect::<Result<Vec<_>, _>>()?;
         // Sign changes of g(L) between grid points, refined by bisection.
         let crossings = |g: &dyn Fn(Complex<f64>) -> f64| -> Result<Vec<f64>, String> {
@@ -322,7 +328,7 @@ impl WaveLoop {
             .min_by(|a, b| a.value.total_cmp(&b.value))
             .ok_or("wave loop analysis: |L| never crosses 1")?;
 
-        let poles = self.closed_loop_matrix(&gain, 1.0).complex_eigenvalues();
+        let poles = self.closed_loop_matrix(&gain).complex_eigenvalues();
         let largest_pole_real_part = poles.iter().map(|p| p.re).fold(f64::NEG_INFINITY, f64::max);
         if !largest_pole_real_part.is_finite() {
             return Err("wave loop analysis: the closed-loop poles are not finite".into());

@@ -11,6 +11,8 @@ use crate::design::implemented_loop::ImplementedLoop;
 use crate::design::loop_analysis::LoopModel;
 use crate::parameters::SteeringMode;
 
+mod numerics;
+
 /// Table 5: (K, T) of the nine loading conditions (fmu-ship/src/loading.rs).
 const LOADING: [(f64, f64); 9] = [
     (0.1385, 166.191),
@@ -50,12 +52,20 @@ fn cases() -> Vec<WaveLoop> {
     }
     let full = LOADING[8];
     // A faster law, a slow actuator, b0 three times too large (three gain
-    // crossovers, an upper gain margin), the ship 4 x K (unstable), a low sea.
+    // crossovers, an upper gain margin), the ship 4 x K (unstable), a low sea, and a
+    // conditionally stable loop (a faster law, the actuator 20 times slower, b0 = K/T,
+    // economy wo, a low sea: a lower gain margin).
     cases.push(WaveLoop { control_bandwidth: 0.1, ..default_loop(full, 0.1, 0.6) });
     cases.push(WaveLoop { servo_gain: 1.0, ..default_loop(full, 0.1, 0.6) });
     cases.push(WaveLoop { control_gain: 0.002, ..default_loop(full, 0.1, 0.6) });
     cases.push(WaveLoop { ship_gain: 4.0 * full.0, control_gain: full.0 / full.1, ..default_loop(full, 0.1, 0.6) });
     cases.push(WaveLoop { control_bandwidth: 0.08, ..default_loop(full, 0.15, 0.3) });
+    cases.push(WaveLoop {
+        control_bandwidth: 0.08,
+        servo_gain: 1.0,
+        control_gain: full.0 / full.1,
+        ..default_loop(full, 0.05, 0.3)
+    });
     cases
 }
 
@@ -212,7 +222,7 @@ fn the_phase_margin_is_that_of_a_direct_frequency_sweep() {
 /// from 1e-3 to 1e3 times the gain on that side.
 #[test]
 fn the_gain_margins_bound_the_stable_actuator_gains() {
-    let mut bounded = 0;
+    let (mut upper, mut lower) = (0, 0);
     for m in cases() {
         let gain = m.observer_gain().unwrap();
         let a = m.analyse().unwrap();
@@ -223,20 +233,20 @@ fn the_gain_margins_bound_the_stable_actuator_gains() {
         }
         match a.margins.gain_margin {
             Some(g) => {
-                bounded += 1;
+                upper += 1;
                 assert!(stable(g.value * 0.98) && !stable(g.value * 1.02), "{m:?}: {}", figures(&a));
             }
             None => assert!((1..=30).all(|i| stable(10f64.powf(0.1 * i as f64))), "{m:?}: {}", figures(&a)),
         }
         match a.margins.lower_gain_margin {
             Some(g) => {
-                bounded += 1;
+                lower += 1;
                 assert!(stable(g.value * 1.02) && !stable(g.value * 0.98), "{m:?}: {}", figures(&a));
             }
             None => assert!((1..=30).all(|i| stable(10f64.powf(-0.1 * i as f64))), "{m:?}: {}", figures(&a)),
         }
     }
-    assert!(bounded >= 1, "no case with a finite gain margin");
+    assert!(upper >= 1 && lower >= 1, "cases with an upper gain margin: {upper}, with a lower: {lower}");
 }
 
 /// "The filter adds phase lag at crossover": with the same gains and the same LF
@@ -302,37 +312,6 @@ fn the_nine_loading_conditions_are_stable_in_every_mode() {
                 assert!(a.margins.phase_margin.value > 30f64.to_radians(), "LC {}: {}", i + 1, figures(&a));
             }
         }
-    }
-}
-
-#[test]
-fn bad_numbers_are_errors_not_panics() {
-    let base = default_loop(LOADING[8], 0.1, 0.6);
-    for bad in [f64::NAN, f64::INFINITY, 0.0, -1.0] {
-        for m in [
-            WaveLoop { ship_time_constant: bad, ..base },
-            WaveLoop { control_bandwidth: bad, ..base },
-            WaveLoop { control_gain: bad, ..base },
-            WaveLoop { observer_bandwidth: bad, ..base },
-            WaveLoop { wave_frequency: bad, ..base },
-            WaveLoop { servo_rate_limit: bad, ..base },
-            WaveLoop { servo_gain: bad, ..base },
-        ] {
-            assert!(m.analyse().is_err(), "{m:?}");
-        }
-    }
-    assert!(WaveLoop { ship_gain: 0.0, ..base }.analyse().is_err());
-    assert!(WaveLoop { ship_gain: f64::NAN, ..base }.analyse().is_err());
-    // Extreme but valid numbers: an answer or an error, never a panic.
-    for m in [
-        WaveLoop { control_gain: 1e-9, ..base },
-        WaveLoop { control_bandwidth: 10.0, observer_bandwidth: 100.0, ..base },
-        WaveLoop { wave_frequency: 0.12, ..base },
-        WaveLoop { wave_frequency: 0.1, observer_bandwidth: 0.1, ..base },
-        WaveLoop { ship_gain: -10.0, ship_time_constant: 1e5, ..base },
-        WaveLoop { servo_rate_limit: 1.0, servo_gain: 1e4, ..base },
-    ] {
-        let _ = m.analyse();
     }
 }
 
