@@ -261,3 +261,142 @@ pub fn alter_every_field(s: &mut crate::Slave, good: &[u8], step: f64) -> Altera
     }
     found
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::{json, Value};
+
+    fn sample() -> Value {
+        json!({"time": 2.5, "n": 7, "list": [1.5, 2], "s": {"x": -3.0}, "name": "a"})
+    }
+
+    /// A frame as the layer writes one (12 bytes of header, the GUID's length and
+    /// bytes, the payload's length and bytes, a checksum); only its layout matters here.
+    fn frame(payload: &Value) -> Vec<u8> {
+        let mut bytes = vec![7u8; 12];
+        bytes.extend_from_slice(&3u32.to_le_bytes());
+        bytes.extend_from_slice(b"abc");
+        let json = serde_json::to_vec(payload).unwrap();
+        bytes.extend_from_slice(&(json.len() as u64).to_le_bytes());
+        bytes.extend_from_slice(&json);
+        bytes.extend_from_slice(&[0u8; 8]);
+        bytes
+    }
+
+    #[test]
+    fn an_edited_frame_carries_the_edited_payload_and_the_same_header() {
+        let bytes = frame(&sample());
+        assert_eq!(payload(&bytes), sample());
+        let edited = edited(&bytes, |json| json["n"] = json!(8));
+        let mut expected = sample();
+        expected["n"] = json!(8);
+        assert_eq!(payload(&edited), expected);
+        assert_eq!(edited[..19], bytes[..19]);
+        assert_eq!(with_payload(&bytes, &expected), edited);
+    }
+
+    #[test]
+    fn pointers_name_every_field_and_item_and_the_root() {
+        let mut all = Vec::new();
+        pointers(&sample(), String::new(), &mut all);
+        all.sort();
+        assert_eq!(all, ["", "/list", "/list/0", "/list/1", "/n", "/name", "/s", "/s/x", "/time"]);
+    }
+
+    #[test]
+    fn each_alteration_does_what_it_says() {
+        let json = sample();
+        let at = |pointer: &str, alteration| alter(&json, pointer, alteration).map(|v| v.pointer(pointer).cloned());
+        assert_eq!(at("/n", Alteration::Negated), Some(Some(json!(-7))));
+        assert_eq!(at("/time", Alteration::Negated), Some(Some(json!(-2.5))));
+        assert_eq!(at("/name", Alteration::Negated), None);
+        assert_eq!(at("/s", Alteration::TimesTenToThe(30)), None);
+        // Integers scale by at most 10^18, saturating; by 10^-k they become Reals.
+        assert_eq!(at("/n", Alteration::TimesTenToThe(2)), Some(Some(json!(700))));
+        assert_eq!(at("/n", Alteration::TimesTenToThe(300)), Some(Some(json!(7_000_000_000_000_000_000i64))));
+        assert_eq!(alter(&json!({"n": 10}), "/n", Alteration::TimesTenToThe(19)), Some(json!({"n": i64::MAX})));
+        let real = |pointer: &str, k| at(pointer, Alteration::TimesTenToThe(k)).unwrap().unwrap().as_f64().unwrap();
+        assert!((real("/n", -300) / 7e-300 - 1.0).abs() < 1e-14);
+        // Reals scale, and where they would overflow they become the largest finite.
+        assert!((real("/time", 30) / 2.5e30 - 1.0).abs() < 1e-14);
+        assert!((real("/s/x", -30) / -3e-30 - 1.0).abs() < 1e-14);
+        assert_eq!(at("/s/x", Alteration::TimesTenToThe(308)), Some(Some(json!(f64::MIN))));
+        assert_eq!(at("/time", Alteration::TimesTenToThe(308)), Some(Some(json!(f64::MAX))));
+        assert_eq!(at("/s", Alteration::Zero), Some(Some(json!(0))));
+        assert_eq!(at("/name", Alteration::Null), Some(Some(Value::Null)));
+        assert_eq!(at("/time", Alteration::AllZeroList), Some(Some(json!([0, 0, 0, 0]))));
+        let minimum = json!({"n": i64::MIN});
+        assert_eq!(alter(&minimum, "/n", Alteration::Negated), Some(json!({"n": i64::MAX})));
+        // The rest of the payload is untouched.
+        let mut expected = sample();
+        expected["time"] = json!(0);
+        assert_eq!(alter(&json, "/time", Alteration::Zero), Some(expected));
+    }
+
+    #[test]
+    fn a_removal_takes_out_one_field_or_item_or_nothing() {
+        let json = sample();
+        let mut expected = sample();
+        expected["s"] = json!({});
+        assert_eq!(alter(&json, "/s/x", Alteration::Removed), Some(expected));
+        let mut expected = sample();
+        expected["list"] = json!([2]);
+        assert_eq!(alter(&json, "/list/0", Alteration::Removed), Some(expected));
+        let mut expected = sample();
+        expected["list"] = json!([1.5]);
+        assert_eq!(alter(&json, "/list/1", Alteration::Removed), Some(expected));
+        for pointer in ["", "/list/2", "/list/x", "/name/z", "/missing", "/nowhere/x"] {
+            assert_eq!(alter(&json, pointer, Alteration::Removed), None, "{pointer}");
+        }
+    }
+
+    /// The random edit of the fuzz test: over many draws, each kind its comment names
+    /// (a field removed, a sign changed, an exponent changed either way, a number
+    /// replaced by another, a field replaced by a non-number) occurs, and every draw
+    /// changes one field of the sample at most (with what is inside it; the root is a
+    /// field too).
+    #[test]
+    fn a_random_edit_is_of_every_kind() {
+        let mut rng = Rng::new(2);
+        let original = sample();
+        let mut all = Vec::new();
+        pointers(&original, String::new(), &mut all);
+        let mut kinds = [0usize; 6];
+        for _ in 0..3000 {
+            let mut json = original.clone();
+            alter_a_field(&mut rng, &mut json);
+            let changed: Vec<&String> = all
+                .iter()
+                .filter(|p| json.pointer(p) != original.pointer(p))
+                .collect();
+            // The edited field: the deepest changed pointer that every changed pointer
+            // is inside of or contains (its ancestors change with it).
+            let within = |q: &str, p: &str| q == p || q.starts_with(&format!("{p}/"));
+            let Some(pointer) = changed
+                .iter()
+                .filter(|p| changed.iter().all(|q| within(q, p) || within(p, q)))
+                .max_by_key(|p| p.len())
+            else {
+                continue;
+            };
+            let (old, new) = (original.pointer(pointer).unwrap(), json.pointer(pointer));
+            let same_shape = |a: &Value, b: &Value| match (a, b) {
+                (Value::Object(x), Value::Object(y)) => x.len() == y.len(),
+                (Value::Array(x), Value::Array(y)) => x.len() == y.len(),
+                _ => false,
+            };
+            assert!(!new.is_some_and(|new| same_shape(old, new)), "two fields edited: {json} from {original}");
+            let kind = match (old.as_f64(), new.and_then(Value::as_f64)) {
+                _ if new.is_none() => 0,
+                (Some(x), Some(y)) if y == -x => 1,
+                (Some(x), Some(y)) if y.abs() > 1e9 * x.abs() => 2,
+                (Some(x), Some(y)) if y.abs() < 1e-9 * x.abs() && y != 0.0 => 3,
+                (_, Some(_)) => 4,
+                _ => 5,
+            };
+            kinds[kind] += 1;
+        }
+        assert!(kinds.iter().all(|&k| k > 30), "removed, negated, larger, smaller, a number, a non-number: {kinds:?}");
+    }
+}

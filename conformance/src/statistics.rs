@@ -88,4 +88,65 @@ mod tests {
         let c = window(&louder, 1.0, 10);
         assert!(!a.standard_deviation.agrees_with(&c.standard_deviation, 4.0), "{a:?} {c:?}");
     }
+
+    /// Two estimates 10 apart with errors 3 and 4 (combined 5, exactly): 2 standard
+    /// errors apart, which is within 2 sigmas and not within 1.9.
+    #[test]
+    fn estimates_agree_within_their_combined_error() {
+        let a = Estimate { value: 0.0, error: 3.0 };
+        let b = Estimate { value: 10.0, error: 4.0 };
+        assert!(a.agrees_with(&b, 2.0) && b.agrees_with(&a, 2.0));
+        assert!(!a.agrees_with(&b, 1.9) && !b.agrees_with(&a, 1.9));
+        assert_eq!(a.z_score(&b), -2.0);
+        assert_eq!(b.z_score(&a), 2.0);
+    }
+
+    /// The batch mean of 1, 2, 3, 4: 2.5, standard error sqrt(var / n) with the
+    /// sample variance (n - 1 = 3): sqrt(5/3 / 4).
+    #[test]
+    fn a_batch_has_the_sample_mean_and_standard_error() {
+        let e = batch(&[1.0, 2.0, 3.0, 4.0]);
+        assert_eq!(e.value, 2.5);
+        assert!((e.error - (5.0f64 / 12.0).sqrt()).abs() < 1e-15, "{e:?}");
+    }
+
+    /// A staircase -1, 0, 1, 0 repeated (0.5 s a sample): one up-crossing of its mean
+    /// 0 in each 2 s (at -1 -> 0; 0 -> 1 starts at the level, not below it), each
+    /// block's deviation sqrt(20/39) (10 periods of 40 samples, n - 1 = 39), the same
+    /// in every block, so every standard error is 0.
+    #[test]
+    fn a_staircase_has_its_period_deviation_and_extremes() {
+        let samples: Vec<f64> = (0..400).map(|i| [-1.0, 0.0, 1.0, 0.0][i % 4]).collect();
+        let w = window(&samples, 0.5, 10);
+        assert_eq!(w.mean.value, 0.0);
+        assert_eq!(w.mean.error, 0.0);
+        assert!((w.standard_deviation.value - (20.0f64 / 39.0).sqrt()).abs() < 1e-15, "{w:?}");
+        assert!(w.standard_deviation.error < 1e-15);
+        assert_eq!(w.up_crossing_period.value, 2.0);
+        assert_eq!(w.up_crossing_period.error, 0.0);
+        assert_eq!((w.minimum, w.maximum), (-1.0, 1.0));
+        // The smallest window allowed: two blocks of two samples.
+        let two = window(&[-1.0, 1.0, -1.0, 1.0], 1.0, 2);
+        assert_eq!(two.up_crossing_period.value, 2.0);
+    }
+
+    /// A window without a crossing counts one, so its period is the block's length.
+    #[test]
+    fn a_block_without_a_crossing_has_its_length_as_period() {
+        let ramp: Vec<f64> = (0..40).map(|i| if i < 20 { 1.0 } else { -1.0 }).collect();
+        let w = window(&ramp, 0.25, 2);
+        assert_eq!(w.up_crossing_period.value, 5.0);
+    }
+
+    #[test]
+    #[should_panic]
+    fn one_block_is_refused() {
+        window(&[1.0, 2.0, 3.0, 4.0], 1.0, 1);
+    }
+
+    #[test]
+    #[should_panic]
+    fn fewer_than_two_samples_a_block_are_refused() {
+        window(&[1.0, 2.0, 3.0], 1.0, 2);
+    }
 }
