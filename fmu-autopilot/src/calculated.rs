@@ -8,7 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::design::auto_tune::{auto_tune, Gains, Request};
+use crate::design::auto_tune::{auto_tune, failed_margins, instability, Gains, Request};
 use crate::design::implemented_loop::{ImplementedAnalysis, ImplementedLoop};
 use crate::design::sampling_bound::{stable_when_sampled, stable_when_sampled_with, warning, warning_with, WAVE_FILTER_DELAY_SAMPLES};
 use crate::design::loop_analysis::{max_control_bandwidth, Analysis, LoopModel};
@@ -205,28 +205,9 @@ fn check_wave_loop(model: &WaveLoop, analysis: &Result<WaveLoopAnalysis, String>
     let m = &a.margins;
     let mut failed = Vec::new();
     if !m.stable {
-        failed.push(format!(
-            "the closed loop is unstable (a pole at real part {:.3e} 1/s)",
-            m.largest_pole_real_part
-        ));
+        failed.push(instability(m));
     } else {
-        if m.phase_margin.value < tuning.minimum_phase_margin {
-            failed.push(format!(
-                "phase margin {:.2} deg < minimumPhaseMargin {:.2} deg",
-                m.phase_margin.value.to_degrees(),
-                tuning.minimum_phase_margin.to_degrees()
-            ));
-        }
-        if let Some(g) = m.gain_margin.filter(|g| g.value < tuning.minimum_gain_margin) {
-            failed.push(format!("gain margin {:.3} < minimumGainMargin {}", g.value, tuning.minimum_gain_margin));
-        }
-        if let Some(g) = m.lower_gain_margin.filter(|g| g.value * tuning.minimum_gain_margin > 1.0) {
-            failed.push(format!(
-                "lower gain margin {:.3} > 1/minimumGainMargin {:.3}",
-                g.value,
-                1.0 / tuning.minimum_gain_margin
-            ));
-        }
+        failed.extend(failed_margins(m, tuning));
     }
     if failed.is_empty() {
         Ok(())
@@ -243,153 +224,4 @@ fn check_wave_loop(model: &WaveLoop, analysis: &Result<WaveLoopAnalysis, String>
 
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::parameters::SteeringMode;
-    use crate::sampled::wave_frequency::INITIAL_FREQUENCY;
-
-    fn tuned(ship: (f64, f64), convergence_time: f64) -> Parameters {
-        Parameters {
-            ship_gain: ship.0,
-            ship_time_constant: ship.1,
-            auto_tune: true,
-            convergence_time,
-            ..Parameters::default()
-        }
-    }
-
-    /// Full load, the paper's gains: the wave loop's figures for the steering mode and
-    /// waveFrequency (or the estimator's starting value), none with the filter off.
-    #[test]
-    fn the_wave_loop_is_analysed_for_the_mode_and_frequency_in_use() {
-        let c = CalculatedParameters::new(&Parameters::default()).unwrap();
-        assert_eq!(c.wave_loop.wave_frequency, INITIAL_FREQUENCY);
-        let expected = wave_loop_model(&Parameters::default(), &c.gains).analyse().unwrap();
-        assert_eq!(c.wave_loop, expected);
-        assert_eq!(expected.wave_frequency, INITIAL_FREQUENCY);
-        let precise = Parameters { steering_mode: SteeringMode::Precise as i32, wave_frequency: 0.475, ..Parameters::default() };
-        let p = CalculatedParameters::new(&precise).unwrap();
-        assert_eq!(p.wave_loop.wave_frequency, 0.475);
-        assert_ne!(p.wave_loop.margins.phase_margin, c.wave_loop.margins.phase_margin);
-        // rudderDirection -1 with a hull K < 0 is the same loop.
-        let mirrored = CalculatedParameters::new(
-            &Parameters { rudder_direction: -1, ship_gain: -0.0702, ..Parameters::default() },
-        )
-        .unwrap();
-        assert_eq!(mirrored.wave_loop, c.wave_loop);
-        let off = CalculatedParameters::new(&Parameters { wave_filter: false, ..Parameters::default() }).unwrap();
-        assert_eq!(off.wave_loop, WaveLoopAnalysis::not_computed());
-    }
-
-    /// With autoTune, the parameters in use are the given ones with autoTune's five
-    /// gains in place of theirs; without, the given ones.
-    #[test]
-    fn the_tuned_gains_replace_exactly_the_five_gains() {
-        let given = tuned((0.0702, 377.0), 100.0);
-        let c = CalculatedParameters::new(&given).unwrap();
-        let g = &c.gains;
-        let in_use = c.apply(&given);
-        assert_eq!(
-            [in_use.observer_bandwidth, in_use.control_bandwidth, in_use.control_gain, in_use.servo_rate_limit, in_use.servo_gain],
-            [g.observer_bandwidth, g.control_bandwidth, g.control_gain, g.servo_rate_limit, g.servo_gain]
-        );
-        for (gain, given) in [
-            (g.observer_bandwidth, given.observer_bandwidth),
-            (g.control_bandwidth, given.control_bandwidth),
-            (g.control_gain, given.control_gain),
-            (g.servo_rate_limit, given.servo_rate_limit),
-            (g.servo_gain, given.servo_gain),
-        ] {
-            assert_ne!(gain, given, "autoTune chose another value than the default");
-        }
-        let back = Parameters { observer_bandwidth: given.observer_bandwidth, control_bandwidth: given.control_bandwidth, control_gain: given.control_gain, servo_rate_limit: given.servo_rate_limit, servo_gain: given.servo_gain, ..in_use };
-        assert_eq!(back, given);
-        let plain = CalculatedParameters::new(&Parameters::default()).unwrap();
-        assert_eq!(plain.apply(&Parameters::default()), Parameters::default());
-    }
-
-    /// Each loop's sampled stability is its own sampling bound; the loop as implemented
-    /// needs both break points within theirs, so between the two bounds it is not
-    /// stable although one of them is.
-    #[test]
-    fn the_loops_are_stable_when_sampled_within_their_own_bounds() {
-        use crate::design::sampling_bound::{largest_sample_period, largest_sample_period_with};
-        let c = CalculatedParameters::new(&Parameters::default()).unwrap();
-        let [demand, heading] = [&c.implemented.at_rudder_demand, &c.implemented.at_heading].map(largest_sample_period);
-        let (low, high) = (demand.min(heading), demand.max(heading));
-        assert!(low < 0.95 * high, "the break points' bounds {demand} and {heading} s");
-        let between = 0.5 * (low + high);
-        assert!(!c.stable_when_sampled(between).implemented_loop);
-        assert!(c.stable_when_sampled(0.99 * low).implemented_loop);
-        assert!(!c.stable_when_sampled(high).implemented_loop);
-        let paper = largest_sample_period(&c.analysis.margins);
-        let wave = largest_sample_period_with(&c.wave_loop.margins, WAVE_FILTER_DELAY_SAMPLES);
-        for h in [0.99 * paper, paper, 0.99 * wave, wave] {
-            let stability = c.stable_when_sampled(h);
-            assert_eq!(stability.paper_loop, h < paper, "{h}");
-            assert_eq!(stability.wave_loop, h < wave, "{h}");
-        }
-    }
-
-    /// autoTune designs on the paper's loop; its gains keep the wave loop within the
-    /// constraints for the nine loading conditions (as nominal ships), in every mode,
-    /// at the starting and at a low wave frequency: with the filter on it tunes
-    /// whatever it tunes with the filter off, to the same gains.
-    #[test]
-    fn auto_tune_gains_keep_the_wave_loop_within_the_constraints() {
-        const LOADING: [(f64, f64); 9] = [
-            (0.1385, 166.191),
-            (0.1663, 202.6424),
-            (0.412, 525.1182),
-            (0.4359, 616.5128),
-            (0.2285, 343.1596),
-            (0.1567, 248.712),
-            (0.1258, 215.5702),
-            (0.1033, 185.6271),
-            (0.0702, 141.6738),
-        ];
-        let mut tuned_count = 0;
-        for ship in LOADING {
-            for convergence_time in [100.0, 200.0, 400.0] {
-                let tuning = tuned(ship, convergence_time);
-                let off = CalculatedParameters::new(&Parameters { wave_filter: false, ..tuning.clone() });
-                for mode in [SteeringMode::Economy, SteeringMode::Normal, SteeringMode::Precise] {
-                    for wave_frequency in [0.0, 0.3] {
-                        let parameters = Parameters { steering_mode: mode as i32, wave_frequency, ..tuning.clone() };
-                        let on = CalculatedParameters::new(&parameters);
-                        match (&off, &on) {
-                            (Ok(off), Ok(on)) => {
-                                assert_eq!(off.gains, on.gains);
-                                let m = &on.wave_loop.margins;
-                                assert!(m.stable && m.phase_margin.value >= tuning.minimum_phase_margin);
-                                tuned_count += 1;
-                            }
-                            (Err(a), Err(b)) => assert_eq!(a, b),
-                            _ => panic!("{ship:?} {convergence_time} {mode:?}: {off:?} vs {on:?}"),
-                        }
-                    }
-                }
-            }
-        }
-        assert!(tuned_count >= 6 * 9, "{tuned_count}");
-    }
-
-    /// The wave loop check names the loop and the constraint it breaks.
-    #[test]
-    fn a_wave_loop_outside_the_constraints_fails_auto_tune_naming_it() {
-        let c = CalculatedParameters::new(&Parameters::default()).unwrap();
-        let model = wave_loop_model(&Parameters::default(), &c.gains);
-        let pm = c.wave_loop.margins.phase_margin.value;
-        let strict = Parameters { minimum_phase_margin: pm + 0.01, ..Parameters::default() };
-        let error = check_wave_loop(&model, &Ok(c.wave_loop.clone()), &strict).unwrap_err();
-        assert!(error.starts_with("autoTune: ") && error.contains("wave filter") && error.contains("minimumPhaseMargin"), "{error}");
-        let loose = Parameters { minimum_phase_margin: pm - 0.01, ..Parameters::default() };
-        check_wave_loop(&model, &Ok(c.wave_loop.clone()), &loose).unwrap();
-        // The ship 4 x the gain b0 expects: unstable.
-        let unstable = WaveLoop { ship_gain: 4.0 * model.ship_gain, control_gain: model.ship_gain / model.ship_time_constant, ..model };
-        let error = check_wave_loop(&unstable, &unstable.analyse(), &loose).unwrap_err();
-        assert!(error.contains("unstable"), "{error}");
-        let error = check_wave_loop(&model, &Err("wave loop analysis: x".into()), &loose).unwrap_err();
-        assert!(error.starts_with("autoTune: wave loop analysis"), "{error}");
-    }
-}
+mod tests;

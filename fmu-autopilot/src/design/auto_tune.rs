@@ -20,7 +20,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::design::loop_analysis::{max_control_bandwidth, Analysis, LoopModel};
+use crate::design::loop_analysis::{max_control_bandwidth, Analysis, LoopMargins, LoopModel};
 use crate::parameters::Parameters;
 
 /// The largest observer bandwidth searched [rad/s] (the max of observerBandwidth).
@@ -62,10 +62,7 @@ impl Request<'_> {
         let t = self.parameters;
         let mut failed = Vec::new();
         if !analysis.margins.stable {
-            failed.push(format!(
-                "the closed loop is unstable (a pole at real part {:.3e} 1/s)",
-                analysis.margins.largest_pole_real_part
-            ));
+            failed.push(instability(&analysis.margins));
         }
         if analysis.bandwidth >= t.wave_band_edge {
             failed.push(format!(
@@ -73,34 +70,7 @@ impl Request<'_> {
                 analysis.bandwidth, t.wave_band_edge
             ));
         }
-        if let Some(m) = analysis
-            .margins
-            .gain_margin
-            .filter(|m| m.value < t.minimum_gain_margin)
-        {
-            failed.push(format!(
-                "gain margin {:.3} < minimumGainMargin {}",
-                m.value, t.minimum_gain_margin
-            ));
-        }
-        if let Some(m) = analysis
-            .margins
-            .lower_gain_margin
-            .filter(|m| m.value * t.minimum_gain_margin > 1.0)
-        {
-            failed.push(format!(
-                "lower gain margin {:.3} > 1/minimumGainMargin {:.3}",
-                m.value,
-                1.0 / t.minimum_gain_margin
-            ));
-        }
-        if analysis.margins.phase_margin.value < t.minimum_phase_margin {
-            failed.push(format!(
-                "phase margin {:.2} deg < minimumPhaseMargin {:.2} deg",
-                analysis.margins.phase_margin.value.to_degrees(),
-                t.minimum_phase_margin.to_degrees()
-            ));
-        }
+        failed.extend(failed_margins(&analysis.margins, t));
         failed
     }
 
@@ -114,6 +84,37 @@ impl Request<'_> {
             Err(failed)
         }
     }
+}
+
+/// An unstable loop in words (`margins.stable` false).
+pub fn instability(margins: &LoopMargins) -> String {
+    format!("the closed loop is unstable (a pole at real part {:.3e} 1/s)", margins.largest_pole_real_part)
+}
+
+/// The margin constraints of rule 4 that `margins` break, in words: the upper gain
+/// margin at least minimumGainMargin, the lower at most 1/minimumGainMargin, the phase
+/// margin at least minimumPhaseMargin. The paper's loop here, the wave loop's in
+/// `calculated`.
+pub fn failed_margins(margins: &LoopMargins, t: &Parameters) -> Vec<String> {
+    let mut failed = Vec::new();
+    if let Some(m) = margins.gain_margin.filter(|m| m.value < t.minimum_gain_margin) {
+        failed.push(format!("gain margin {:.3} < minimumGainMargin {}", m.value, t.minimum_gain_margin));
+    }
+    if let Some(m) = margins.lower_gain_margin.filter(|m| m.value * t.minimum_gain_margin > 1.0) {
+        failed.push(format!(
+            "lower gain margin {:.3} > 1/minimumGainMargin {:.3}",
+            m.value,
+            1.0 / t.minimum_gain_margin
+        ));
+    }
+    if margins.phase_margin.value < t.minimum_phase_margin {
+        failed.push(format!(
+            "phase margin {:.2} deg < minimumPhaseMargin {:.2} deg",
+            margins.phase_margin.value.to_degrees(),
+            t.minimum_phase_margin.to_degrees()
+        ));
+    }
+    failed
 }
 
 /// The control bandwidth of rule 3: 8/convergenceTime, at most (wc)max of eq. 29.
