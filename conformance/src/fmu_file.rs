@@ -55,14 +55,66 @@ impl Packaged for LoadedFmu {
     }
 }
 
-/// The crate that builds the FMU of `model_identifier`.
-fn crate_of(model_identifier: &str) -> Option<&'static str> {
-    Some(match model_identifier {
-        "NomotoShip" => "fmu-ship",
-        "LadrcAutopilot" => "fmu-autopilot",
-        "PidAutopilot" => "fmu-pid-autopilot",
-        _ => return None,
+/// The folder of the workspace crate that declares `model_identifier` in its
+/// `[package.metadata.fmu]` table (as build-fmu finds the FMU crates), if one does.
+fn crate_of(root: &Path, model_identifier: &str) -> Option<PathBuf> {
+    let mut folders: Vec<PathBuf> = std::fs::read_dir(root).ok()?.flatten().map(|entry| entry.path()).collect();
+    folders.sort();
+    folders.into_iter().find(|folder| {
+        std::fs::read_to_string(folder.join("Cargo.toml"))
+            .ok()
+            .and_then(|manifest| fmi2_description::build::declared_model_identifier(&manifest).ok().flatten())
+            .is_some_and(|declared| declared == model_identifier)
     })
+}
+
+/// The lines of the `[table]` of a manifest.
+fn table<'a>(manifest: &'a str, table: &str) -> Vec<&'a str> {
+    let mut inside = false;
+    let mut lines = Vec::new();
+    for line in manifest.lines().map(str::trim) {
+        if line.starts_with('[') {
+            inside = line == format!("[{table}]");
+        } else if inside && !line.is_empty() && !line.starts_with('#') {
+            lines.push(line);
+        }
+    }
+    lines
+}
+
+/// The folder of a `path = "..."` in a dependency line, relative to `base`.
+fn path_in(line: &str, base: &Path) -> Option<PathBuf> {
+    let (_, rest) = line.split_once("path = \"")?;
+    Some(base.join(rest.split('"').next()?))
+}
+
+/// `crate_folder` and the workspace crates it is built from: its `[dependencies]` and
+/// `[build-dependencies]` that are paths (their own or through
+/// `[workspace.dependencies]`), and theirs.
+fn crates_built_from(root: &Path, crate_folder: &Path) -> Vec<PathBuf> {
+    let workspace = std::fs::read_to_string(root.join("Cargo.toml")).unwrap_or_default();
+    let by_name: Vec<(&str, PathBuf)> = table(&workspace, "workspace.dependencies")
+        .into_iter()
+        .filter_map(|line| Some((line.split(['=', '.']).next()?.trim(), path_in(line, root)?)))
+        .collect();
+    let mut found = vec![crate_folder.canonicalize().unwrap_or_else(|_| crate_folder.to_path_buf())];
+    let mut next = 0;
+    while next < found.len() {
+        let manifest = std::fs::read_to_string(found[next].join("Cargo.toml")).unwrap_or_default();
+        for line in [table(&manifest, "dependencies"), table(&manifest, "build-dependencies")].concat() {
+            let name = line.split(['=', '.']).next().unwrap_or_default().trim();
+            let folder = path_in(line, &found[next])
+                .or_else(|| by_name.iter().find(|(n, _)| *n == name).map(|(_, folder)| folder.clone()));
+            if let Some(folder) = folder {
+                let folder = folder.canonicalize().unwrap_or(folder);
+                if !found.contains(&folder) {
+                    found.push(folder);
+                }
+            }
+        }
+        next += 1;
+    }
+    found
 }
 
 /// The newest modification time of the files under `path` (a file or a folder).
@@ -74,25 +126,23 @@ fn newest(path: &Path) -> Option<std::time::SystemTime> {
     std::fs::read_dir(path).ok()?.flatten().filter_map(|entry| newest(&entry.path())).max()
 }
 
-/// Why the FMU at `fmu` is older than what it is built from, if it is: the sources of
-/// its crate and of the crates it links (fmi2-export, fmi2-sys, fmi2-description,
-/// heading-control) and its model description. (Not the release library in target/:
-/// `cargo test --workspace` may relink it after build-fmu with other unified features,
-/// which would make a fresh FMU look stale.)
+/// Why the FMU at `fmu` is not to be tested as the build of `model_identifier`, if it
+/// is not: no crate of the workspace declares that identifier, or the FMU is older
+/// than what it is built from: the sources, build script and manifest of its crate and
+/// of every workspace crate that crate is built from (`crates_built_from`), and its
+/// model description. (Not the release library in target/: `cargo test --workspace`
+/// may relink it after build-fmu with other unified features, which would make a fresh
+/// FMU look stale.)
 pub fn stale_reason(model_identifier: &str, fmu: &Path) -> Option<String> {
     let built = std::fs::metadata(fmu).and_then(|m| m.modified()).ok()?;
     let root = workspace_root();
-    let crate_name = crate_of(model_identifier)?;
-    let sources = [
-        root.join(crate_name).join("src"),
-        root.join(crate_name).join("build.rs"),
-        root.join(crate_name).join("Cargo.toml"),
-        root.join("model-descriptions").join(format!("{model_identifier}.xml")),
-        root.join("fmi2-export").join("src"),
-        root.join("fmi2-sys").join("src"),
-        root.join("fmi2-description").join("src"),
-        root.join("heading-control").join("src"),
-    ];
+    let Some(crate_folder) = crate_of(&root, model_identifier) else {
+        return Some(format!("no crate of the workspace declares model-identifier {model_identifier}"));
+    };
+    let mut sources = vec![root.join("model-descriptions").join(format!("{model_identifier}.xml"))];
+    for folder in crates_built_from(&root, &crate_folder) {
+        sources.extend([folder.join("src"), folder.join("build.rs"), folder.join("Cargo.toml")]);
+    }
     sources.iter().find_map(|source| {
         let changed = newest(source)?;
         (changed > built).then(|| format!("{} is older than {}", fmu.display(), source.display()))
@@ -104,4 +154,97 @@ pub fn stale_reason(model_identifier: &str, fmu: &Path) -> Option<String> {
 pub fn linked_ship() -> (Fmi2Api, Arc<ModelDescription>) {
     let description = fmi2_export::description_of::<fmu_ship::Ship>().expect("NomotoShip model description");
     (fmi2_host::linked_fmi2_api!(fmu_ship::fmi2_functions), Arc::new(description))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::time::{Duration, SystemTime};
+
+    fn root() -> PathBuf {
+        workspace_root().canonicalize().unwrap()
+    }
+
+    fn names(folders: &[PathBuf]) -> Vec<String> {
+        let mut names: Vec<String> =
+            folders.iter().map(|f| f.file_name().unwrap().to_string_lossy().into_owned()).collect();
+        names.sort();
+        names
+    }
+
+    /// Every FMU crate is found by the identifier it declares, not from a list.
+    #[test]
+    fn each_fmu_is_found_in_the_crate_that_declares_it() {
+        for (identifier, folder) in [
+            ("NomotoShip", "fmu-ship"),
+            ("Kvlcc2Ship", "fmu-kvlcc2"),
+            ("LadrcAutopilot", "fmu-autopilot"),
+            ("PidAutopilot", "fmu-pid-autopilot"),
+        ] {
+            assert_eq!(crate_of(&root(), identifier), Some(root().join(folder)), "{identifier}");
+        }
+        assert_eq!(crate_of(&root(), "NoSuchModel"), None);
+    }
+
+    /// The crates an FMU is built from, through the workspace's path dependencies and
+    /// theirs, build dependencies included; nothing it does not link.
+    #[test]
+    fn an_fmu_is_built_from_its_crate_and_the_crates_it_links() {
+        let built_from = |folder: &str| names(&crates_built_from(&root(), &root().join(folder)));
+        let shared = ["fmi2-description", "fmi2-export", "fmi2-sys", "heading-control"];
+        let with = |own: &[&str]| {
+            let mut all: Vec<String> = shared.iter().chain(own).map(|s| s.to_string()).collect();
+            all.sort();
+            all
+        };
+        assert_eq!(built_from("fmu-ship"), with(&["fmu-ship", "ship-waves"]));
+        assert_eq!(built_from("fmu-kvlcc2"), with(&["fmu-kvlcc2", "ship-waves"]));
+        assert_eq!(built_from("fmu-autopilot"), with(&["fmu-autopilot"]));
+        // A crate's own `path = ".."` dependencies count as well.
+        assert!(built_from("conformance").contains(&"fmu-ship".to_string()));
+    }
+
+    #[test]
+    fn a_manifest_table_is_its_lines_up_to_the_next() {
+        let manifest = "[package]\nname = \"x\"\n\n[dependencies]\n# a comment\na.workspace = true\nb = { path = \"../b\" }\n[dev-dependencies]\nc = \"1\"\n";
+        assert_eq!(table(manifest, "dependencies"), ["a.workspace = true", "b = { path = \"../b\" }"]);
+        assert_eq!(table(manifest, "dev-dependencies"), ["c = \"1\""]);
+        assert_eq!(path_in("b = { path = \"../b\" }", Path::new("/w/x")), Some(PathBuf::from("/w/x/../b")));
+        assert_eq!(path_in("c = \"1\"", Path::new("/w")), None);
+    }
+
+    /// The newest file of a folder tree, however deep.
+    #[test]
+    fn the_newest_file_of_a_tree_is_found() {
+        let dir = std::env::temp_dir().join(format!("fmu-file-newest-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("a/b")).unwrap();
+        let at = |path: &Path, seconds: u64| {
+            let file = std::fs::File::create(path).unwrap();
+            file.set_modified(SystemTime::UNIX_EPOCH + Duration::from_secs(seconds)).unwrap();
+        };
+        at(&dir.join("x"), 1_000);
+        at(&dir.join("a/y"), 3_000);
+        at(&dir.join("a/b/z"), 2_000);
+        assert_eq!(newest(&dir), Some(SystemTime::UNIX_EPOCH + Duration::from_secs(3_000)));
+        assert_eq!(newest(&dir.join("a/b")), Some(SystemTime::UNIX_EPOCH + Duration::from_secs(2_000)));
+        assert_eq!(newest(&dir.join("missing")), None);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// An FMU file newer than every source is fresh; one from 1970 is older than its
+    /// sources; an identifier no crate declares is never fresh.
+    #[test]
+    fn an_fmu_is_stale_when_a_source_is_newer_or_no_crate_declares_it() {
+        let fmu = std::env::temp_dir().join(format!("fmu-file-stale-{}.fmu", std::process::id()));
+        let file = std::fs::File::create(&fmu).unwrap();
+        file.set_modified(SystemTime::now() + Duration::from_secs(3600)).unwrap();
+        assert_eq!(stale_reason("Kvlcc2Ship", &fmu), None);
+        file.set_modified(SystemTime::UNIX_EPOCH + Duration::from_secs(1)).unwrap();
+        let reason = stale_reason("Kvlcc2Ship", &fmu).unwrap();
+        assert!(reason.contains("is older than") && reason.contains(&fmu.display().to_string()), "{reason}");
+        let reason = stale_reason("NoSuchModel", &fmu).unwrap();
+        assert!(reason.contains("declares model-identifier NoSuchModel"), "{reason}");
+        std::fs::remove_file(&fmu).unwrap();
+        assert_eq!(stale_reason("Kvlcc2Ship", &fmu), None, "no file: nothing to call stale");
+    }
 }

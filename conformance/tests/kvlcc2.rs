@@ -1,4 +1,5 @@
-//! Kvlcc2Ship.fmu through its C API (skipped until build-fmu has made it): bad
+//! Kvlcc2Ship.fmu through its C API (skipped until build-fmu has made it, a failure
+//! under CI, as the other FMUs' tests; `Packaged::fresh`): bad
 //! parameters refused with one line naming the variable and the rule, the FMU state
 //! got, set, serialized and read back (the trajectory goes on bit for bit), and every
 //! alteration of a serialized state refused or stepped without hanging.
@@ -9,14 +10,9 @@ use fmu_conformance::Slave;
 
 const ERROR: fmi2Status = fmi2Status::fmi2Error;
 
+/// The packaged FMU if it is there and fresh; under CI its absence is a failure.
 fn loaded() -> Option<LoadedFmu> {
-    match LoadedFmu::packaged("Kvlcc2Ship") {
-        None => {
-            eprintln!("SKIPPED: target/fmu/Kvlcc2Ship.fmu is not built yet");
-            None
-        }
-        Some(fmu) => Some(fmu.expect("load Kvlcc2Ship.fmu")),
-    }
+    LoadedFmu::fresh("Kvlcc2Ship")
 }
 
 #[test]
