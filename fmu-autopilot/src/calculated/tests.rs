@@ -3,6 +3,7 @@
 use super::*;
 use crate::parameters::SteeringMode;
 use crate::sampled::wave_frequency::INITIAL_FREQUENCY;
+use crate::tests::test_ship::SHIPS;
 
 fn tuned(ship: (f64, f64), convergence_time: f64) -> Parameters {
     Parameters {
@@ -93,19 +94,8 @@ fn the_loops_are_stable_when_sampled_within_their_own_bounds() {
 /// whatever it tunes with the filter off, to the same gains.
 #[test]
 fn auto_tune_gains_keep_the_wave_loop_within_the_constraints() {
-    const LOADING: [(f64, f64); 9] = [
-        (0.1385, 166.191),
-        (0.1663, 202.6424),
-        (0.412, 525.1182),
-        (0.4359, 616.5128),
-        (0.2285, 343.1596),
-        (0.1567, 248.712),
-        (0.1258, 215.5702),
-        (0.1033, 185.6271),
-        (0.0702, 141.6738),
-    ];
     let mut tuned_count = 0;
-    for ship in LOADING {
+    for ship in SHIPS {
         for convergence_time in [100.0, 200.0, 400.0] {
             let tuning = tuned(ship, convergence_time);
             let off = CalculatedParameters::new(&Parameters { wave_filter: false, ..tuning.clone() });
@@ -165,8 +155,8 @@ fn the_wave_loop_constraints_bind_at_their_bounds() {
     check_wave_loop(&model, &Ok(c.wave_loop.clone()), &at_pm).unwrap();
 
     let full = WaveLoop {
-        ship_gain: 0.0702,
-        ship_time_constant: 141.6738,
+        ship_gain: SHIPS[8].0,
+        ship_time_constant: SHIPS[8].1,
         control_bandwidth: 0.04,
         control_gain: 0.00065,
         observer_bandwidth: 0.1,

@@ -6,20 +6,7 @@ use crate::design::auto_tune::{auto_tune, control_bandwidth, Request};
 use crate::autopilot::Autopilot;
 use crate::design::loop_analysis::{max_control_bandwidth, LoopModel};
 use crate::parameters::Parameters;
-use crate::tests::test_ship::{closed_loop, TestShip};
-
-/// Table 5: (draft m, K 1/s, T s).
-pub const LOADING_CONDITIONS: [(f64, f64, f64); 9] = [
-    (6.3, 0.1385, 166.191),
-    (6.8, 0.1663, 202.6424),
-    (8.0, 0.412, 525.1182),
-    (9.5, 0.4359, 616.5128),
-    (10.0, 0.2285, 343.1596),
-    (10.5, 0.1567, 248.712),
-    (10.9, 0.1258, 215.5702),
-    (11.4, 0.1033, 185.6271),
-    (12.8, 0.0702, 141.6738),
-];
+use crate::tests::test_ship::{closed_loop, TestShip, LOADING_CONDITIONS};
 
 fn tuning(k: f64, t: f64) -> Parameters {
     Parameters {

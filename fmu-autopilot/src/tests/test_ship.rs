@@ -6,6 +6,31 @@ use crate::angles::wrap_to_two_pi;
 use crate::autopilot::Autopilot;
 use crate::signals::Outputs;
 
+/// Table 5: (draft m, K 1/s, T s) of the nine loading conditions (as
+/// fmu-ship/src/loading.rs has them).
+pub const LOADING_CONDITIONS: [(f64, f64, f64); 9] = [
+    (6.3, 0.1385, 166.191),
+    (6.8, 0.1663, 202.6424),
+    (8.0, 0.412, 525.1182),
+    (9.5, 0.4359, 616.5128),
+    (10.0, 0.2285, 343.1596),
+    (10.5, 0.1567, 248.712),
+    (10.9, 0.1258, 215.5702),
+    (11.4, 0.1033, 185.6271),
+    (12.8, 0.0702, 141.6738),
+];
+
+/// Table 5's (K, T), the nominal ships of the loop analyses.
+pub const SHIPS: [(f64, f64); 9] = {
+    let mut ships = [(0.0, 0.0); 9];
+    let mut i = 0;
+    while i < 9 {
+        ships[i] = (LOADING_CONDITIONS[i].1, LOADING_CONDITIONS[i].2);
+        i += 1;
+    }
+    ships
+};
+
 #[derive(Debug, Clone)]
 pub struct TestShip {
     pub nomoto_gain: f64,

@@ -10,21 +10,11 @@ use super::*;
 use crate::design::implemented_loop::ImplementedLoop;
 use crate::design::loop_analysis::LoopModel;
 use crate::parameters::SteeringMode;
+// Table 5's (K, T).
+use crate::tests::test_ship::SHIPS as LOADING;
 
 mod numerics;
 
-/// Table 5: (K, T) of the nine loading conditions (fmu-ship/src/loading.rs).
-const LOADING: [(f64, f64); 9] = [
-    (0.1385, 166.191),
-    (0.1663, 202.6424),
-    (0.412, 525.1182),
-    (0.4359, 616.5128),
-    (0.2285, 343.1596),
-    (0.1567, 248.712),
-    (0.1258, 215.5702),
-    (0.1033, 185.6271),
-    (0.0702, 141.6738),
-];
 const MODES: [SteeringMode; 3] = [SteeringMode::Economy, SteeringMode::Normal, SteeringMode::Precise];
 
 /// The default gains (wc 0.04, b0 0.00065, k1 0.05, k2 20) around ship (K, T).
