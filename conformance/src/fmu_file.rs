@@ -17,8 +17,36 @@ pub fn packaged_fmu(model_identifier: &str) -> Option<PathBuf> {
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| workspace_root().join("target"));
+    packaged_in(&target, model_identifier)
+}
+
+/// `<target>/fmu/<model_identifier>.fmu`, if it is a file.
+fn packaged_in(target: &Path, model_identifier: &str) -> Option<PathBuf> {
     let path = target.join("fmu").join(format!("{model_identifier}.fmu"));
     path.is_file().then_some(path)
+}
+
+/// Whether the `CI` variable (its value given) means a CI run: set and not empty.
+fn is_ci(value: Option<std::ffi::OsString>) -> bool {
+    value.is_some_and(|v| !v.is_empty())
+}
+
+/// What [`Packaged::fresh`] does with the FMU of `model_identifier` found at `path`
+/// (`None`: not built), `stale` why it is older than its sources (if it is): the path
+/// to load; or, when it is missing or stale, `Ok(None)` (a skip, with the line saying
+/// why) or, under CI, the failure's message.
+fn choice(model_identifier: &str, path: Option<PathBuf>, stale: Option<String>, ci: bool) -> Result<Option<PathBuf>, String> {
+    let reason = match (path, stale) {
+        (Some(path), None) => return Ok(Some(path)),
+        (None, _) => format!("target/fmu/{model_identifier}.fmu is not built"),
+        (Some(_), Some(reason)) => reason,
+    };
+    let fix = "run `cargo run --release -p build-fmu` first";
+    if ci {
+        return Err(format!("{reason}: {fix} (CI is set, so this is a failure, not a skip)"));
+    }
+    eprintln!("SKIPPED: {reason}: {fix}");
+    Ok(None)
 }
 
 /// The packaged FMUs of this workspace, loaded (`LoadedFmu::fresh("NomotoShip")`).
@@ -39,19 +67,13 @@ impl Packaged for LoadedFmu {
     }
 
     fn fresh(model_identifier: &str) -> Option<LoadedFmu> {
-        let reason = match packaged_fmu(model_identifier) {
-            None => format!("target/fmu/{model_identifier}.fmu is not built"),
-            Some(path) => match stale_reason(model_identifier, &path) {
-                None => return Some(LoadedFmu::open(&path).unwrap_or_else(|e| panic!("load {}: {e}", path.display()))),
-                Some(reason) => reason,
-            },
-        };
-        let fix = "run `cargo run --release -p build-fmu` first";
-        if std::env::var_os("CI").is_some_and(|v| !v.is_empty()) {
-            panic!("{reason}: {fix} (CI is set, so this is a failure, not a skip)");
+        let path = packaged_fmu(model_identifier);
+        let stale = path.as_deref().and_then(|path| stale_reason(model_identifier, path));
+        match choice(model_identifier, path, stale, is_ci(std::env::var_os("CI"))) {
+            Ok(Some(path)) => Some(LoadedFmu::open(&path).unwrap_or_else(|e| panic!("load {}: {e}", path.display()))),
+            Ok(None) => None,
+            Err(failure) => panic!("{failure}"),
         }
-        eprintln!("SKIPPED: {reason}: {fix}");
-        None
     }
 }
 
@@ -213,6 +235,36 @@ mod tests {
         assert_eq!(path_in("c = \"1\"", Path::new("/w")), None);
     }
 
+    #[test]
+    fn an_fmu_is_found_in_the_fmu_folder_of_the_target() {
+        let target = std::env::temp_dir().join(format!("fmu-file-target-{}", std::process::id()));
+        std::fs::create_dir_all(target.join("fmu")).unwrap();
+        std::fs::write(target.join("fmu/Alpha.fmu"), b"zip").unwrap();
+        assert_eq!(packaged_in(&target, "Alpha"), Some(target.join("fmu/Alpha.fmu")));
+        assert_eq!(packaged_in(&target, "Beta"), None);
+        std::fs::remove_dir_all(&target).unwrap();
+        assert_eq!(packaged_fmu("NoSuchModel"), None);
+    }
+
+    /// A fresh FMU is loaded; a missing or stale one is skipped, or under CI a failure
+    /// naming why; CI set to nothing is not CI.
+    #[test]
+    fn a_missing_or_stale_fmu_is_a_skip_or_under_ci_a_failure() {
+        let path = PathBuf::from("/t/fmu/Alpha.fmu");
+        let stale = || Some("it is older than x".to_string());
+        for ci in [false, true] {
+            assert_eq!(choice("Alpha", Some(path.clone()), None, ci), Ok(Some(path.clone())));
+        }
+        assert_eq!(choice("Alpha", None, None, false), Ok(None));
+        assert_eq!(choice("Alpha", Some(path.clone()), stale(), false), Ok(None));
+        let missing = choice("Alpha", None, None, true).unwrap_err();
+        assert!(missing.starts_with("target/fmu/Alpha.fmu is not built: run `cargo run") && missing.contains("CI is set"), "{missing}");
+        let old = choice("Alpha", Some(path), stale(), true).unwrap_err();
+        assert!(old.starts_with("it is older than x: run") && old.contains("CI is set"), "{old}");
+        assert!(is_ci(Some("true".into())) && is_ci(Some("1".into())));
+        assert!(!is_ci(Some("".into())) && !is_ci(None));
+    }
+
     /// The newest file of a folder tree, however deep.
     #[test]
     fn the_newest_file_of_a_tree_is_found() {
@@ -238,6 +290,17 @@ mod tests {
         let fmu = std::env::temp_dir().join(format!("fmu-file-stale-{}.fmu", std::process::id()));
         let file = std::fs::File::create(&fmu).unwrap();
         file.set_modified(SystemTime::now() + Duration::from_secs(3600)).unwrap();
+        assert_eq!(stale_reason("Kvlcc2Ship", &fmu), None);
+        // Built in the same instant as its newest source: fresh.
+        let root = root();
+        let newest_source = crates_built_from(&root, &root.join("fmu-kvlcc2"))
+            .iter()
+            .flat_map(|folder| [folder.join("src"), folder.join("build.rs"), folder.join("Cargo.toml")])
+            .chain([root.join("model-descriptions/Kvlcc2Ship.xml")])
+            .filter_map(|source| newest(&source))
+            .max()
+            .unwrap();
+        file.set_modified(newest_source).unwrap();
         assert_eq!(stale_reason("Kvlcc2Ship", &fmu), None);
         file.set_modified(SystemTime::UNIX_EPOCH + Duration::from_secs(1)).unwrap();
         let reason = stale_reason("Kvlcc2Ship", &fmu).unwrap();

@@ -314,6 +314,7 @@ mod tests {
         assert_eq!(at("/s", Alteration::TimesTenToThe(30)), None);
         // Integers scale by at most 10^18, saturating; by 10^-k they become Reals.
         assert_eq!(at("/n", Alteration::TimesTenToThe(2)), Some(Some(json!(700))));
+        assert_eq!(at("/n", Alteration::TimesTenToThe(0)), Some(Some(json!(7.0))));
         assert_eq!(at("/n", Alteration::TimesTenToThe(300)), Some(Some(json!(7_000_000_000_000_000_000i64))));
         assert_eq!(alter(&json!({"n": 10}), "/n", Alteration::TimesTenToThe(19)), Some(json!({"n": i64::MAX})));
         let real = |pointer: &str, k| at(pointer, Alteration::TimesTenToThe(k)).unwrap().unwrap().as_f64().unwrap();
@@ -334,6 +335,20 @@ mod tests {
         assert_eq!(alter(&json, "/time", Alteration::Zero), Some(expected));
     }
 
+    /// The alterations of every field: the number scaled towards 0 and towards
+    /// infinity, among the others.
+    #[test]
+    fn every_field_is_scaled_both_ways() {
+        let exponents: Vec<i32> = ALTERATIONS
+            .iter()
+            .filter_map(|a| match a {
+                Alteration::TimesTenToThe(k) => Some(*k),
+                _ => None,
+            })
+            .collect();
+        assert!(exponents.iter().any(|&k| k < -100) && exponents.iter().any(|&k| k > 100), "{exponents:?}");
+    }
+
     #[test]
     fn a_removal_takes_out_one_field_or_item_or_nothing() {
         let json = sample();
@@ -352,17 +367,18 @@ mod tests {
     }
 
     /// The random edit of the fuzz test: over many draws, each kind its comment names
-    /// (a field removed, a sign changed, an exponent changed either way, a number
-    /// replaced by another, a field replaced by a non-number) occurs, and every draw
-    /// changes one field of the sample at most (with what is inside it; the root is a
-    /// field too).
+    /// occurs (a field removed from an object and from a list; an integer's sign or
+    /// exponent changed, still an integer; a Real's sign changed, its exponent by up to
+    /// 30 and by 150 or more; a number replaced by one of the chosen values or by
+    /// another; a field replaced by a non-number), and every draw changes one field of
+    /// the sample at most (with what is inside it; the root is a field too).
     #[test]
     fn a_random_edit_is_of_every_kind() {
         let mut rng = Rng::new(2);
         let original = sample();
         let mut all = Vec::new();
         pointers(&original, String::new(), &mut all);
-        let mut kinds = [0usize; 6];
+        let mut kinds = [0usize; 10];
         for _ in 0..3000 {
             let mut json = original.clone();
             alter_a_field(&mut rng, &mut json);
@@ -387,16 +403,34 @@ mod tests {
                 _ => false,
             };
             assert!(!new.is_some_and(|new| same_shape(old, new)), "two fields edited: {json} from {original}");
-            let kind = match (old.as_f64(), new.and_then(Value::as_f64)) {
-                _ if new.is_none() => 0,
-                (Some(x), Some(y)) if y == -x => 1,
-                (Some(x), Some(y)) if y.abs() > 1e9 * x.abs() => 2,
-                (Some(x), Some(y)) if y.abs() < 1e-9 * x.abs() && y != 0.0 => 3,
-                (_, Some(_)) => 4,
-                _ => 5,
+            let in_a_list = pointer.rsplit_once('/').is_some_and(|(parent, _)| original.pointer(parent).is_some_and(Value::is_array));
+            // The power of ten between the old and the new number, if it is one.
+            let decades = |x: f64, y: f64| {
+                let k = (y / x).log10().round();
+                (y / x > 0.0 && k != 0.0 && ((y / x) / 10f64.powf(k) - 1.0).abs() < 1e-9).then_some(k)
+            };
+            let kind = match new {
+                None if in_a_list => 1,
+                None => 0,
+                Some(new) if old.is_i64() && new.is_i64() && new.as_i64() == old.as_i64().map(|i| -i) => 2,
+                Some(new) if old.is_i64() && new.is_i64() && decades(old.as_f64().unwrap(), new.as_f64().unwrap()).is_some() => 3,
+                Some(new) if old.is_f64() && new.as_f64() == old.as_f64().map(|x| -x) => 4,
+                Some(new) if old.is_f64() && new.is_f64() => match decades(old.as_f64().unwrap(), new.as_f64().unwrap()) {
+                    Some(k) if k.abs() <= 30.0 => 5,
+                    Some(k) if k.abs() >= 150.0 => 6,
+                    _ => 8,
+                },
+                Some(new) if [0.0, -1.0, 1.0, 1e30, -1e-30, 2f64.powi(64)].iter().any(|&x| new.as_f64() == Some(x) && new.is_f64()) => 7,
+                Some(new) if new.is_number() => 8,
+                Some(_) => 9,
             };
             kinds[kind] += 1;
         }
-        assert!(kinds.iter().all(|&k| k > 30), "removed, negated, larger, smaller, a number, a non-number: {kinds:?}");
+        assert!(
+            kinds.iter().all(|&k| k > 10),
+            "removed from an object, from a list; an integer negated, scaled; a Real negated, scaled by up to \
+             10^30, by 10^150 or more; replaced by one of the chosen numbers, by another number, by a \
+             non-number: {kinds:?}"
+        );
     }
 }

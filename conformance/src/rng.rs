@@ -139,8 +139,10 @@ mod tests {
     fn nasty_integers_are_of_every_kind() {
         let mut rng = Rng::new(9);
         let ints: Vec<i32> = (0..20_000).map(|_| rng.nasty_integer()).collect();
+        // Each special value a seventh of a third of the draws (4.8 %), and more for
+        // those the uniform gives too.
         for s in [i32::MIN, i32::MAX, -1, 0, 1, 9, 10] {
-            assert!(ints.contains(&s), "{s} never drawn");
+            assert!(ints.iter().filter(|&&i| i == s).count() > 800, "{s} not among the specials");
         }
         for v in 2..=8 {
             assert!(ints.iter().filter(|&&i| i == v).count() > 200, "{v}");

@@ -125,6 +125,10 @@ mod tests {
         assert_eq!(w.up_crossing_period.value, 2.0);
         assert_eq!(w.up_crossing_period.error, 0.0);
         assert_eq!((w.minimum, w.maximum), (-1.0, 1.0));
+        // A signal that never sits at its mean: -1, 1 alternating, one up-crossing in
+        // two samples.
+        let alternating: Vec<f64> = (0..8).map(|i| if i % 2 == 0 { -1.0 } else { 1.0 }).collect();
+        assert_eq!(window(&alternating, 1.0, 2).up_crossing_period.value, 2.0);
         // The smallest window allowed: two blocks of two samples.
         let two = window(&[-1.0, 1.0, -1.0, 1.0], 1.0, 2);
         assert_eq!(two.up_crossing_period.value, 2.0);
