@@ -378,7 +378,7 @@ mod tests {
         let original = sample();
         let mut all = Vec::new();
         pointers(&original, String::new(), &mut all);
-        let mut kinds = [0usize; 10];
+        let mut kinds = [0usize; 11];
         for _ in 0..3000 {
             let mut json = original.clone();
             alter_a_field(&mut rng, &mut json);
@@ -387,11 +387,20 @@ mod tests {
                 .filter(|p| json.pointer(p) != original.pointer(p))
                 .collect();
             // The edited field: the deepest changed pointer that every changed pointer
-            // is inside of or contains (its ancestors change with it).
+            // is inside of or contains (its ancestors change with it), and whose parent
+            // is still the same kind of container (a replaced object's only field is
+            // not the edit: the object is).
             let within = |q: &str, p: &str| q == p || q.starts_with(&format!("{p}/"));
+            let parent_kept = |p: &str| match p.rsplit_once('/') {
+                None => true,
+                Some((parent, _)) => matches!(
+                    (original.pointer(parent), json.pointer(parent)),
+                    (Some(Value::Object(_)), Some(Value::Object(_))) | (Some(Value::Array(_)), Some(Value::Array(_)))
+                ),
+            };
             let Some(pointer) = changed
                 .iter()
-                .filter(|p| changed.iter().all(|q| within(q, p) || within(p, q)))
+                .filter(|p| changed.iter().all(|q| within(q, p) || within(p, q)) && parent_kept(p))
                 .max_by_key(|p| p.len())
             else {
                 continue;
@@ -409,18 +418,20 @@ mod tests {
                 let k = (y / x).log10().round();
                 (y / x > 0.0 && k != 0.0 && ((y / x) / 10f64.powf(k) - 1.0).abs() < 1e-9).then_some(k)
             };
+            // Of the chosen replacements, those a nasty Real does not give.
+            let chosen = |v: &Value| v.is_f64() && [1e30, -1e-30, 2f64.powi(64)].iter().any(|&x| v.as_f64() == Some(x));
+            let scaled = |new: &Value| decades(old.as_f64()?, new.as_f64()?);
             let kind = match new {
                 None if in_a_list => 1,
                 None => 0,
+                Some(new) if chosen(new) => 7,
                 Some(new) if old.is_i64() && new.is_i64() && new.as_i64() == old.as_i64().map(|i| -i) => 2,
-                Some(new) if old.is_i64() && new.is_i64() && decades(old.as_f64().unwrap(), new.as_f64().unwrap()).is_some() => 3,
+                Some(new) if old.is_i64() && new.is_i64() && scaled(new).is_some() => 3,
                 Some(new) if old.is_f64() && new.as_f64() == old.as_f64().map(|x| -x) => 4,
-                Some(new) if old.is_f64() && new.is_f64() => match decades(old.as_f64().unwrap(), new.as_f64().unwrap()) {
-                    Some(k) if k.abs() <= 30.0 => 5,
-                    Some(k) if k.abs() >= 150.0 => 6,
-                    _ => 8,
-                },
-                Some(new) if [0.0, -1.0, 1.0, 1e30, -1e-30, 2f64.powi(64)].iter().any(|&x| new.as_f64() == Some(x) && new.is_f64()) => 7,
+                Some(new) if old.is_f64() && new.is_f64() && scaled(new).is_some_and(|k| k.abs() <= 30.0) => 5,
+                // (an integer too: by 10^-k it becomes a Real)
+                Some(new) if new.is_f64() && scaled(new).is_some_and(|k| k.abs() >= 150.0) => 6,
+                Some(new) if [0.0, -1.0, 1.0].iter().any(|&x| new.as_f64() == Some(x)) => 10,
                 Some(new) if new.is_number() => 8,
                 Some(_) => 9,
             };
@@ -429,8 +440,8 @@ mod tests {
         assert!(
             kinds.iter().all(|&k| k > 10),
             "removed from an object, from a list; an integer negated, scaled; a Real negated, scaled by up to \
-             10^30, by 10^150 or more; replaced by one of the chosen numbers, by another number, by a \
-             non-number: {kinds:?}"
+             10^30, by 10^150 or more; replaced by 1e30, -1e-30 or 2^64, by another number, by a \
+             non-number, by 0 or +-1: {kinds:?}"
         );
     }
 }

@@ -110,21 +110,21 @@ mod tests {
         assert!((e.error - (5.0f64 / 12.0).sqrt()).abs() < 1e-15, "{e:?}");
     }
 
-    /// A staircase -1, 0, 1, 0 repeated (0.5 s a sample): one up-crossing of its mean
-    /// 0 in each 2 s (at -1 -> 0; 0 -> 1 starts at the level, not below it), each
+    /// A staircase 4, 5, 6, 5 repeated (0.5 s a sample): one up-crossing of its mean
+    /// 5 in each 2 s (at 4 -> 5; 5 -> 6 starts at the level, not below it), each
     /// block's deviation sqrt(20/39) (10 periods of 40 samples, n - 1 = 39), the same
     /// in every block, so every standard error is 0.
     #[test]
     fn a_staircase_has_its_period_deviation_and_extremes() {
-        let samples: Vec<f64> = (0..400).map(|i| [-1.0, 0.0, 1.0, 0.0][i % 4]).collect();
+        let samples: Vec<f64> = (0..400).map(|i| [4.0, 5.0, 6.0, 5.0][i % 4]).collect();
         let w = window(&samples, 0.5, 10);
-        assert_eq!(w.mean.value, 0.0);
+        assert_eq!(w.mean.value, 5.0);
         assert_eq!(w.mean.error, 0.0);
         assert!((w.standard_deviation.value - (20.0f64 / 39.0).sqrt()).abs() < 1e-15, "{w:?}");
         assert!(w.standard_deviation.error < 1e-15);
         assert_eq!(w.up_crossing_period.value, 2.0);
         assert_eq!(w.up_crossing_period.error, 0.0);
-        assert_eq!((w.minimum, w.maximum), (-1.0, 1.0));
+        assert_eq!((w.minimum, w.maximum), (4.0, 6.0));
         // A signal that never sits at its mean: -1, 1 alternating, one up-crossing in
         // two samples.
         let alternating: Vec<f64> = (0..8).map(|i| if i % 2 == 0 { -1.0 } else { 1.0 }).collect();
