@@ -26,6 +26,11 @@ fn packaged_in(target: &Path, model_identifier: &str) -> Option<PathBuf> {
     path.is_file().then_some(path)
 }
 
+/// Whether this is a CI run: `CI` set and not empty.
+pub fn under_ci() -> bool {
+    is_ci(std::env::var_os("CI"))
+}
+
 /// Whether the `CI` variable (its value given) means a CI run: set and not empty.
 fn is_ci(value: Option<std::ffi::OsString>) -> bool {
     value.is_some_and(|v| !v.is_empty())
@@ -69,7 +74,7 @@ impl Packaged for LoadedFmu {
     fn fresh(model_identifier: &str) -> Option<LoadedFmu> {
         let path = packaged_fmu(model_identifier);
         let stale = path.as_deref().and_then(|path| stale_reason(model_identifier, path));
-        match choice(model_identifier, path, stale, is_ci(std::env::var_os("CI"))) {
+        match choice(model_identifier, path, stale, under_ci()) {
             Ok(Some(path)) => Some(LoadedFmu::open(&path).unwrap_or_else(|e| panic!("load {}: {e}", path.display()))),
             Ok(None) => None,
             Err(failure) => panic!("{failure}"),
@@ -77,17 +82,33 @@ impl Packaged for LoadedFmu {
     }
 }
 
-/// The folder of the workspace crate that declares `model_identifier` in its
-/// `[package.metadata.fmu]` table (as build-fmu finds the FMU crates), if one does.
-fn crate_of(root: &Path, model_identifier: &str) -> Option<PathBuf> {
-    let mut folders: Vec<PathBuf> = std::fs::read_dir(root).ok()?.flatten().map(|entry| entry.path()).collect();
+/// The FMU crates of the workspace (model identifier, folder), as build-fmu finds
+/// them: the folders below the root whose `Cargo.toml` declares a model identifier in
+/// its `[package.metadata.fmu]` table; sorted by folder.
+fn fmu_crates(root: &Path) -> Vec<(String, PathBuf)> {
+    let mut folders: Vec<PathBuf> = match std::fs::read_dir(root) {
+        Ok(entries) => entries.flatten().map(|entry| entry.path()).collect(),
+        Err(_) => Vec::new(),
+    };
     folders.sort();
-    folders.into_iter().find(|folder| {
-        std::fs::read_to_string(folder.join("Cargo.toml"))
-            .ok()
-            .and_then(|manifest| fmi2_description::build::declared_model_identifier(&manifest).ok().flatten())
-            .is_some_and(|declared| declared == model_identifier)
-    })
+    folders
+        .into_iter()
+        .filter_map(|folder| {
+            let manifest = std::fs::read_to_string(folder.join("Cargo.toml")).ok()?;
+            let declared = fmi2_description::build::declared_model_identifier(&manifest).ok().flatten()?;
+            Some((declared, folder))
+        })
+        .collect()
+}
+
+/// The model identifiers of the workspace's FMU crates.
+pub fn model_identifiers() -> Vec<String> {
+    fmu_crates(&workspace_root()).into_iter().map(|(identifier, _)| identifier).collect()
+}
+
+/// The folder of the workspace crate that declares `model_identifier`, if one does.
+fn crate_of(root: &Path, model_identifier: &str) -> Option<PathBuf> {
+    fmu_crates(root).into_iter().find(|(declared, _)| declared == model_identifier).map(|(_, folder)| folder)
 }
 
 /// The lines of the `[table]` of a manifest.
@@ -206,6 +227,7 @@ mod tests {
             assert_eq!(crate_of(&root(), identifier), Some(root().join(folder)), "{identifier}");
         }
         assert_eq!(crate_of(&root(), "NoSuchModel"), None);
+        assert_eq!(model_identifiers(), ["LadrcAutopilot", "Kvlcc2Ship", "PidAutopilot", "NomotoShip"], "by folder");
     }
 
     /// The crates an FMU is built from, through the workspace's path dependencies and

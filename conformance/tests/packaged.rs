@@ -1,0 +1,22 @@
+//! The packaged FMUs themselves: every FMU crate of the workspace has its
+//! target/fmu/<modelIdentifier>.fmu, fresh, loading, with that identifier. Under CI a
+//! missing or stale one fails (inside `Packaged::fresh`) and `fresh` may not return
+//! without an FMU; elsewhere a missing or stale one is a skip, as in the other tests.
+
+use fmu_conformance::fmu_file::{model_identifiers, under_ci, LoadedFmu, Packaged};
+
+#[test]
+fn every_fmu_crate_has_its_fresh_fmu() {
+    let identifiers = model_identifiers();
+    assert!(identifiers.len() >= 4, "{identifiers:?}");
+    for identifier in identifiers {
+        match LoadedFmu::fresh(&identifier) {
+            Some(fmu) => {
+                assert_eq!(fmu.description.model_identifier, identifier);
+                let again = LoadedFmu::packaged(&identifier).expect("found fresh, so packaged").expect("it loads");
+                assert_eq!(again.archive, fmu.archive);
+            }
+            None => assert!(!under_ci(), "{identifier}: no FMU, and no failure, under CI"),
+        }
+    }
+}
