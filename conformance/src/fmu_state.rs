@@ -188,6 +188,18 @@ pub struct Alterations {
     pub failed_steps: usize,
 }
 
+/// How many (field, alteration) pairs of `good`'s payload [`alter`] applies to: what
+/// [`alter_every_field`] tries, each refused or accepted.
+pub fn applicable_alterations(good: &[u8]) -> usize {
+    let json = payload(good);
+    let mut all = Vec::new();
+    pointers(&json, String::new(), &mut all);
+    all.iter()
+        .filter(|p| !p.is_empty())
+        .map(|p| ALTERATIONS.iter().filter(|&&a| alter(&json, p, a).is_some()).count())
+        .sum()
+}
+
 /// Every alteration of every field of `good`, a serialized step-complete state of `s`:
 /// fmi2DeSerializeFMUstate either refuses it with fmi2Error and one log line, leaving
 /// the instance unchanged, or accepts it, and then the instance set to it takes a step
@@ -333,6 +345,13 @@ mod tests {
         let mut expected = sample();
         expected["time"] = json!(0);
         assert_eq!(alter(&json, "/time", Alteration::Zero), Some(expected));
+    }
+
+    /// The sample's 8 fields (the root aside): each of its 5 numbers takes the 4
+    /// number alterations, every field zero, null, the list of zeros and removal.
+    #[test]
+    fn the_applicable_alterations_are_counted() {
+        assert_eq!(applicable_alterations(&frame(&sample())), 5 * 4 + 8 * 4);
     }
 
     /// The alterations of every field: the number scaled towards 0 and towards

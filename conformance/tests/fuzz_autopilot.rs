@@ -113,4 +113,5 @@ fn every_alteration_of_every_field_is_refused_or_steps() {
     let found = fmu_conformance::fmu_state::alter_every_field(&mut s, &good, 0.25);
     println!("autopilot: {found:?}");
     assert!(found.refused > 100 && found.accepted > 10, "{found:?}");
+    assert_eq!(found.refused + found.accepted, fmu_conformance::fmu_state::applicable_alterations(&good), "{found:?}");
 }
