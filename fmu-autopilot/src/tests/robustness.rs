@@ -16,6 +16,8 @@ fn a_step_with_too_many_samples_is_refused_at_once_and_changes_nothing() {
         let refused = autopilot.check_step(0.0, step).unwrap_err();
         assert!(refused.contains("samples"), "{refused}");
         assert!(autopilot.step(0.0, step).is_err());
+        // The layer asks the Model trait's check before it steps.
+        assert!(<Autopilot as fmi2_export::model::Model>::check_step(&autopilot, 0.0, step).is_err());
     }
     assert!(started.elapsed().as_secs() < 2, "refused without working through the samples");
     assert_eq!(autopilot, before);
@@ -113,4 +115,24 @@ fn the_rust_api_keeps_the_auto_tune_rudder_rule_too() {
     lowered.rudder_limit = autopilot.parameters().turn_rudder_limit;
     autopilot.set_parameters(lowered.clone()).unwrap();
     assert_eq!(autopilot.parameters(), &lowered);
+}
+
+/// Inputs that are not finite are an error at the sample that reads them, not before:
+/// a step that takes no sample passes with them and changes nothing; the step that
+/// takes the next sample is refused and changes nothing either.
+#[test]
+fn non_finite_inputs_are_refused_at_the_sample_that_reads_them() {
+    let ship = TestShip::full_load(0.0);
+    let mut autopilot = started_autopilot(&ship, 1.0);
+    let period = autopilot.parameters().sample_period;
+    autopilot.step(0.0, period).unwrap();
+    autopilot.step(period, 0.25 * period).unwrap();
+    autopilot.inputs.heading = f64::NAN;
+    let with_nan = format!("{autopilot:?}");
+    // From a quarter to three quarters of the period after the sample at `period`.
+    autopilot.step(1.25 * period, 0.5 * period).unwrap();
+    assert_eq!(format!("{autopilot:?}"), with_nan, "no sample, nothing changed");
+    let error = autopilot.step(1.75 * period, 0.5 * period).unwrap_err();
+    assert!(error.contains("inputs must be finite"), "{error}");
+    assert_eq!(format!("{autopilot:?}"), with_nan, "refused, nothing changed");
 }
