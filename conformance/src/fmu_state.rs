@@ -184,6 +184,8 @@ pub fn alter(
 pub struct Alterations {
     pub refused: usize,
     pub accepted: usize,
+    /// Accepted, and the next step returned fmi2OK.
+    pub stepped: usize,
     /// Accepted, and the next step failed (fmi2Error, error state) without hanging.
     pub failed_steps: usize,
 }
@@ -263,7 +265,7 @@ pub fn alter_every_field(s: &mut crate::Slave, good: &[u8], step: f64) -> Altera
             let stepped = s.step(step);
             watchdog.returned();
             match stepped {
-                fmi2Status::fmi2OK => {}
+                fmi2Status::fmi2OK => found.stepped += 1,
                 fmi2Status::fmi2Error => found.failed_steps += 1,
                 other => panic!("{what}: fmi2DoStep gave {other:?}"),
             }

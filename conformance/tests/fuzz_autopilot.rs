@@ -114,4 +114,5 @@ fn every_alteration_of_every_field_is_refused_or_steps() {
     println!("autopilot: {found:?}");
     assert!(found.refused > 100 && found.accepted > 10, "{found:?}");
     assert_eq!(found.refused + found.accepted, fmu_conformance::fmu_state::applicable_alterations(&good), "{found:?}");
+    assert_eq!(found.stepped + found.failed_steps, found.accepted, "{found:?}");
 }
