@@ -82,9 +82,10 @@ impl Packaged for LoadedFmu {
     }
 }
 
-/// The FMU crates of the workspace (model identifier, folder), as build-fmu finds
-/// them: the folders below the root whose `Cargo.toml` declares a model identifier in
-/// its `[package.metadata.fmu]` table; sorted by folder.
+/// The FMU crates of the workspace (model identifier, folder): the folders below the
+/// root whose `Cargo.toml` declares a model identifier in its `[package.metadata.fmu]`
+/// table (the declaration build-fmu reads too; build-fmu takes the members from
+/// `cargo metadata` and refuses two crates with one identifier), sorted by folder.
 fn fmu_crates(root: &Path) -> Vec<(String, PathBuf)> {
     let mut folders: Vec<PathBuf> = match std::fs::read_dir(root) {
         Ok(entries) => entries.flatten().map(|entry| entry.path()).collect(),
@@ -172,8 +173,8 @@ fn newest(path: &Path) -> Option<std::time::SystemTime> {
 /// Why the FMU at `fmu` is not to be tested as the build of `model_identifier`, if it
 /// is not: no crate of the workspace declares that identifier, or the FMU is older
 /// than what it is built from: the sources, build script and manifest of its crate and
-/// of every workspace crate that crate is built from (`crates_built_from`), and its
-/// model description. (Not the release library in target/: `cargo test --workspace`
+/// of every workspace crate that crate is built from (`crates_built_from`), its model
+/// description and the documentation fragment build-fmu packs. (Not the release library in target/: `cargo test --workspace`
 /// may relink it after build-fmu with other unified features, which would make a fresh
 /// FMU look stale.)
 pub fn stale_reason(model_identifier: &str, fmu: &Path) -> Option<String> {
@@ -182,7 +183,10 @@ pub fn stale_reason(model_identifier: &str, fmu: &Path) -> Option<String> {
     let Some(crate_folder) = crate_of(&root, model_identifier) else {
         return Some(format!("no crate of the workspace declares model-identifier {model_identifier}"));
     };
-    let mut sources = vec![root.join("model-descriptions").join(format!("{model_identifier}.xml"))];
+    let mut sources = vec![
+        root.join("model-descriptions").join(format!("{model_identifier}.xml")),
+        crate_folder.join("documentation.html"),
+    ];
     for folder in crates_built_from(&root, &crate_folder) {
         sources.extend([folder.join("src"), folder.join("build.rs"), folder.join("Cargo.toml")]);
     }
@@ -318,7 +322,7 @@ mod tests {
         let newest_source = crates_built_from(&root, &root.join("fmu-kvlcc2"))
             .iter()
             .flat_map(|folder| [folder.join("src"), folder.join("build.rs"), folder.join("Cargo.toml")])
-            .chain([root.join("model-descriptions/Kvlcc2Ship.xml")])
+            .chain([root.join("model-descriptions/Kvlcc2Ship.xml"), root.join("fmu-kvlcc2/documentation.html")])
             .filter_map(|source| newest(&source))
             .max()
             .unwrap();

@@ -148,6 +148,6 @@ mod tests {
             assert!(ints.iter().filter(|&&i| i == v).count() > 200, "{v}");
         }
         assert!(!ints.contains(&11) && !ints.contains(&12));
-        assert!(ints.iter().filter(|i| i.abs() > 1_000_000).count() > 4000);
+        assert!(ints.iter().filter(|i| i.unsigned_abs() > 1_000_000).count() > 4000);
     }
 }

@@ -3,6 +3,7 @@
 use super::*;
 use crate::parameters::SteeringMode;
 use crate::sampled::wave_frequency::INITIAL_FREQUENCY;
+use crate::design::loop_analysis::{LoopMargins, Margin};
 use crate::tests::test_ship::SHIPS;
 
 fn tuned(ship: (f64, f64), convergence_time: f64) -> Parameters {
@@ -142,8 +143,8 @@ fn a_wave_loop_outside_the_constraints_fails_auto_tune_naming_it() {
 /// The wave loop's constraints bind at their bounds, not inside them: a phase margin
 /// equal to minimumPhaseMargin passes; an upper gain margin g passes at
 /// minimumGainMargin g and 0.99 g and fails at 1.01 g; a lower gain margin l passes
-/// where l minimumGainMargin is 1 to the last bit and at 0.99 / l, and fails at
-/// 1.01 / l. The loops: b0 three times too large (an upper gain margin) and a
+/// at 0.99 / l and fails at 1.01 / l, and a lower margin of 0.5 passes
+/// minimumGainMargin 2 (the product exactly 1). The loops: b0 three times too large (an upper gain margin) and a
 /// conditionally stable one (the actuator 20 times slower, b0 = K/T, economy wo, a
 /// low sea: a lower gain margin), around the full load of Table 5.
 #[test]
@@ -188,9 +189,20 @@ fn the_wave_loop_constraints_bind_at_their_bounds() {
     let margins = conditional.analyse().unwrap().margins;
     assert!(margins.stable && margins.gain_margin.is_none());
     let l = margins.lower_gain_margin.unwrap().value;
-    let exact = [1.0 / l, (1.0 / l).next_down(), (1.0 / l).next_up()].into_iter().find(|m| l * m == 1.0).unwrap();
-    check(&conditional, exact).unwrap();
     check(&conditional, 0.99 / l).unwrap();
     let error = check(&conditional, 1.01 / l).unwrap_err();
     assert!(error.contains("lower gain margin") && error.contains("> 1/minimumGainMargin"), "{error}");
+    // At the bound itself, where the product is exactly 1: a lower margin of 0.5 and
+    // minimumGainMargin 2 pass, the next float above 2 does not.
+    let at_half = LoopMargins {
+        lower_gain_margin: Some(Margin { value: 0.5, frequency: 0.01 }),
+        ..margins
+    };
+    let tuning = |minimum_gain_margin: f64| Parameters {
+        minimum_phase_margin: f64::NEG_INFINITY,
+        minimum_gain_margin,
+        ..Parameters::default()
+    };
+    assert!(failed_margins(&at_half, &tuning(2.0)).is_empty());
+    assert_eq!(failed_margins(&at_half, &tuning(2f64.next_up())).len(), 1);
 }

@@ -40,7 +40,8 @@ fn bad_numbers_are_errors_not_panics() {
 /// one with both non-finite. That happens where the last product, -A (G_u + G_y P),
 /// overflows in one part only: the ship gain is chosen near f64::MAX over |G_y P| at
 /// K = 1 (b0 small, so that this K is finite), so that the sum's two parts are finite
-/// and Im L overflows while Re L does not (checked here from the same sum).
+/// and Im L overflows while Re L does not (checked here with `open_loop_at`'s own
+/// expression, operation for operation).
 #[test]
 fn an_l_with_one_part_overflowed_is_refused() {
     let unit = WaveLoop { ship_gain: 1.0, control_gain: 1e-6, ..default_loop(LOADING[8], 0.1, 0.6) };
@@ -56,7 +57,8 @@ fn an_l_with_one_part_overflowed_is_refused() {
         let actuator = Complex::from(a) / (s + a);
         for scale in [1.2, 1.3, 1.4, -1.2, -1.3, -1.4] {
             let ship_gain = f64::MAX / per_gain.norm() * scale;
-            let sum = g_u + per_gain * ship_gain;
+            let ship = Complex::from(ship_gain) / (s * (s * unit.ship_time_constant + 1.0));
+            let sum = g_u + g_y * ship;
             let l = -actuator * sum;
             if !(ship_gain.is_finite() && sum.re.is_finite() && sum.im.is_finite())
                 || !(l.re.is_finite() && !l.im.is_finite())
