@@ -20,3 +20,9 @@ fn every_fmu_crate_has_its_fresh_fmu() {
         }
     }
 }
+
+/// `under_ci` is what the tests' CI rule reads: true where `CI` is set to something.
+#[test]
+fn under_ci_reads_the_ci_variable() {
+    assert_eq!(under_ci(), std::env::var_os("CI").is_some_and(|v| !v.is_empty()));
+}
