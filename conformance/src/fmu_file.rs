@@ -170,27 +170,33 @@ fn newest(path: &Path) -> Option<std::time::SystemTime> {
     std::fs::read_dir(path).ok()?.flatten().filter_map(|entry| newest(&entry.path())).max()
 }
 
+/// What the FMU of `model_identifier`, whose crate is `crate_folder`, is built from:
+/// its model description, the documentation fragment build-fmu packs, and the sources,
+/// build script and manifest of its crate and of every workspace crate that crate is
+/// built from (`crates_built_from`). (Not the release library in target/: `cargo test
+/// --workspace` may relink it after build-fmu with other unified features, which would
+/// make a fresh FMU look stale.)
+fn sources(root: &Path, crate_folder: &Path, model_identifier: &str) -> Vec<PathBuf> {
+    let mut sources = vec![
+        root.join("model-descriptions").join(format!("{model_identifier}.xml")),
+        crate_folder.join("documentation.html"),
+    ];
+    for folder in crates_built_from(root, crate_folder) {
+        sources.extend([folder.join("src"), folder.join("build.rs"), folder.join("Cargo.toml")]);
+    }
+    sources
+}
+
 /// Why the FMU at `fmu` is not to be tested as the build of `model_identifier`, if it
 /// is not: no crate of the workspace declares that identifier, or the FMU is older
-/// than what it is built from: the sources, build script and manifest of its crate and
-/// of every workspace crate that crate is built from (`crates_built_from`), its model
-/// description and the documentation fragment build-fmu packs. (Not the release library in target/: `cargo test --workspace`
-/// may relink it after build-fmu with other unified features, which would make a fresh
-/// FMU look stale.)
+/// than one of its [`sources`].
 pub fn stale_reason(model_identifier: &str, fmu: &Path) -> Option<String> {
     let built = std::fs::metadata(fmu).and_then(|m| m.modified()).ok()?;
     let root = workspace_root();
     let Some(crate_folder) = crate_of(&root, model_identifier) else {
         return Some(format!("no crate of the workspace declares model-identifier {model_identifier}"));
     };
-    let mut sources = vec![
-        root.join("model-descriptions").join(format!("{model_identifier}.xml")),
-        crate_folder.join("documentation.html"),
-    ];
-    for folder in crates_built_from(&root, &crate_folder) {
-        sources.extend([folder.join("src"), folder.join("build.rs"), folder.join("Cargo.toml")]);
-    }
-    sources.iter().find_map(|source| {
+    sources(&root, &crate_folder, model_identifier).iter().find_map(|source| {
         let changed = newest(source)?;
         (changed > built).then(|| format!("{} is older than {}", fmu.display(), source.display()))
     })
@@ -250,6 +256,11 @@ mod tests {
         assert_eq!(built_from("fmu-autopilot"), with(&["fmu-autopilot"]));
         // A crate's own `path = ".."` dependencies count as well.
         assert!(built_from("conformance").contains(&"fmu-ship".to_string()));
+        // An FMU's sources: its description and documentation, and each crate's.
+        let kvlcc2 = sources(&root(), &root().join("fmu-kvlcc2"), "Kvlcc2Ship");
+        for source in ["model-descriptions/Kvlcc2Ship.xml", "fmu-kvlcc2/documentation.html", "ship-waves/src", "fmi2-sys/Cargo.toml"] {
+            assert!(kvlcc2.contains(&root().join(source)), "{source} not among {kvlcc2:?}");
+        }
     }
 
     #[test]
@@ -319,11 +330,9 @@ mod tests {
         assert_eq!(stale_reason("Kvlcc2Ship", &fmu), None);
         // Built in the same instant as its newest source: fresh.
         let root = root();
-        let newest_source = crates_built_from(&root, &root.join("fmu-kvlcc2"))
+        let newest_source = sources(&root, &root.join("fmu-kvlcc2"), "Kvlcc2Ship")
             .iter()
-            .flat_map(|folder| [folder.join("src"), folder.join("build.rs"), folder.join("Cargo.toml")])
-            .chain([root.join("model-descriptions/Kvlcc2Ship.xml"), root.join("fmu-kvlcc2/documentation.html")])
-            .filter_map(|source| newest(&source))
+            .filter_map(|source| newest(source))
             .max()
             .unwrap();
         file.set_modified(newest_source).unwrap();

@@ -190,16 +190,23 @@ pub struct Alterations {
     pub failed_steps: usize,
 }
 
+/// Every (field, alteration) pair of `json` that [`alter`] applies to, the root aside,
+/// with the altered payload.
+fn every_alteration(json: &serde_json::Value) -> Vec<(String, Alteration, serde_json::Value)> {
+    let mut all = Vec::new();
+    pointers(json, String::new(), &mut all);
+    all.into_iter()
+        .filter(|p| !p.is_empty())
+        .flat_map(|p| {
+            ALTERATIONS.into_iter().filter_map(move |a| alter(json, &p, a).map(|altered| (p.clone(), a, altered)))
+        })
+        .collect()
+}
+
 /// How many (field, alteration) pairs of `good`'s payload [`alter`] applies to: what
 /// [`alter_every_field`] tries, each refused or accepted.
 pub fn applicable_alterations(good: &[u8]) -> usize {
-    let json = payload(good);
-    let mut all = Vec::new();
-    pointers(&json, String::new(), &mut all);
-    all.iter()
-        .filter(|p| !p.is_empty())
-        .map(|p| ALTERATIONS.iter().filter(|&&a| alter(&json, p, a).is_some()).count())
-        .sum()
+    every_alteration(&payload(good)).len()
 }
 
 /// Every alteration of every field of `good`, a serialized step-complete state of `s`:
@@ -212,66 +219,59 @@ pub fn alter_every_field(s: &mut crate::Slave, good: &[u8], step: f64) -> Altera
     let watchdog = crate::watchdog::Watchdog::new(std::time::Duration::from_secs(30));
     let json = payload(good);
     let time = json["time"].as_f64().expect("the time of the state");
-    let mut all = Vec::new();
-    pointers(&json, String::new(), &mut all);
     let mut found = Alterations::default();
     s.restore(good).expect("the good state restores");
-    for pointer in all.iter().filter(|p| !p.is_empty()) {
-        for alteration in ALTERATIONS {
-            let Some(altered) = alter(&json, pointer, alteration) else {
-                continue;
-            };
-            let bytes = with_payload(good, &altered);
-            let what = format!("{pointer} {alteration:?}");
-            s.log.take();
-            let mut state: fmi2FMUstate = std::ptr::null_mut();
-            watchdog.calling(format!("fmi2DeSerializeFMUstate of {what}"));
-            let status = unsafe {
-                (s.api.fmi2DeSerializeFMUstate)(
-                    s.c,
-                    bytes.as_ptr() as *const fmi2Byte,
-                    bytes.len(),
-                    &mut state,
-                )
-            };
-            watchdog.returned();
-            let lines = s.log.take();
-            if status != fmi2Status::fmi2OK {
-                assert_eq!(status, fmi2Status::fmi2Error, "{what}");
-                assert!(state.is_null() && lines.len() == 1, "{what}: {lines:?}");
-                assert_eq!(
-                    s.serialize().unwrap(),
-                    good,
-                    "{what}: a refused state changed the instance"
-                );
-                found.refused += 1;
-                continue;
-            }
-            found.accepted += 1;
-            unsafe {
-                assert_eq!(
-                    (s.api.fmi2SetFMUstate)(s.c, state),
-                    fmi2Status::fmi2OK,
-                    "{what}"
-                );
-                assert_eq!(
-                    (s.api.fmi2FreeFMUstate)(s.c, &mut state),
-                    fmi2Status::fmi2OK,
-                    "{what}"
-                );
-            }
-            s.time = altered["time"].as_f64().unwrap_or(time);
-            watchdog.calling(format!("fmi2DoStep after {what}"));
-            let stepped = s.step(step);
-            watchdog.returned();
-            match stepped {
-                fmi2Status::fmi2OK => found.stepped += 1,
-                fmi2Status::fmi2Error => found.failed_steps += 1,
-                other => panic!("{what}: fmi2DoStep gave {other:?}"),
-            }
-            s.restore(good).expect("the good state restores");
-            s.time = time;
+    for (pointer, alteration, altered) in every_alteration(&json) {
+        let bytes = with_payload(good, &altered);
+        let what = format!("{pointer} {alteration:?}");
+        s.log.take();
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        watchdog.calling(format!("fmi2DeSerializeFMUstate of {what}"));
+        let status = unsafe {
+            (s.api.fmi2DeSerializeFMUstate)(
+                s.c,
+                bytes.as_ptr() as *const fmi2Byte,
+                bytes.len(),
+                &mut state,
+            )
+        };
+        watchdog.returned();
+        let lines = s.log.take();
+        if status != fmi2Status::fmi2OK {
+            assert_eq!(status, fmi2Status::fmi2Error, "{what}");
+            assert!(state.is_null() && lines.len() == 1, "{what}: {lines:?}");
+            assert_eq!(
+                s.serialize().unwrap(),
+                good,
+                "{what}: a refused state changed the instance"
+            );
+            found.refused += 1;
+            continue;
         }
+        found.accepted += 1;
+        unsafe {
+            assert_eq!(
+                (s.api.fmi2SetFMUstate)(s.c, state),
+                fmi2Status::fmi2OK,
+                "{what}"
+            );
+            assert_eq!(
+                (s.api.fmi2FreeFMUstate)(s.c, &mut state),
+                fmi2Status::fmi2OK,
+                "{what}"
+            );
+        }
+        s.time = altered["time"].as_f64().unwrap_or(time);
+        watchdog.calling(format!("fmi2DoStep after {what}"));
+        let stepped = s.step(step);
+        watchdog.returned();
+        match stepped {
+            fmi2Status::fmi2OK => found.stepped += 1,
+            fmi2Status::fmi2Error => found.failed_steps += 1,
+            other => panic!("{what}: fmi2DoStep gave {other:?}"),
+        }
+        s.restore(good).expect("the good state restores");
+        s.time = time;
     }
     found
 }
