@@ -4,6 +4,7 @@ use super::*;
 use crate::parameters::SteeringMode;
 use crate::sampled::wave_frequency::INITIAL_FREQUENCY;
 use crate::design::loop_analysis::{LoopMargins, Margin};
+use crate::design::wave_loop::tests::{with_lower_gain_margin, with_upper_gain_margin};
 use crate::tests::test_ship::SHIPS;
 
 fn tuned(ship: (f64, f64), convergence_time: f64) -> Parameters {
@@ -144,9 +145,8 @@ fn a_wave_loop_outside_the_constraints_fails_auto_tune_naming_it() {
 /// equal to minimumPhaseMargin passes; an upper gain margin g passes at
 /// minimumGainMargin g and 0.99 g and fails at 1.01 g; a lower gain margin l passes
 /// at 0.99 / l and fails at 1.01 / l, and a lower margin of 0.5 passes
-/// minimumGainMargin 2 (the product exactly 1). The loops: b0 three times too large (an upper gain margin) and a
-/// conditionally stable one (the actuator 20 times slower, b0 = K/T, economy wo, a
-/// low sea: a lower gain margin), around the full load of Table 5.
+/// minimumGainMargin 2 (the product exactly 1). The loops are the wave loop tests'
+/// with an upper and with a lower gain margin.
 #[test]
 fn the_wave_loop_constraints_bind_at_their_bounds() {
     let c = CalculatedParameters::new(&Parameters::default()).unwrap();
@@ -155,21 +155,11 @@ fn the_wave_loop_constraints_bind_at_their_bounds() {
     let at_pm = Parameters { minimum_phase_margin: pm, ..Parameters::default() };
     check_wave_loop(&model, &Ok(c.wave_loop.clone()), &at_pm).unwrap();
 
-    let full = WaveLoop {
-        ship_gain: SHIPS[8].0,
-        ship_time_constant: SHIPS[8].1,
-        control_bandwidth: 0.04,
-        control_gain: 0.00065,
-        observer_bandwidth: 0.1,
-        wave_frequency: 0.6,
-        servo_rate_limit: 0.05,
-        servo_gain: 20.0,
-    };
     let check = |m: &WaveLoop, minimum_gain_margin: f64| {
         let tuning = Parameters { minimum_phase_margin: f64::NEG_INFINITY, minimum_gain_margin, ..Parameters::default() };
         check_wave_loop(m, &m.analyse(), &tuning)
     };
-    let upper = WaveLoop { control_gain: 0.002, ..full };
+    let upper = with_upper_gain_margin();
     let margins = upper.analyse().unwrap().margins;
     assert!(margins.stable && margins.lower_gain_margin.is_none());
     let g = margins.gain_margin.unwrap().value;
@@ -178,14 +168,7 @@ fn the_wave_loop_constraints_bind_at_their_bounds() {
     let error = check(&upper, 1.01 * g).unwrap_err();
     assert!(error.contains("< minimumGainMargin") && !error.contains("lower"), "{error}");
 
-    let conditional = WaveLoop {
-        control_bandwidth: 0.08,
-        servo_gain: 1.0,
-        control_gain: full.ship_gain / full.ship_time_constant,
-        observer_bandwidth: 0.05,
-        wave_frequency: 0.3,
-        ..full
-    };
+    let conditional = with_lower_gain_margin();
     let margins = conditional.analyse().unwrap().margins;
     assert!(margins.stable && margins.gain_margin.is_none());
     let l = margins.lower_gain_margin.unwrap().value;

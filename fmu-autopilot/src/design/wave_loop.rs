@@ -362,4 +362,4 @@ impl WaveLoop {
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

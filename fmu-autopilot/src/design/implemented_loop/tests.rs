@@ -10,7 +10,7 @@ use nalgebra::{Complex, DMatrix, DVector};
 use super::*;
 use crate::design::loop_analysis::LoopModel;
 
-const FULL_LOAD: (f64, f64) = (0.0702, 141.6738);
+const FULL_LOAD: (f64, f64) = crate::tests::test_ship::SHIPS[8];
 
 #[allow(clippy::too_many_arguments)]
 fn implemented(

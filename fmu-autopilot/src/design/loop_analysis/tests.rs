@@ -13,7 +13,7 @@ use nalgebra::{Complex, DMatrix, Matrix3, Vector3};
 
 use super::*;
 
-const FULL_LOAD: (f64, f64) = (0.0702, 141.6738);
+const FULL_LOAD: (f64, f64) = crate::tests::test_ship::SHIPS[8];
 
 fn model(k: f64, t: f64, wc: f64, wo: f64, b0: f64) -> LoopModel {
     LoopModel {

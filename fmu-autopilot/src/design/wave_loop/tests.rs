@@ -18,7 +18,7 @@ mod numerics;
 const MODES: [SteeringMode; 3] = [SteeringMode::Economy, SteeringMode::Normal, SteeringMode::Precise];
 
 /// The default gains (wc 0.04, b0 0.00065, k1 0.05, k2 20) around ship (K, T).
-fn default_loop(ship: (f64, f64), wo: f64, w0: f64) -> WaveLoop {
+pub(crate) fn default_loop(ship: (f64, f64), wo: f64, w0: f64) -> WaveLoop {
     WaveLoop {
         ship_gain: ship.0,
         ship_time_constant: ship.1,
@@ -28,6 +28,24 @@ fn default_loop(ship: (f64, f64), wo: f64, w0: f64) -> WaveLoop {
         wave_frequency: w0,
         servo_rate_limit: 0.05,
         servo_gain: 20.0,
+    }
+}
+
+/// Full load with b0 three times too large: three gain crossovers, an upper gain
+/// margin.
+pub(crate) fn with_upper_gain_margin() -> WaveLoop {
+    WaveLoop { control_gain: 0.002, ..default_loop(LOADING[8], 0.1, 0.6) }
+}
+
+/// Full load, conditionally stable (a faster law, the actuator 20 times slower,
+/// b0 = K/T, economy wo, a low sea): a lower gain margin.
+pub(crate) fn with_lower_gain_margin() -> WaveLoop {
+    let full = LOADING[8];
+    WaveLoop {
+        control_bandwidth: 0.08,
+        servo_gain: 1.0,
+        control_gain: full.0 / full.1,
+        ..default_loop(full, 0.05, 0.3)
     }
 }
 
@@ -47,15 +65,10 @@ fn cases() -> Vec<WaveLoop> {
     // economy wo, a low sea: a lower gain margin).
     cases.push(WaveLoop { control_bandwidth: 0.1, ..default_loop(full, 0.1, 0.6) });
     cases.push(WaveLoop { servo_gain: 1.0, ..default_loop(full, 0.1, 0.6) });
-    cases.push(WaveLoop { control_gain: 0.002, ..default_loop(full, 0.1, 0.6) });
+    cases.push(with_upper_gain_margin());
     cases.push(WaveLoop { ship_gain: 4.0 * full.0, control_gain: full.0 / full.1, ..default_loop(full, 0.1, 0.6) });
     cases.push(WaveLoop { control_bandwidth: 0.08, ..default_loop(full, 0.15, 0.3) });
-    cases.push(WaveLoop {
-        control_bandwidth: 0.08,
-        servo_gain: 1.0,
-        control_gain: full.0 / full.1,
-        ..default_loop(full, 0.05, 0.3)
-    });
+    cases.push(with_lower_gain_margin());
     cases
 }
 
