@@ -205,15 +205,16 @@ fn resealed_states_with_edited_content_are_refused_by_their_rules() {
     let mut s = stepped_ship();
     let good = s.serialize().unwrap();
     type Edit = fn(&mut serde_json::Value);
-    let forged: [(Edit, &str); 14] = [
+    let forged: [(Edit, &str); 15] = [
         (|j| j["model"]["parameters"]["internal_step_size"] = json!(-0.01), "'internalStepSize' must be >= 0.0001"),
         (|j| j["model"]["cell_elapsed"] = json!(1e30), "the time spent in the current noise cell"),
         (|j| j["model"]["noise"]["uniform"]["state"] = json!([0, 0, 0, 0]), "all zero"),
         (|j| j["model"]["noise"]["spare"] = json!(-1e300), "the spare noise sample"),
         (|j| j["model"]["noise_sample"] = json!(1e9), "the noise sample 1000000000"),
         (|j| j["state"] = json!("Fatal"), "the FMI state 'fatal'"),
-        (|j| j["time"] = json!(3.0), "the ship's clock 10 s is not at the communication point 3 s"),
-        (|j| j["model"]["cell_index"] = json!(7), "is not at the communication point 10 s"),
+        (|j| j["time"] = json!(3.0), "the ship's clock, 10 s after its start, is not at 3 s, the communication point 3 s"),
+        (|j| j["model"]["cell_index"] = json!(7), "the ship's clock, 0.07 s after its start, is not at 10 s"),
+        (|j| j["drift"] = json!(7.0), "the ship's clock, 10 s after its start, is not at 3 s, the communication point 10 s"),
         (|j| j["model"]["initialized"] = json!(false), "the ship is not initialized"),
         (|j| j["model"]["parameters"]["steering_time_constant"] = json!(0.005), "internalStepSize 0.01 s is too large"),
         (|j| j["model"]["parameters"]["nomoto_gain"] = json!(-1.0), "'nomotoGain' must be > 0"),

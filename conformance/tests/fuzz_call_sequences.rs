@@ -118,8 +118,8 @@ unsafe fn random_call(rng: &mut Rng, s: &mut Slave, o: &mut Oracle, pool: &mut P
             // Long legal steps cost their internal steps: keep them rare and short.
             let h = if h > 100.0 && h < 1e12 && rng.chance(0.99) { h % 100.0 } else { h };
             let r = (api.fmi2DoStep)(c, t, h, 1);
-            let fits = o.stop.is_none_or(|stop| t + h <= stop + fmi2_export::time_tolerance(stop));
-            let valid = h.is_finite() && h > 0.0 && (t - o.time).abs() <= fmi2_export::time_tolerance(o.time) && fits;
+            let fits = o.stop.is_none_or(|stop| t + h <= stop + fmi2_export::time_tolerance(stop, o.start));
+            let valid = h.is_finite() && h > 0.0 && (t - o.time).abs() <= fmi2_export::time_tolerance(o.time, o.start) && fits;
             if r == fmi2OK {
                 o.time = t + h;
             }

@@ -120,40 +120,14 @@ pub(crate) fn log_with(
     }
 }
 
-/// `message` in the message syntax of FMI 2.0 (section 2.1.5): '#' introduces a
-/// variable reference `#<type><valueReference>#` (type r, i, b or s), so every other
-/// '#' (from an instance name, a GUID, a category a user typed) is written '##'.
+/// `message` in the message syntax of FMI 2.0 (section 2.1.5), where '#' introduces a
+/// variable reference `#<type><valueReference>#`: every '#' is written '##'. Our own
+/// messages name a variable by its name and never by reference, so every '#' in a
+/// message is text, most of it from outside (an instance name, a GUID, a category or a
+/// resource location the importer gave), and `#r0#` from an importer stays text
+/// instead of turning into a reference a logger expands.
 pub fn fmi_message_syntax(message: &str) -> String {
-    let mut out = String::with_capacity(message.len());
-    let mut rest = message;
-    while let Some(at) = rest.find('#') {
-        out.push_str(&rest[..at]);
-        rest = &rest[at..];
-        let reference = variable_reference_length(rest);
-        if reference > 0 {
-            out.push_str(&rest[..reference]);
-            rest = &rest[reference..];
-        } else {
-            out.push_str("##");
-            rest = &rest[1..];
-        }
-    }
-    out.push_str(rest);
-    out
-}
-
-/// The length of the variable reference `#r12#` that `text` starts with, or 0.
-fn variable_reference_length(text: &str) -> usize {
-    let bytes = text.as_bytes();
-    if bytes.len() < 4 || bytes[0] != b'#' || !matches!(bytes[1], b'r' | b'i' | b'b' | b's') {
-        return 0;
-    }
-    let digits = bytes[2..].iter().take_while(|b| b.is_ascii_digit()).count();
-    if digits > 0 && bytes.get(2 + digits) == Some(&b'#') {
-        3 + digits
-    } else {
-        0
-    }
+    message.replace('#', "##")
 }
 
 /// A C string from any text; interior NULs become spaces.
@@ -166,14 +140,13 @@ mod tests {
     use super::fmi_message_syntax;
 
     #[test]
-    fn a_literal_hash_is_doubled_and_references_stay() {
+    fn every_hash_is_doubled() {
         assert_eq!(fmi_message_syntax("no hash"), "no hash");
         assert_eq!(fmi_message_syntax("ship#1"), "ship##1");
         assert_eq!(fmi_message_syntax("#"), "##");
         assert_eq!(fmi_message_syntax("##"), "####");
-        assert_eq!(fmi_message_syntax("#r12# is too large"), "#r12# is too large");
-        assert_eq!(fmi_message_syntax("#r12#b3# and #i7#"), "#r12#b3## and #i7#");
-        assert_eq!(fmi_message_syntax("#x12# #r# #r1"), "##x12## ##r## ##r1");
-        assert_eq!(fmi_message_syntax("{guid#} #s0#"), "{guid##} #s0#");
+        assert_eq!(fmi_message_syntax("fmuGUID #r0# does not match"), "fmuGUID ##r0## does not match");
+        assert_eq!(fmi_message_syntax("#r12#b3# and #i7#"), "##r12##b3## and ##i7##");
+        assert_eq!(fmi_message_syntax("{guid#} #s0#"), "{guid##} ##s0##");
     }
 }

@@ -14,8 +14,12 @@ pub enum Restored {
     /// Instantiated or initialization mode: the model is not initialized.
     BeforeInitialization,
     /// Step complete or terminated: initialized at `start_time`, now at communication
-    /// point `time`.
-    Initialized { start_time: f64, time: f64 },
+    /// point `time`. `drift` is how far `time` is from `start_time` plus the sum of the
+    /// step sizes the model was stepped by: the rounding of the master's communication
+    /// points, accumulated (see [`crate::time_tolerance`]). A model that counts its own
+    /// time compares it with `time - drift`; one that samples the master's time, with
+    /// `time`.
+    Initialized { start_time: f64, time: f64, drift: f64 },
     /// The error state, which a failure can reach from any state.
     InError,
 }

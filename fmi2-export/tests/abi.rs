@@ -494,7 +494,7 @@ fn a_resealed_state_with_edited_content_must_keep_every_rule() {
         ok(abi::free_fmu_state::<C>(c, &mut copy));
 
         type Edit = fn(&mut serde_json::Value);
-        let forged: [(Edit, &str); 13] = [
+        let forged: [(Edit, &str); 14] = [
             (|j| j["model"]["offset"] = json!(1234.5), "the model cannot be rebuilt from it (a model whose own computation panics"),
             (|j| j["state"] = json!("Fatal"), "the FMI state 'fatal'"),
             (|j| j["state"] = json!("StepFailed"), "the FMI state 'step failed'"),
@@ -508,6 +508,14 @@ fn a_resealed_state_with_edited_content_must_keep_every_rule() {
             (|j| j["model"]["gain"] = json!(0.0), "gain must be > 0"),
             (|j| j["model"]["mode"] = json!(1), "'mode' 1 is not one of the enumeration items"),
             (|j| j["model"]["steps"] = json!(-3), "steps -3 cannot be reached"),
+            (
+                |j| {
+                    j["state"] = json!("Instantiated");
+                    j["time"] = json!(0.0);
+                    j["drift"] = json!(0.5);
+                },
+                "the drift 0.5 s of the communication points must be 0 before initialization",
+            ),
         ];
         let instance_before = serialize(c, state);
         for (edit, rule) in forged {
@@ -539,27 +547,73 @@ fn a_resealed_state_with_edited_content_must_keep_every_rule() {
     }
 }
 
-/// FMI 2.0 message syntax: '#' starts a variable reference, so a literal '#' from the
-/// importer's text (here a GUID and a log category) reaches the logger as '##'.
+/// A master that adds up 0.1 s steps from 1.7e9 s: its points drift 0.01 s from the
+/// sum of the step sizes in 104,859 steps (each accepted), and the state it then saves
+/// carries that drift, so a model with a clock of its own restores it; an edited drift
+/// is refused by that model's rule.
+#[test]
+fn a_state_saved_by_an_adding_master_far_from_zero_restores() {
+    use serde_json::json;
+    let log = Log::default();
+    let f = callbacks(&log);
+    let c = instantiate(&f);
+    unsafe {
+        ok(abi::setup_experiment::<C>(c, 0, 0.0, 1.7e9, 0, 0.0));
+        ok(abi::enter_initialization_mode::<C>(c));
+        ok(set_real(c, 2, 1.0));
+        ok(abi::exit_initialization_mode::<C>(c));
+        let mut t = 1.7e9;
+        for _ in 0..104_859 {
+            ok(abi::do_step::<C>(c, t, 0.1, 1));
+            t += 0.1;
+        }
+        assert!((t - (1.7e9 + 104_859.0 * 0.1)).abs() > 1e-3, "the premise: the points drift");
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::get_fmu_state::<C>(c, &mut state));
+        let bytes = serialize(c, state);
+        let mut copy: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::de_serialize_fmu_state::<C>(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut copy));
+        ok(abi::set_fmu_state::<C>(c, copy));
+        ok(abi::do_step::<C>(c, t, 0.1, 1));
+        let edited = resealed(&bytes, |j| j["drift"] = json!(0.0));
+        let mut refused: fmi2FMUstate = std::ptr::null_mut();
+        let status = abi::de_serialize_fmu_state::<C>(c, edited.as_ptr() as *const fmi2Byte, edited.len(), &mut refused);
+        assert_eq!(status, fmi2Status::fmi2Error);
+        assert!(log.errors()[0].contains("is not 10485."), "{:?}", log.errors());
+        for mut s in [state, copy] {
+            ok(abi::free_fmu_state::<C>(c, &mut s));
+        }
+        abi::free_instance::<C>(c);
+    }
+}
+
+/// FMI 2.0 message syntax: '#' starts a variable reference, so every '#' of the
+/// importer's text (here a GUID and log categories) reaches the logger as '##', also
+/// where it looks like a reference: `#r0#` from outside is no `rudderCommand`.
 #[test]
 fn a_literal_hash_in_a_log_message_is_written_twice() {
     let log = Log::default();
     let f = callbacks(&log);
     let name = CString::new("x").unwrap();
-    let wrong = CString::new("{guid#r1#with#hashes}").unwrap();
-    let c = unsafe { abi::instantiate::<C>(name.as_ptr(), fmi2CoSimulation, wrong.as_ptr(), std::ptr::null(), &f, 0, 0) };
-    assert!(c.is_null());
-    let errors = log.errors();
-    assert!(errors[0].contains("fmuGUID {guid#r1#with##hashes} does not match"), "{errors:?}");
-    log.clear();
-    let c = ready(&f);
-    let category = CString::new("log#Calls").unwrap();
-    unsafe {
-        assert_eq!(abi::set_debug_logging::<C>(c, 1, 1, &category.as_ptr()), fmi2Status::fmi2Error);
-        abi::free_instance::<C>(c);
+    for (guid, logged) in [("#r0#", "fmuGUID ##r0## does not match"), ("{guid#r1#with#hashes}", "fmuGUID {guid##r1##with##hashes} does not match")] {
+        let wrong = CString::new(guid).unwrap();
+        let c = unsafe { abi::instantiate::<C>(name.as_ptr(), fmi2CoSimulation, wrong.as_ptr(), std::ptr::null(), &f, 0, 0) };
+        assert!(c.is_null());
+        let errors = log.errors();
+        assert!(errors[0].contains(logged), "{errors:?}");
+        log.clear();
     }
-    let errors = log.errors();
-    assert!(errors[0].contains("unknown log category 'log##Calls'"), "{errors:?}");
+    let c = ready(&f);
+    for (category, logged) in [("log#Calls", "unknown log category 'log##Calls'"), ("#r0#", "unknown log category '##r0##'")] {
+        let category = CString::new(category).unwrap();
+        unsafe {
+            assert_eq!(abi::set_debug_logging::<C>(c, 1, 1, &category.as_ptr()), fmi2Status::fmi2Error);
+        }
+        let errors = log.errors();
+        assert!(errors[0].contains(logged), "{errors:?}");
+        log.clear();
+    }
+    unsafe { abi::free_instance::<C>(c) };
 }
 
 /// A model's initialization warnings are logged, one line each, by a successful

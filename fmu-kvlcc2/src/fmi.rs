@@ -194,6 +194,7 @@ mod tests {
             let at = Restored::Initialized {
                 start_time: 0.0,
                 time: 12.3,
+                drift: 0.0,
             };
             Model::check_restored(&restored, at).unwrap();
             for _ in 0..50 {
@@ -208,6 +209,7 @@ mod tests {
             let late = Restored::Initialized {
                 start_time: 0.0,
                 time: 20.0,
+                drift: 0.0,
             };
             let read: Kvlcc2Ship = serde_json::from_str(&text).unwrap();
             assert!(read.check_restored(late).is_err());

@@ -121,7 +121,7 @@ mod tests {
     #[test]
     fn a_restored_state_is_checked_by_the_ship() {
         let mut ship = <Ship as Model>::new();
-        let initialized = Restored::Initialized { start_time: 0.0, time: 0.0 };
+        let initialized = Restored::Initialized { start_time: 0.0, time: 0.0, drift: 0.0 };
         let error = Model::check_restored(&ship, initialized).unwrap_err();
         assert_eq!(Err(error), ship.check_restored(initialized));
         Model::initialize(&mut ship, 0.0).unwrap();

@@ -234,7 +234,10 @@ impl HarmonicSea {
 
     /// Advances the phases over a part `step` < dt of a cell at along-wave speed v
     /// (sin/cos computed directly; the full-cell rotations are kept). Returns y_w at
-    /// the middle and the end of the part.
+    /// the middle and the end of the part. Each phasor leaves renormalised (one Newton
+    /// step of 1/|p|, exact to rounding for |p| within 1e-8 of 1): a master whose every
+    /// step is shorter than a cell never reaches the full-cell resync, and without it
+    /// the rounding of the products would grow by about 2e-16 a step.
     pub fn advance_part_of_cell(&mut self, along_wave_speed: f64, step: f64) -> (f64, f64) {
         let (mut middle, mut end) = (0.0, 0.0);
         for i in 0..self.frequency.len() {
@@ -245,8 +248,9 @@ impl HarmonicSea {
             middle += x;
             let (x, y) = (x * c - y * s, y * c + x * s);
             end += x;
-            self.cos_phase[i] = x;
-            self.sin_phase[i] = y;
+            let correction = 1.5 - 0.5 * (x * x + y * y);
+            self.cos_phase[i] = x * correction;
+            self.sin_phase[i] = y * correction;
         }
         (self.amplitude * middle, self.amplitude * end)
     }

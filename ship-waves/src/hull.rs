@@ -310,8 +310,11 @@ impl Seaway {
     }
 
     /// The rules of a restored state that the FMI state says is initialized, started at
-    /// `start_time` and at the communication point `time`.
-    pub fn check_restored_clock(&self, dt: f64, start_time: f64, time: f64) -> Result<(), String> {
+    /// `start_time` and at the communication point `time`, `drift` off the start time
+    /// plus the sum of the step sizes the hull was given (the rounding of the master's
+    /// points, which `Restored::Initialized` carries: a master that adds up its time at
+    /// 1e9 s and more is an internal step off after 1e5 steps).
+    pub fn check_restored_clock(&self, dt: f64, start_time: f64, time: f64, drift: f64) -> Result<(), String> {
         if !self.initialized {
             return Err("the ship is not initialized, but its FMI state says it is".into());
         }
@@ -321,16 +324,25 @@ impl Seaway {
                 self.start_time
             ));
         }
-        // The hull counts whole cells, the host adds step sizes: they agree to far
-        // better than one internal step.
-        if !((self.time(dt) - time).abs() <= dt) {
+        // The hull counts whole cells, the sum of the step sizes adds them: they agree
+        // to far better than one internal step (a cell boundary snaps by 1e-9 cell).
+        // Compared as times since the start, so that only the communication point's
+        // own rounding (a few ulp of it, 1e-4 s at 1e12 s) is added to the cell.
+        let stepped = (time - start_time) - drift;
+        let counted = self.cell_index as f64 * dt + self.cell_elapsed;
+        let rounding = 4.0 * ulp(time.abs().max(start_time.abs()));
+        if !((counted - stepped).abs() <= dt + rounding) {
             return Err(format!(
-                "the ship's clock {} s is not at the communication point {time} s",
-                self.time(dt)
+                "the ship's clock, {counted} s after its start, is not at {stepped} s, the communication point {time} s less the start and the rounding of the master's points",
             ));
         }
         Ok(())
     }
+}
+
+/// The distance from |x| to the next larger f64.
+fn ulp(x: f64) -> f64 {
+    x.abs().next_up() - x.abs()
 }
 
 /// Whether a step of `step_size` is one a hull takes with internal steps of `dt`:

@@ -21,6 +21,7 @@ pub(crate) struct SnapshotBody<M: Model> {
     state: State,
     experiment: Experiment,
     time: f64,
+    drift: f64,
 }
 
 impl<M: Model> Instance<M> {
@@ -30,6 +31,7 @@ impl<M: Model> Instance<M> {
             state: self.state,
             experiment: self.experiment,
             time: self.time,
+            drift: self.drift,
         }
     }
 
@@ -38,6 +40,7 @@ impl<M: Model> Instance<M> {
         self.state = body.state;
         self.experiment = body.experiment;
         self.time = body.time;
+        self.drift = body.drift;
         self.initialized_view = None;
     }
 
@@ -106,6 +109,7 @@ impl<M: Model> Instance<M> {
             State::StepComplete | State::Terminated => Restored::Initialized {
                 start_time: body.experiment.start_time,
                 time: body.time,
+                drift: body.drift,
             },
             State::Error => Restored::InError,
             // Fatal is never recorded (no call is allowed in it); StepFailed is never
@@ -117,8 +121,15 @@ impl<M: Model> Instance<M> {
         let time = body.time;
         let in_experiment = match restored {
             Restored::BeforeInitialization => time == start_time,
-            _ => time >= start_time && stop_time.is_none_or(|stop| time <= stop + time_tolerance(stop)),
+            _ => time >= start_time && stop_time.is_none_or(|stop| time <= stop + time_tolerance(stop, start_time)),
         };
+        // (The drift is finite: JSON has no other numbers.)
+        if restored == Restored::BeforeInitialization && body.drift != 0.0 {
+            return Err(format!(
+                "the drift {} s of the communication points must be 0 before initialization",
+                body.drift
+            ));
+        }
         if !in_experiment {
             return Err(format!(
                 "time {time} is not a communication point of the experiment from {start_time} to {stop_time:?} in the {} state",

@@ -33,6 +33,10 @@ pub struct Instance<M: Model> {
     pub(crate) experiment: Experiment,
     /// The communication point the next fmi2DoStep starts from.
     pub(crate) time: f64,
+    /// `time` minus (start time + the sum of the step sizes the model was stepped by):
+    /// the rounding of the master's communication points, accumulated exactly step by
+    /// step (see [`Restored::Initialized`](crate::Restored)).
+    pub(crate) drift: f64,
     /// In initialization mode: the model as exit would make it, so that outputs and
     /// calculated parameters read before exit are computed from the current knowns, or
     /// the rule that keeps initialization from succeeding.
@@ -62,6 +66,7 @@ impl<M: Model> Instance<M> {
             state: State::Instantiated,
             experiment: Experiment::default(),
             time: 0.0,
+            drift: 0.0,
             initialized_view: None,
             logger,
         })
@@ -112,6 +117,7 @@ impl<M: Model> Instance<M> {
         check_experiment(start_time, stop_time).map_err(CallError::Refused)?;
         self.experiment = Experiment { start_time, stop_time };
         self.time = start_time;
+        self.drift = 0.0;
         Ok(())
     }
 
@@ -139,6 +145,7 @@ impl<M: Model> Instance<M> {
         self.model = model;
         self.initialized_view = None;
         self.time = self.experiment.start_time;
+        self.drift = 0.0;
         self.state = State::StepComplete;
         Ok(())
     }
@@ -157,6 +164,7 @@ impl<M: Model> Instance<M> {
         self.state = State::Instantiated;
         self.experiment = Experiment::default();
         self.time = 0.0;
+        self.drift = 0.0;
         self.initialized_view = None;
         self.logger.reset();
         Ok(())
@@ -170,7 +178,7 @@ impl<M: Model> Instance<M> {
                 "communicationStepSize must be finite and > 0, got {step_size}"
             )));
         }
-        let tolerance = time_tolerance(self.time);
+        let tolerance = time_tolerance(self.time, self.experiment.start_time);
         if !current_time.is_finite() || (current_time - self.time).abs() > tolerance {
             return Err(CallError::Refused(format!(
                 "currentCommunicationPoint {current_time} is not the current time {} of the FMU",
@@ -179,7 +187,7 @@ impl<M: Model> Instance<M> {
         }
         let end = current_time + step_size;
         if let Some(stop) = self.experiment.stop_time {
-            if end > stop + time_tolerance(stop) {
+            if end > stop + time_tolerance(stop, self.experiment.start_time) {
                 return Err(CallError::Refused(format!(
                     "a step to {end} would pass the stopTime {stop} set in fmi2SetupExperiment"
                 )));
@@ -199,6 +207,7 @@ impl<M: Model> Instance<M> {
                 self.time
             )));
         }
+        self.drift += communication_point_drift(self.time, current_time, step_size, end);
         self.time = end;
         Ok(())
     }
@@ -222,13 +231,28 @@ impl<M: Model> Instance<M> {
     }
 }
 
-/// How far a communication point may be from the FMU's time and still count as the
-/// same: the rounding of a master that computes its time another way than the FMU
-/// (t0 + k h against the FMU's previous point + h differ by at most one ulp of t,
-/// measured for t0 up to 1e12 s), with a margin: four ulp of `time`, and nothing more
-/// at any magnitude (at t = 1.7e9 s that is 1 microsecond; at t = 0 it is exact).
-pub fn time_tolerance(time: f64) -> f64 {
-    4.0 * ulp(time)
+/// How far a communication point may be from the FMU's time `time` in an experiment
+/// started at `start_time` and still count as the same: the rounding of a master that
+/// computes its time another way than the FMU (t0 + k h against the FMU's previous
+/// point + h differ by about one ulp of the larger of |t0| and |t|: near 0 after a
+/// negative start that is an ulp of t0, not of t), with a margin: four ulp of the
+/// larger, and nothing more at any magnitude (at 1.7e9 s that is 1 microsecond; from
+/// a start at 0 and at t = 0 it is exact).
+pub fn time_tolerance(time: f64, start_time: f64) -> f64 {
+    4.0 * ulp(time.abs().max(start_time.abs()))
+}
+
+/// How far the step from the FMU's time `time` by `step_size` moved the FMU's time off
+/// the sum of the step sizes, when the master said it starts at `current_time` (within
+/// [`time_tolerance`] of `time`) and the FMU continues from `end` = `current_time` +
+/// `step_size` as rounded: (current_time - time) plus the rounding of that sum, which
+/// Knuth's TwoSum gives exactly. A master that adds up its time at 1.7e9 s gathers
+/// about 1e-7 s of it per step, so over 1e5 steps more than an internal step of a hull.
+pub(crate) fn communication_point_drift(time: f64, current_time: f64, step_size: f64, end: f64) -> f64 {
+    let step_part = end - current_time;
+    let point_part = end - step_part;
+    let rounding = (current_time - point_part) + (step_size - step_part);
+    (current_time - time) - rounding
 }
 
 /// The distance from |x| to the next larger f64.
@@ -255,4 +279,40 @@ pub(crate) fn fresh_model<M: Model>(description: &ModelDescription) -> Result<M,
     let mut model = M::new();
     apply_start_values(&mut model, description)?;
     Ok(model)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A master that adds up its time at 1.7e9 s (t += 0.1, 104,859 steps) ends 0.01 s
+    /// off start + k h; the drift says by how much, to rounding.
+    #[test]
+    fn the_drift_of_an_adding_master_is_its_rounding() {
+        let (start, h) = (1.7e9, 0.1);
+        let (mut time, mut drift) = (start, 0.0);
+        for _ in 0..104_859 {
+            let end = time + h;
+            drift += communication_point_drift(time, time, h, end);
+            time = end;
+        }
+        let exact = start + 104_859.0 * h;
+        assert!((time - exact).abs() > 1e-3, "{}", time - exact);
+        assert!(((time - drift) - exact).abs() <= 2.0 * ulp(exact), "{}", (time - drift) - exact);
+    }
+
+    /// A master that computes its points as t0 + k h starts each step up to a few ulp
+    /// from the FMU's time: that offset is drift too, and the rounding of the sum.
+    #[test]
+    fn the_drift_counts_the_offset_of_the_point_and_the_rounding_of_the_sum() {
+        let time = 1.7e9;
+        let current_time = time + 2.0 * ulp(time);
+        assert_eq!(communication_point_drift(time, current_time, 0.1, current_time + 0.1), {
+            let rounding = (current_time + 0.1) - current_time - 0.1;
+            2.0 * ulp(time) + rounding
+        });
+        assert_ne!((1.7e9 + 0.1) - 1.7e9, 0.1);
+        assert_eq!(communication_point_drift(0.0, 0.0, 0.1, 0.1), 0.0);
+        assert_eq!(communication_point_drift(1.0, 1.0 + f64::EPSILON, 0.5, 1.5 + f64::EPSILON), f64::EPSILON);
+    }
 }

@@ -31,7 +31,8 @@ pub const XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
   <ModelStructure><Outputs><Unknown index="2"/><Unknown index="7"/></Outputs></ModelStructure>
 </fmiModelDescription>"#;
 
-/// y' = gain * u, y(0) = offset; `steps` counts doSteps; `explode` panics in step.
+/// y' = gain * u, y(0) = offset; `steps` counts doSteps and `elapsed` adds up their
+/// sizes (a clock of its own, like a hull's); `explode` panics in step.
 /// A rule across parameters, checked at initialization: offset <= 10 gain.
 #[derive(Clone, Serialize, Deserialize, Debug, PartialEq)]
 pub struct Counter {
@@ -41,13 +42,14 @@ pub struct Counter {
     pub offset: f64,
     pub mode: i32,
     pub steps: i32,
+    pub elapsed: f64,
     pub explode: bool,
 }
 
 impl Model for Counter {
     const MODEL_DESCRIPTION: &'static str = XML;
     fn new() -> Self {
-        Counter { u: 0.0, y: 0.0, gain: 0.0, offset: 0.0, mode: 0, steps: 0, explode: false }
+        Counter { u: 0.0, y: 0.0, gain: 0.0, offset: 0.0, mode: 0, steps: 0, elapsed: 0.0, explode: false }
     }
     fn get_real(&self, vr: u32) -> Option<f64> {
         Some(match vr {
@@ -108,6 +110,15 @@ impl Model for Counter {
         if self.steps < 0 || (restored == Restored::BeforeInitialization && self.steps != 0) {
             return Err(format!("steps {} cannot be reached {restored:?}", self.steps));
         }
+        // Its own clock at the communication point less the master's drift (to the
+        // rounding of its sum and of the point).
+        if let Restored::Initialized { start_time, time, drift } = restored {
+            let stepped = (time - start_time) - drift;
+            let rounding = 1e-6 + 4.0 * f64::EPSILON * time.abs().max(start_time.abs());
+            if !((self.elapsed - stepped).abs() <= rounding) {
+                return Err(format!("elapsed {} s is not {stepped} s", self.elapsed));
+            }
+        }
         Ok(())
     }
     fn initialization_warnings(&self) -> Vec<String> {
@@ -127,6 +138,7 @@ impl Model for Counter {
         }
         self.y += self.gain * self.u * step_size;
         self.steps += 1;
+        self.elapsed += step_size;
         if self.u > 1e300 {
             return Err("u too large".into());
         }

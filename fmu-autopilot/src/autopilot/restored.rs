@@ -44,10 +44,10 @@ impl Autopilot {
         };
         // The clock's own rules, run again, and the clock at the communication point.
         let (start_time, time) = match restored {
-            Restored::Initialized { start_time, time } => (start_time, Some(time)),
+            Restored::Initialized { start_time, time, .. } => (start_time, Some(time)),
             _ => (run.clock.sample_time(0), None),
         };
-        let rounding = time.map_or(0.0, |t| 2.0 * time_tolerance(t));
+        let rounding = time.map_or(0.0, |t| 2.0 * time_tolerance(t, start_time));
         run.clock.check_restored(self.parameters.sample_period, start_time, time, rounding)?;
         if calculated.auto_tuned != self.parameters.auto_tune {
             return Err("the calculated parameters do not follow autoTune".into());
@@ -92,7 +92,7 @@ mod tests {
     }
 
     fn at(autopilot: &Autopilot, time: f64) -> Result<(), String> {
-        autopilot.check_restored(Restored::Initialized { start_time: 0.0, time })
+        autopilot.check_restored(Restored::Initialized { start_time: 0.0, time, drift: 0.0 })
     }
 
     fn refused(result: Result<(), String>, rule: &str) {
@@ -123,7 +123,7 @@ mod tests {
         assert_eq!(run.check_restored(Restored::InError), Ok(()));
         refused(run.check_restored(Restored::BeforeInitialization), "is initialized, but its FMI state says it is not");
         refused(at(&run, 0.3), "is not at the communication point 0.3 s");
-        refused(run.check_restored(Restored::Initialized { start_time: 1.0, time: 0.5 }), "started at 0 s");
+        refused(run.check_restored(Restored::Initialized { start_time: 1.0, time: 0.5, drift: 0.0 }), "started at 0 s");
         let mut no_run = fresh.clone();
         no_run.calculated = run.calculated.clone();
         refused(no_run.check_restored(Restored::BeforeInitialization), "is initialized, but its FMI state says it is not");

@@ -44,8 +44,8 @@ impl Kvlcc2Ship {
                     return Err("before initialization the ship must be in the initial state of its parameters".into());
                 }
             }
-            Restored::Initialized { start_time, time } => {
-                self.seaway.check_restored_clock(dt, start_time, time)?
+            Restored::Initialized { start_time, time, drift } => {
+                self.seaway.check_restored_clock(dt, start_time, time, drift)?
             }
             Restored::InError => {}
         }
@@ -72,7 +72,7 @@ mod tests {
         ship
     }
 
-    const AT_10_S: Restored = Restored::Initialized { start_time: 0.0, time: 10.0 };
+    const AT_10_S: Restored = Restored::Initialized { start_time: 0.0, time: 10.0, drift: 0.0 };
 
     #[test]
     fn a_ship_of_the_normal_path_passes() {
@@ -104,7 +104,7 @@ mod tests {
             (|s| s.state.surge_velocity = 100.0, "the speed 100"),
             (|s| s.state.rudder_angle = 2.0, "the rudder angle 2 rad is beyond rudderLimit"),
             (|s| s.seaway.initialized = false, "the ship is not initialized"),
-            (|s| s.seaway.cell_index = 7, "the ship's clock 0.35"),
+            (|s| s.seaway.cell_index = 7, "the ship's clock, 0.35000000000000003 s after its start, is not at 10 s"),
             (|s| s.seaway.start_time = 1.0, "the ship started at 1 s"),
         ];
         for (edit, why) in edits {
@@ -131,7 +131,7 @@ mod tests {
             let mut ship = Kvlcc2Ship::with_parameters(crate::Parameters { scale, ..crate::Parameters::default() }).unwrap();
             ship.initialize(0.0).unwrap();
             let approach = ship.calculated.service_speed;
-            let at = Restored::Initialized { start_time: 0.0, time: 0.0 };
+            let at = Restored::Initialized { start_time: 0.0, time: 0.0, drift: 0.0 };
             ship.state.surge_velocity = 9.99 * approach;
             ship.check_restored(at).unwrap();
             ship.state.surge_velocity = 10.01 * approach;

@@ -106,7 +106,7 @@ fn runs_through_the_model_trait() {
 #[test]
 fn the_model_trait_checks_steps_and_restored_states_as_the_autopilot_does() {
     let mut model = with_start_values();
-    let restored = fmi2_export::Restored::Initialized { start_time: 0.0, time: 0.0 };
+    let restored = fmi2_export::Restored::Initialized { start_time: 0.0, time: 0.0, drift: 0.0 };
     let error = Model::check_restored(&model, restored).unwrap_err();
     assert_eq!(Err(error), model.check_restored(restored));
     Model::initialize(&mut model, 0.0).unwrap();

@@ -41,8 +41,8 @@ impl Ship {
                     return Err("before initialization the ship must be in the initial state of its parameters".into());
                 }
             }
-            Restored::Initialized { start_time, time } => {
-                self.seaway.check_restored_clock(dt, start_time, time)?
+            Restored::Initialized { start_time, time, drift } => {
+                self.seaway.check_restored_clock(dt, start_time, time, drift)?
             }
             Restored::InError => {}
         }
@@ -69,7 +69,7 @@ mod tests {
         ship
     }
 
-    const AT_10_S: Restored = Restored::Initialized { start_time: 0.0, time: 10.0 };
+    const AT_10_S: Restored = Restored::Initialized { start_time: 0.0, time: 10.0, drift: 0.0 };
 
     #[test]
     fn a_ship_of_the_normal_path_passes() {
@@ -94,7 +94,7 @@ mod tests {
             (|s| s.state.low_frequency_yaw_rate = f64::NAN, "the state is not finite"),
             (|s| s.state.rudder_angle = 2.0, "the rudder angle 2 rad is beyond rudderLimit"),
             (|s| s.seaway.initialized = false, "the ship is not initialized"),
-            (|s| s.seaway.cell_index = 7, "the ship's clock 0.07 s is not at the communication point 10 s"),
+            (|s| s.seaway.cell_index = 7, "the ship's clock, 0.07 s after its start, is not at 10 s"),
             (|s| s.seaway.start_time = 1.0, "the ship started at 1 s"),
         ];
         for (edit, why) in edits {

@@ -268,3 +268,34 @@ fn the_full_cell_sum_has_its_fixed_order() {
         assert_eq!(end.to_bits(), expected.to_bits(), "{count} harmonics: {end} vs {expected}");
     }
 }
+
+/// The largest | |phasor|^2 - 1 | of the sea's harmonics.
+fn largest_norm_error(sea: &HarmonicSea) -> f64 {
+    sea.cos_phase
+        .iter()
+        .zip(&sea.sin_phase)
+        .map(|(c, s)| (c * c + s * s - 1.0).abs())
+        .fold(0.0, f64::max)
+}
+
+/// 10^7 part-cell steps (a master stepping at half the internal step for 13.9 hours of
+/// 0.01 s cells, at a speed along the waves that makes the rotations irregular): the
+/// phasors stay of unit length to rounding, far inside the 1e-9 of `check_against`,
+/// and the sea passes its own check. Without the renormalisation the error grows by
+/// about 2e-16 a step, past 1e-9 after some 5e6 steps.
+#[test]
+fn ten_million_part_cell_steps_keep_the_phasors_of_unit_length() {
+    let frequencies: Vec<f64> = (0..4).map(|i| 0.35 + 0.29 * i as f64).collect();
+    let mut turned = sea_of(frequencies.clone(), 0.01);
+    let design = sea_of(frequencies, 0.01);
+    let mut largest = 0.0_f64;
+    for step in 0..10_000_000_u64 {
+        turned.advance_part_of_cell(3.7, 0.005 - 1e-4 * (step % 7) as f64);
+        if step % 100_000 == 0 {
+            largest = largest.max(largest_norm_error(&turned));
+        }
+    }
+    largest = largest.max(largest_norm_error(&turned));
+    assert!(largest < 1e-14, "| |phasor|^2 - 1 | reached {largest:e}");
+    assert_eq!(turned.check_against(&design, 7.0), Ok(()));
+}
