@@ -313,8 +313,9 @@ impl Seaway {
     /// `start_time` and at the communication point `time`, `drift` off the start time
     /// plus the sum of the step sizes the hull was given (the rounding of the master's
     /// points, which `Restored::Initialized` carries: a master that adds up its time at
-    /// 1e9 s and more is an internal step off after 1e5 steps).
-    pub fn check_restored_clock(&self, dt: f64, start_time: f64, time: f64, drift: f64) -> Result<(), String> {
+    /// 1e9 s and more is an internal step off after 1e5 steps), the point itself known
+    /// to `rounding` (the export layer's `time_tolerance`).
+    pub fn check_restored_clock(&self, dt: f64, start_time: f64, time: f64, drift: f64, rounding: f64) -> Result<(), String> {
         if !self.initialized {
             return Err("the ship is not initialized, but its FMI state says it is".into());
         }
@@ -327,10 +328,9 @@ impl Seaway {
         // The hull counts whole cells, the sum of the step sizes adds them: they agree
         // to far better than one internal step (a cell boundary snaps by 1e-9 cell).
         // Compared as times since the start, so that only the communication point's
-        // own rounding (a few ulp of it, 1e-4 s at 1e12 s) is added to the cell.
+        // own rounding (a few ulp of it, 5e-4 s at 1e12 s) is added to the cell.
         let stepped = (time - start_time) - drift;
         let counted = self.cell_index as f64 * dt + self.cell_elapsed;
-        let rounding = 4.0 * ulp(time.abs().max(start_time.abs()));
         if !((counted - stepped).abs() <= dt + rounding) {
             return Err(format!(
                 "the ship's clock, {counted} s after its start, is not at {stepped} s, the communication point {time} s less the start and the rounding of the master's points",
@@ -338,11 +338,6 @@ impl Seaway {
         }
         Ok(())
     }
-}
-
-/// The distance from |x| to the next larger f64.
-fn ulp(x: f64) -> f64 {
-    x.abs().next_up() - x.abs()
 }
 
 /// Whether a step of `step_size` is one a hull takes with internal steps of `dt`:

@@ -5,7 +5,7 @@
 
 use super::Kvlcc2Ship;
 use crate::parameters::{self, CalculatedParameters};
-use fmi2_export::Restored;
+use fmi2_export::{time_tolerance, Restored};
 
 impl Kvlcc2Ship {
     /// `Err` with the broken rule unless this ship is one the normal path can produce
@@ -45,7 +45,7 @@ impl Kvlcc2Ship {
                 }
             }
             Restored::Initialized { start_time, time, drift } => {
-                self.seaway.check_restored_clock(dt, start_time, time, drift)?
+                self.seaway.check_restored_clock(dt, start_time, time, drift, time_tolerance(time, start_time))?
             }
             Restored::InError => {}
         }

@@ -6,7 +6,7 @@
 
 use super::Ship;
 use crate::parameters::{self, CalculatedParameters};
-use fmi2_export::Restored;
+use fmi2_export::{time_tolerance, Restored};
 
 impl Ship {
     /// `Err` with the broken rule unless this ship is one the normal path can produce
@@ -42,7 +42,7 @@ impl Ship {
                 }
             }
             Restored::Initialized { start_time, time, drift } => {
-                self.seaway.check_restored_clock(dt, start_time, time, drift)?
+                self.seaway.check_restored_clock(dt, start_time, time, drift, time_tolerance(time, start_time))?
             }
             Restored::InError => {}
         }

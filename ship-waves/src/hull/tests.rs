@@ -30,10 +30,12 @@ fn linear_sea() -> SeaParameters {
     }
 }
 
-/// At 1e12 s a communication point is known to 1.2e-4 s, more than a cell of 1e-4 s:
-/// the clock is compared as time since the start, with the point's own rounding.
+/// Far from 0 the clock is compared as time since the start: from 958.7e9 s the
+/// points are known to 1.2e-4 s, more than a cell of 1e-4 s, but their difference from
+/// the start is exact. After 1e12 s of cells the point itself is known only to its
+/// rounding, which the caller gives.
 #[test]
-fn a_restored_clock_far_from_zero_allows_the_rounding_of_the_point() {
+fn a_restored_clock_far_from_zero_compares_times_since_the_start() {
     let (mut seaway, _) = Seaway::new(&linear_sea());
     let (start, dt) = (958_733_892_524.9197, 1e-4);
     seaway.initialized = true;
@@ -41,10 +43,18 @@ fn a_restored_clock_far_from_zero_allows_the_rounding_of_the_point() {
     seaway.cell_index = 3;
     seaway.cell_elapsed = 0.5e-4;
     let time = start + 3.5e-4;
-    assert!((time - start - 3.5e-4).abs() > 0.1 * dt, "the premise: the point rounds by a good part of a cell");
-    seaway.check_restored_clock(dt, start, time, 0.0).unwrap();
-    // Eight cells off is off, even there.
-    assert!(seaway.check_restored_clock(dt, start, time + 8.0 * dt, 0.0).is_err());
+    assert!((seaway.time(dt) - time).abs() > 0.1 * dt, "the premise: the absolute clock rounds by a good part of a cell");
+    seaway.check_restored_clock(dt, start, time, 0.0, 0.0).unwrap();
+    assert!(seaway.check_restored_clock(dt, start, time + 8.0 * dt, 0.0, 0.0).is_err());
+    seaway.start_time = 0.0;
+    seaway.cell_index = 10_000_000_000_000_000;
+    seaway.cell_elapsed = 0.0;
+    let counted = seaway.time(dt);
+    let ulp = counted.next_up() - counted;
+    let time = counted + 3.0 * ulp;
+    assert!(3.0 * ulp > dt, "the premise: three ulp of the point are more than a cell");
+    assert!(seaway.check_restored_clock(dt, 0.0, time, 0.0, 0.0).is_err());
+    seaway.check_restored_clock(dt, 0.0, time, 0.0, 4.0 * ulp).unwrap();
 }
 
 #[test]
@@ -53,17 +63,17 @@ fn a_restored_clock_keeps_its_rules() {
     assert_eq!(y_w, 0.0);
     assert!(seaway.sea.is_none() && seaway.noise_sample != 0.0);
     seaway.check_restored(0.01).unwrap();
-    assert!(seaway.check_restored_clock(0.01, 0.0, 0.0, 0.0).is_err());
+    assert!(seaway.check_restored_clock(0.01, 0.0, 0.0, 0.0, 0.0).is_err());
     seaway.initialized = true;
     seaway.cell_index = 100;
-    seaway.check_restored_clock(0.01, 0.0, 1.0, 0.0).unwrap();
-    assert!(seaway.check_restored_clock(0.01, 0.0, 1.02, 0.0).is_err());
-    assert!(seaway.check_restored_clock(0.01, 0.0, 0.98, 0.0).is_err());
-    assert!(seaway.check_restored_clock(0.01, 0.5, 1.0, 0.0).is_err());
+    seaway.check_restored_clock(0.01, 0.0, 1.0, 0.0, 0.0).unwrap();
+    assert!(seaway.check_restored_clock(0.01, 0.0, 1.02, 0.0, 0.0).is_err());
+    assert!(seaway.check_restored_clock(0.01, 0.0, 0.98, 0.0, 0.0).is_err());
+    assert!(seaway.check_restored_clock(0.01, 0.5, 1.0, 0.0, 0.0).is_err());
     // The master's points 0.5 s ahead of the sum of its steps: the drift says so.
-    seaway.check_restored_clock(0.01, 0.0, 1.5, 0.5).unwrap();
-    assert!(seaway.check_restored_clock(0.01, 0.0, 1.5, 0.48).is_err());
-    assert!(seaway.check_restored_clock(0.01, 0.0, 1.0, 0.5).is_err());
+    seaway.check_restored_clock(0.01, 0.0, 1.5, 0.5, 0.0).unwrap();
+    assert!(seaway.check_restored_clock(0.01, 0.0, 1.5, 0.48, 0.0).is_err());
+    assert!(seaway.check_restored_clock(0.01, 0.0, 1.0, 0.5, 0.0).is_err());
     seaway.cell_elapsed = 0.01;
     assert!(seaway.check_restored(0.01).is_err());
     seaway.cell_elapsed = 0.0;
