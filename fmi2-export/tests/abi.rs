@@ -164,12 +164,7 @@ fn a_step_may_end_on_the_stop_time_and_within_its_tolerance() {
             let status = abi::do_step::<C>(c, 0.0, step, 1);
             assert_eq!(status == fmi2Status::fmi2OK, accepted, "a step of 10 + {} ulp", (step - 10.0) / ulp);
             if accepted {
-                let mut state: fmi2FMUstate = std::ptr::null_mut();
-                ok(abi::get_fmu_state::<C>(c, &mut state));
-                let bytes = serialize(c, state);
-                let mut copy: fmi2FMUstate = std::ptr::null_mut();
-                ok(abi::de_serialize_fmu_state::<C>(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut copy));
-                ok(abi::set_fmu_state::<C>(c, copy));
+                saved_and_restored(c);
             }
             abi::free_instance::<C>(c);
         }
@@ -187,13 +182,8 @@ fn a_step_may_end_on_the_stop_time_and_within_its_tolerance() {
 fn a_step_that_gives_a_non_finite_output_fails_naming_it() {
     let log = Log::default();
     let f = callbacks(&log);
-    let c = instantiate(&f);
+    let c = initialized_at(&f, 0.0, &[(2, 10.0), (0, 1e300)]);
     unsafe {
-        ok(abi::setup_experiment::<C>(c, 0, 0.0, 0.0, 0, 0.0));
-        ok(abi::enter_initialization_mode::<C>(c));
-        ok(set_real(c, 2, 10.0));
-        ok(set_real(c, 0, 1e300));
-        ok(abi::exit_initialization_mode::<C>(c));
         ok(abi::do_step::<C>(c, 0.0, 1e7, 1));
         assert!(get_real(c, 1).is_finite());
         assert_eq!(abi::do_step::<C>(c, 1e7, 1e9, 1), fmi2Status::fmi2Error);
@@ -556,33 +546,21 @@ fn a_state_saved_by_an_adding_master_far_from_zero_restores() {
     use serde_json::json;
     let log = Log::default();
     let f = callbacks(&log);
-    let c = instantiate(&f);
+    let c = initialized_at(&f, 1.7e9, &[(2, 1.0)]);
     unsafe {
-        ok(abi::setup_experiment::<C>(c, 0, 0.0, 1.7e9, 0, 0.0));
-        ok(abi::enter_initialization_mode::<C>(c));
-        ok(set_real(c, 2, 1.0));
-        ok(abi::exit_initialization_mode::<C>(c));
         let mut t = 1.7e9;
         for _ in 0..104_859 {
             ok(abi::do_step::<C>(c, t, 0.1, 1));
             t += 0.1;
         }
         assert!((t - (1.7e9 + 104_859.0 * 0.1)).abs() > 1e-3, "the premise: the points drift");
-        let mut state: fmi2FMUstate = std::ptr::null_mut();
-        ok(abi::get_fmu_state::<C>(c, &mut state));
-        let bytes = serialize(c, state);
-        let mut copy: fmi2FMUstate = std::ptr::null_mut();
-        ok(abi::de_serialize_fmu_state::<C>(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut copy));
-        ok(abi::set_fmu_state::<C>(c, copy));
+        let bytes = saved_and_restored(c);
         ok(abi::do_step::<C>(c, t, 0.1, 1));
         let edited = resealed(&bytes, |j| j["drift"] = json!(0.0));
         let mut refused: fmi2FMUstate = std::ptr::null_mut();
         let status = abi::de_serialize_fmu_state::<C>(c, edited.as_ptr() as *const fmi2Byte, edited.len(), &mut refused);
         assert_eq!(status, fmi2Status::fmi2Error);
         assert!(log.errors()[0].contains("is not 10485."), "{:?}", log.errors());
-        for mut s in [state, copy] {
-            ok(abi::free_fmu_state::<C>(c, &mut s));
-        }
         abi::free_instance::<C>(c);
     }
 }

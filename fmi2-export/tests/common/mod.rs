@@ -191,6 +191,22 @@ pub fn set_real(c: fmi2Component, vr: u32, value: f64) -> fmi2Status {
     unsafe { abi::set_real::<Counter>(c, &vr, 1, &value) }
 }
 
+/// Instantiated, set up from `start_time` with no stop time, the Reals `reals` (value
+/// reference, value) set in initialization mode, initialized.
+pub fn initialized_at(functions: &fmi2CallbackFunctions, start_time: f64, reals: &[(u32, f64)]) -> fmi2Component {
+    let c = instantiate(functions);
+    assert!(!c.is_null());
+    unsafe {
+        ok(abi::setup_experiment::<Counter>(c, 0, 0.0, start_time, 0, 0.0));
+        ok(abi::enter_initialization_mode::<Counter>(c));
+        for &(vr, value) in reals {
+            ok(set_real(c, vr, value));
+        }
+        ok(abi::exit_initialization_mode::<Counter>(c));
+    }
+    c
+}
+
 /// Instantiated, initialized with defaults, in step-complete.
 pub fn ready(functions: &fmi2CallbackFunctions) -> fmi2Component {
     let c = instantiate(functions);
@@ -201,6 +217,23 @@ pub fn ready(functions: &fmi2CallbackFunctions) -> fmi2Component {
         ok(abi::exit_initialization_mode::<Counter>(c));
     }
     c
+}
+
+/// Saves the FMU state of `c`, serializes it, deserializes and sets it again (all must
+/// succeed), frees both states and returns the serialized bytes.
+pub fn saved_and_restored(c: fmi2Component) -> Vec<u8> {
+    unsafe {
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::get_fmu_state::<Counter>(c, &mut state));
+        let bytes = serialize(c, state);
+        let mut copy: fmi2FMUstate = std::ptr::null_mut();
+        ok(abi::de_serialize_fmu_state::<Counter>(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut copy));
+        ok(abi::set_fmu_state::<Counter>(c, copy));
+        for mut s in [state, copy] {
+            ok(abi::free_fmu_state::<Counter>(c, &mut s));
+        }
+        bytes
+    }
 }
 
 /// The serialized form of FMU state `state` of `c`.
