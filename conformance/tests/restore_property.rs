@@ -10,12 +10,10 @@
 //! up 0.1 s steps from 1.7e9 s, whose points drift an internal step away from the
 //! hull's exact clock.
 
-use fmi2_description::{BaseType, Causality};
+use fmi2_description::{BaseType, Causality, ModelDescription};
 use fmi2_export::ffi::fmi2Status;
 use fmu_conformance::fmu_file::{linked_ship, model_identifiers, LoadedFmu, Packaged};
-use fmu_conformance::Slave;
-use fmi2_host::Fmi2Api;
-use fmi2_description::ModelDescription;
+use fmu_conformance::{Fmi2Api, Slave};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use std::sync::Arc;

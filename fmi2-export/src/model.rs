@@ -17,8 +17,8 @@ pub enum Restored {
     /// point `time`. `drift` is how far `time` is from `start_time` plus the sum of the
     /// step sizes the model was stepped by: the rounding of the master's communication
     /// points, accumulated (see [`crate::time_tolerance`]). A model that counts its own
-    /// time compares it with `time - drift`; one that samples the master's time, with
-    /// `time`.
+    /// time compares the time it counted since `start_time` with `(time - start_time) -
+    /// drift`; one that samples the master's time, with `time`.
     Initialized { start_time: f64, time: f64, drift: f64 },
     /// The error state, which a failure can reach from any state.
     InError,

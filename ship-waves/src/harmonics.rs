@@ -30,9 +30,10 @@
 //! to 5th order (error < 1e-20 below [`TAYLOR_LIMIT`]); larger changes, and every
 //! [`RESYNC_CELLS`] cells, recompute the rotations from sin/cos and renormalise the
 //! phasors, so rounding cannot accumulate. Cells cut short by a communication step
-//! turn by (cos, sin)(w_e h/2) computed directly. Everything depends only on the state
-//! and the cell index: bit-identical for any communication step that is a multiple
-//! of dt.
+//! turn by (cos, sin)(w_e h/2) computed directly and renormalise their phasors, so a
+//! master whose every step is shorter than a cell drifts no more. Everything depends
+//! only on the state and the cell index: bit-identical for any communication step
+//! that is a multiple of dt.
 
 use crate::waves::GRAVITY;
 use serde::{Deserialize, Serialize};
