@@ -35,12 +35,21 @@
 
   <UnitDefinitions>
     <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
-    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/><DisplayUnit name="deg/min" factor="3437.7467707849396"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
 
   <TypeDefinitions>
+    <SimpleType name="TurnMode" description="How a new setpoint is reached">
+      <Enumeration>
+        <Item name="heading" value="1" description="the setpoint reference model (eq. 45)"/>
+        <Item name="rateOfTurn" value="2" description="at turnRate, the rate ramping in and out"/>
+        <Item name="radius" value="3" description="along turnRadius at the ship's speed"/>
+      </Enumeration>
+    </SimpleType>
     <SimpleType name="HeadingSource">
       <Enumeration>
         <Item name="primary" value="1" description="heading"/>
@@ -78,6 +87,9 @@
         <Rule variable="steeringGearRate" minExclusive="true"/>
         <Rule variable="offHeadingLimit" minExclusive="true"/>
         <Rule variable="rudderDirection" excluded="0"/>
+        <Rule variable="nominalSpeed" minExclusive="true"/>
+        <Rule variable="turnRate" minExclusive="true"/>
+        <Rule variable="turnRadius" minExclusive="true"/>
       </Rules>
     </Tool>
   </VendorAnnotations>
@@ -274,6 +286,26 @@
     <!-- 46 -->
     <ScalarVariable name="headingSource" valueReference="1" causality="output" variability="discrete" initial="calculated" description="The heading steered on: primary, second, deadReckoning (on rateOfTurn from the last heading) or none (the rudder holds its mean order of the last minute)">
       <Enumeration declaredType="HeadingSource"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="shipSpeed" valueReference="34" causality="input" variability="continuous" description="The ship's speed through the water U (connect the hull's speed): the design is scheduled on it by the Nomoto scaling (K and the frequencies times U / nominalSpeed, b0 times its square, within 0.25 to 2), and the radius mode turns at U / turnRadius. The start is nominalSpeed's start; 0 or below (no speed log): the nominal design">
+      <Real unit="m/s" start="6.945" min="-50" max="50"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="nominalSpeed" valueReference="35" causality="parameter" variability="fixed" description="The speed U0 at which the design was given (shipGain and shipTimeConstant, controlGain and the bandwidths). Default: 6.945 m/s, the default loading condition's speed in Table 5">
+      <Real unit="m/s" start="6.945" min="0" max="50"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="turnRate" valueReference="36" causality="parameter" variability="tunable" description="The rate of turn of the rateOfTurn mode (default 10 deg/min); cut to what the design ship turns at with 64 % of rudderLimit">
+      <Real unit="rad/s" displayUnit="deg/min" start="0.0029088820866572155" min="0" max="0.14544410433286079"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="turnRadius" valueReference="37" causality="parameter" variability="tunable" description="The radius of the radius mode (default 1 nautical mile): the turn rate is shipSpeed / turnRadius at each sample">
+      <Real unit="m" start="1852" min="0" max="37040"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="turnMode" valueReference="2" causality="parameter" variability="tunable" description="How a new headingSetpoint is reached: heading (the reference model, eq. 45), rateOfTurn (at turnRate) or radius (along turnRadius); in the two turn modes the rate ramps in and out and the desired heading lands on the setpoint without overshoot">
+      <Enumeration declaredType="TurnMode" start="1"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -188,9 +188,13 @@ def test_off_heading_alarm_fires_when_the_rudder_jams(ship_fmu, autopilot_fmu):
     error = np.abs(np.angle(np.exp(1j * (jammed["heading"] - jammed["headingReference"]))))
     above = error > 10 * DEG
     assert alarm.any(), "a jammed rudder must raise the alarm"
-    first_above = np.argmax(above)
+    # Suppressed while the commanded turn lasts (headingReference more than 0.2 deg
+    # from the setpoint, or moving by more than 0.01 deg/s), then raised offHeadingDelay
+    # (20 s) after it, the heading being off by then.
+    turning = (np.abs(jammed["headingReference"] - 1.0) > 0.2 * DEG) | (np.abs(jammed["headingReferenceRate"]) > 0.01 * DEG)
+    turn_end = np.argmax(~turning)
+    assert turn_end > 0 and not turning[turn_end:].any() and above[turn_end:].all()
     first_alarm = np.argmax(alarm)
-    # The alarm comes offHeadingDelay (20 s) after the error first exceeds the limit.
-    assert jammed["time"][first_alarm] - jammed["time"][first_above] == pytest.approx(20.0, abs=0.25)
+    assert jammed["time"][first_alarm] - jammed["time"][turn_end] == pytest.approx(20.0, abs=0.25)
     normal = closed_loop(ship_fmu, autopilot_fmu, stop_time=200, step=0.1, setpoint=1.0, autopilot_parameters=PAPER_GAINS)
     assert not (normal["offHeadingAlarm"] > 0.5).any()

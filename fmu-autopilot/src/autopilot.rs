@@ -33,6 +33,7 @@ mod restored;
 pub use heading_control::clock::MAX_SAMPLES_PER_STEP;
 use heading_control::clock::SampleClock;
 use heading_control::signals::SystemOutputs;
+use heading_control::speed::SpeedSchedule;
 use heading_control::system::steering_gear::{Gear};
 use heading_control::system::{HeadingControlSystem, LawRun, SystemParameters};
 
@@ -59,6 +60,8 @@ struct Run {
     state: Option<ControllerState>,
     /// The heading control system around the LADRC law.
     system: HeadingControlSystem,
+    /// The speed ratio the design is scheduled at.
+    speed: SpeedSchedule,
 }
 
 impl Default for Autopilot {
@@ -178,7 +181,9 @@ impl Autopilot {
         let clock = SampleClock::new(start_time, self.parameters.sample_period)?;
         self.check_inputs()?;
         let calculated = CalculatedParameters::new(&self.parameters)?;
-        let design = Design::new(&calculated.apply(&self.parameters));
+        let mut speed = SpeedSchedule::default();
+        let ratio = speed.update(self.inputs.ship_speed, self.parameters.nominal_speed);
+        let design = Design::new(&calculated.apply(&self.parameters).at_speed(ratio));
         // The preview runs the system on a copy: the first sample proper starts afresh.
         let mut system = HeadingControlSystem::default();
         let (_, preview) = sample_in_system(&mut system, &design, None, None, &self.inputs, 0);
@@ -192,6 +197,7 @@ impl Autopilot {
             design,
             state: None,
             system: HeadingControlSystem::default(),
+            speed,
         });
         Ok(())
     }
@@ -236,8 +242,9 @@ impl Autopilot {
     }
 
     fn take_sample(&mut self) -> Result<(), String> {
-        let in_use = self.parameters_in_use();
+        let mut in_use = self.parameters_in_use();
         let run = self.run.as_mut().expect("initialized");
+        in_use = in_use.at_speed(run.speed.update(self.inputs.ship_speed, in_use.nominal_speed));
         if in_use.sample_period != run.clock.sample_period() {
             return Err("samplePeriod changed after initialization".into());
         }

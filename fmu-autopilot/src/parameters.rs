@@ -53,6 +53,22 @@ impl Parameters {
         f64::from(self.rudder_direction)
     }
 
+    /// The design at rho = U / nominalSpeed (`heading_control::speed`, the Nomoto
+    /// scaling): the design ship's K times rho and T over rho, b0 times rho^2, the
+    /// control, observer and reference bandwidths times rho. At rho = 1 the parameters
+    /// themselves.
+    pub fn at_speed(&self, ratio: f64) -> Parameters {
+        Parameters {
+            control_gain: self.control_gain * ratio * ratio,
+            control_bandwidth: self.control_bandwidth * ratio,
+            observer_bandwidth: self.observer_bandwidth * ratio,
+            reference_natural_frequency: self.reference_natural_frequency * ratio,
+            ship_gain: self.ship_gain * ratio,
+            ship_time_constant: self.ship_time_constant / ratio,
+            ..self.clone()
+        }
+    }
+
     /// steeringMode as a mode. The XML's items are 1..3 (its min and max), which
     /// `validate` and the export layer keep; any other value counts as normal.
     pub fn mode(&self) -> SteeringMode {

@@ -50,7 +50,9 @@ use crate::sampled::control_law::{PdLaw, ServoLaw};
 use heading_control::rudder::limit_rudder;
 use crate::sampled::observer::DiscreteObserver;
 use crate::parameters::{Parameters, SteeringMode};
-use crate::reference::{DesiredHeading, ReferenceModel, ReferenceState};
+use crate::reference::{DesiredHeading, ReferenceState};
+use heading_control::speed::speed_in_use;
+use heading_control::turn::{commanded_turn, SetpointShaper, TurnDesign, TurnMode};
 use crate::signals::{Inputs, Outputs};
 use crate::sampled::wave_frequency::{EstimatorDesign, FrequencyEstimator, INITIAL_FREQUENCY};
 use crate::sampled::wave_observer::{WaveObserver, STATES};
@@ -60,7 +62,8 @@ use crate::sampled::wave_observer::{WaveObserver, STATES};
 pub struct Design {
     pub parameters: Parameters,
     observer: DiscreteObserver,
-    reference: ReferenceModel,
+    /// The reference model (eq. 45) or the turn at a set rate or radius.
+    reference: SetpointShaper,
     law: PdLaw,
     servo: ServoLaw,
     /// Per-sample decay e^{-wc h} of the bumpless transfer offset.
@@ -75,10 +78,11 @@ impl Design {
         Self {
             parameters: p.clone(),
             observer: DiscreteObserver::new(p.observer_bandwidth, p.control_gain, p.sample_period),
-            reference: ReferenceModel::new(
+            reference: SetpointShaper::new(
                 p.reference_damping,
                 p.reference_natural_frequency,
                 p.sample_period,
+                Some(turn_design(p)),
             ),
             law: PdLaw::new(p.control_bandwidth, p.control_gain),
             servo: ServoLaw {
@@ -91,6 +95,11 @@ impl Design {
         }
     }
 
+    /// The ship's speed the radius mode turns at.
+    fn speed(&self, inputs: &Inputs) -> f64 {
+        speed_in_use(inputs.ship_speed, self.parameters.nominal_speed)
+    }
+
     /// The notch frequency in use: the given one, else the online estimate.
     fn wave_frequency(&self, estimator: &FrequencyEstimator) -> f64 {
         if self.parameters.wave_frequency > 0.0 {
@@ -98,6 +107,18 @@ impl Design {
         } else {
             estimator.frequency
         }
+    }
+}
+
+/// The turn of the turn modes, on the design ship (shipGain, shipTimeConstant).
+fn turn_design(p: &Parameters) -> TurnDesign {
+    TurnDesign {
+        mode: TurnMode::from_item(p.turn_mode),
+        turn_rate: p.turn_rate,
+        turn_radius: p.turn_radius,
+        ship_gain: p.ship_gain.abs(),
+        ship_time_constant: p.ship_time_constant,
+        rudder_limit: p.rudder_limit,
     }
 }
 
@@ -207,10 +228,10 @@ impl Design {
     }
 }
 
-/// A turn, for the wave observer's bandwidth: until the reference model has come to
-/// within 0.2 deg of the setpoint and nearly to rest (0.01 deg/s).
+/// A turn, for the wave observer's bandwidth: a commanded turn, until the desired
+/// heading has come to within 0.2 deg of the setpoint and nearly to rest (0.01 deg/s).
 fn still_turning(reference: &ReferenceState, setpoint: f64) -> bool {
-    reference.rate.abs() > 0.01_f64.to_radians() || (setpoint - reference.heading).abs() > 0.2_f64.to_radians()
+    commanded_turn(reference, setpoint)
 }
 
 /// A turn, for the frequency estimator: the reference model is moving (more than
@@ -285,7 +306,7 @@ fn estimate(design: &Design, previous: Option<&ControllerState>, inputs: &Inputs
         // rest (it then decays as after a parameter change).
         let rate = inputs.start_rate();
         let reference = ReferenceState { heading, rate };
-        let desired = design.reference.desired(&reference, setpoint);
+        let desired = design.reference.desired(&reference, setpoint, design.speed(inputs));
         // The disturbance that the rudder as measured balances, so that the first
         // demand is that rudder: an autopilot engaged while the ship is held by hand
         // against a steady yaw moment keeps the rudder it finds.
@@ -298,7 +319,7 @@ fn estimate(design: &Design, previous: Option<&ControllerState>, inputs: &Inputs
         });
         let demand = design.law.demand(&z, &desired);
         let at_rest = ReferenceState::at_rest(heading);
-        let demand_at_rest = design.law.demand(&[heading, 0.0, balanced], &design.reference.desired(&at_rest, setpoint));
+        let demand_at_rest = design.law.demand(&[heading, 0.0, balanced], &design.reference.desired(&at_rest, setpoint, design.speed(inputs)));
         return Estimate {
             z,
             z_law: z,
@@ -321,7 +342,7 @@ fn estimate(design: &Design, previous: Option<&ControllerState>, inputs: &Inputs
     } else {
         unwrap_towards(state.reference.heading, inputs.heading_setpoint)
     };
-    let desired = design.reference.desired(&state.reference, setpoint);
+    let desired = design.reference.desired(&state.reference, setpoint, design.speed(inputs));
     let (z_law, wave, switch_offset) = match (design.estimator.as_ref(), state.wave.as_ref()) {
         (Some(estimator_design), Some(previous)) => {
             // The wave-filtering observer (wave_observer.rs) on the filtered heading;
@@ -413,12 +434,13 @@ pub fn sample(
 
     let mut alarm = previous.map(|s| s.alarm.clone()).unwrap_or_default();
     let deviation = smallest_signed_angle(inputs.heading - now.desired.heading);
-    let alarm_raised = alarm.update(
+    let alarm_raised = alarm.update_outside_turns(
         index,
         p.sample_period,
         deviation,
         p.off_heading_limit,
         p.off_heading_delay,
+        commanded_turn(&now.reference, now.setpoint),
     );
 
     let outputs = Outputs {
@@ -443,7 +465,7 @@ pub fn sample(
     };
     let state = ControllerState {
         z: now.z,
-        reference: design.reference.advance(&now.reference, now.setpoint),
+        reference: design.reference.advance(&now.reference, now.setpoint, design.speed(inputs)),
         setpoint: now.setpoint,
         setpoint_input: inputs.heading_setpoint,
         rudder: p.direction() * inputs.rudder_angle,

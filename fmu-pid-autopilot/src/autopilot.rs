@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 
 use heading_control::clock::SampleClock;
 use heading_control::signals::SystemOutputs;
+use heading_control::speed::SpeedSchedule;
 use heading_control::system::steering_gear::{Gear, GEAR_TIME_CONSTANT};
 use heading_control::system::{HeadingControlSystem, LawRun, SystemParameters};
 
@@ -44,6 +45,8 @@ struct Run {
     state: Option<ControllerState>,
     /// The heading control system around the PID law.
     system: HeadingControlSystem,
+    /// The speed ratio the design is scheduled at.
+    speed: SpeedSchedule,
 }
 
 impl Default for PidAutopilot {
@@ -99,13 +102,11 @@ impl PidAutopilot {
         &mut self.parameters
     }
 
-    /// Kp, Kd, Ki in use: of the design at initialization, or of the parameters now
-    /// before it.
+    /// Kp, Kd, Ki of the design at nominalSpeed (the calculated parameters; the gains
+    /// in use follow the speed, `Parameters::at_speed`).
     pub fn gains(&self) -> Gains {
-        match &self.run {
-            Some(run) => run.design.gains,
-            None => Design::new(&self.parameters).gains,
-        }
+        let p = &self.parameters;
+        Gains::pole_placement(p.ship_gain, p.ship_time_constant, p.design_natural_frequency, p.design_damping)
     }
 
     /// The outputs of the last sample (of the preview after `initialize`; all zero and
@@ -134,10 +135,11 @@ impl PidAutopilot {
         self.parameters.validate()?;
         let clock = SampleClock::new(start_time, self.parameters.sample_period)?;
         self.check_inputs()?;
-        let design = Design::new(&self.parameters);
+        let mut speed = SpeedSchedule::default();
+        let design = Design::new(&self.parameters.at_speed(speed.update(self.inputs.ship_speed, self.parameters.nominal_speed)));
         // The preview runs the system on a copy: the first sample proper starts afresh.
         let mut system = HeadingControlSystem::default();
-        let (_, preview) = sample_in_system(&mut system, &design, None, &self.inputs, 0);
+        let (_, preview) = sample_in_system(&mut system, &design, None, None, &self.inputs, 0);
         if !preview.all_finite() {
             return Err("the initial outputs are not finite".into());
         }
@@ -147,6 +149,7 @@ impl PidAutopilot {
             design,
             state: None,
             system: HeadingControlSystem::default(),
+            speed,
         });
         Ok(())
     }
@@ -195,11 +198,11 @@ impl PidAutopilot {
 
     fn take_sample(&mut self) -> Result<(), String> {
         let run = self.run.as_mut().expect("initialized");
-        if run.design.parameters != self.parameters {
-            run.design = Design::new(&self.parameters);
-        }
+        let in_use = self.parameters.at_speed(run.speed.update(self.inputs.ship_speed, self.parameters.nominal_speed));
+        let previous_design = (run.design.parameters != in_use).then(|| std::mem::replace(&mut run.design, Design::new(&in_use)));
         let index = run.clock.next_sample();
-        let (state, outputs) = sample_in_system(&mut run.system, &run.design, run.state.as_ref(), &self.inputs, index);
+        let (state, outputs) =
+            sample_in_system(&mut run.system, &run.design, previous_design.as_ref(), run.state.as_ref(), &self.inputs, index);
         if !outputs.all_finite() {
             return Err(format!("sample {index}: the outputs are not finite"));
         }
@@ -214,6 +217,7 @@ impl PidAutopilot {
 fn sample_in_system(
     system: &mut HeadingControlSystem,
     design: &Design,
+    previous_design: Option<&Design>,
     previous: Option<&ControllerState>,
     inputs: &Inputs,
     index: u64,
@@ -235,7 +239,7 @@ fn sample_in_system(
         // the setpoint approaching the input's).
         |previous, inputs, run| {
             let fresh = matches!(run, LawRun::Track | LawRun::Engage);
-            sample(design, if fresh { None } else { previous }, inputs, index)
+            sample(design, previous_design, if fresh { None } else { previous }, inputs, index)
         },
         |outputs| &mut outputs.rudder_command,
     )

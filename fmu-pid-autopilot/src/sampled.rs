@@ -30,7 +30,9 @@ use std::f64::consts::TAU;
 
 use heading_control::alarm::OffHeadingAlarm;
 use heading_control::angles::{smallest_signed_angle, unwrap_towards, wrap_to_two_pi};
-use heading_control::reference::{ReferenceModel, ReferenceState};
+use heading_control::reference::{DesiredHeading, ReferenceState};
+use heading_control::speed::speed_in_use;
+use heading_control::turn::{commanded_turn, SetpointShaper, TurnDesign, TurnMode};
 
 use crate::gains::Gains;
 use crate::parameters::Parameters;
@@ -42,7 +44,10 @@ use crate::wave_filter::{WaveFilter, WaveFilterDesign};
 pub struct Design {
     pub parameters: Parameters,
     pub gains: Gains,
-    reference: ReferenceModel,
+    /// The reference model (eq. 45) or the turn at a set rate or radius.
+    reference: SetpointShaper,
+    /// Per-sample decay e^{-wn h} of the bumpless transfer offset.
+    transfer_decay: f64,
     /// None when waveFilter is false.
     filter: Option<WaveFilter>,
 }
@@ -69,13 +74,35 @@ impl Design {
                 p.design_natural_frequency,
                 p.design_damping,
             ),
-            reference: ReferenceModel::new(
+            reference: SetpointShaper::new(
                 p.reference_damping,
                 p.reference_natural_frequency,
                 p.sample_period,
+                Some(TurnDesign {
+                    mode: TurnMode::from_item(p.turn_mode),
+                    turn_rate: p.turn_rate,
+                    turn_radius: p.turn_radius,
+                    ship_gain: p.ship_gain,
+                    ship_time_constant: p.ship_time_constant,
+                    rudder_limit: p.rudder_limit,
+                }),
             ),
+            transfer_decay: (-p.design_natural_frequency * p.sample_period).exp(),
             filter,
         }
+    }
+
+    /// The ship's speed the radius mode turns at.
+    fn speed(&self, inputs: &Inputs) -> f64 {
+        speed_in_use(inputs.ship_speed, self.parameters.nominal_speed)
+    }
+
+    /// The feed-forward and the unlimited demand (step 3) of this design for the
+    /// filtered error and its rate, the integral and the transfer offset.
+    fn demand(&self, desired: &DesiredHeading, filtered: f64, filtered_rate: f64, integral: f64) -> (f64, f64) {
+        let g = &self.gains;
+        let feed_forward = g.feed_forward(desired.rate, desired.acceleration);
+        (feed_forward, feed_forward - g.proportional * filtered - g.derivative * filtered_rate + integral)
     }
 }
 
@@ -96,13 +123,20 @@ pub struct ControllerState {
     pub filter: [f64; 4],
     /// The integral term for the next sample [rad of turning rudder].
     pub integral: f64,
+    /// The bumpless transfer offset of the demand after a change of the design (the
+    /// parameters, or their schedule on the speed) [rad of turning rudder]; it decays
+    /// as e^{-wn t}.
+    pub transfer: f64,
     pub alarm: OffHeadingAlarm,
 }
 
 /// Sample number `index` with `design`; `previous` is the state the previous sample
-/// left (None at the first).
+/// left (None at the first), `previous_design` the design it used. A change of the
+/// design is bumpless: the demand the previous design would give now less the new
+/// one's is added to the transfer offset, which then decays as e^{-wn t}.
 pub fn sample(
     design: &Design,
+    previous_design: Option<&Design>,
     previous: Option<&ControllerState>,
     inputs: &Inputs,
     index: u64,
@@ -130,7 +164,7 @@ pub fn sample(
             (heading, state.reference, setpoint)
         }
     };
-    let desired = design.reference.desired(&reference, setpoint);
+    let desired = design.reference.desired(&reference, setpoint, design.speed(inputs));
     let error = heading - desired.heading;
     let (filter, filtered, filtered_rate) = match (&design.filter, previous) {
         (Some(f), None) => {
@@ -151,9 +185,17 @@ pub fn sample(
         None => limit_rudder(p.direction() * inputs.rudder_angle, limit).0,
         Some(state) => state.integral.clamp(-limit, limit),
     };
-    let feed_forward = g.feed_forward(desired.rate, desired.acceleration);
-    let unlimited =
-        feed_forward - g.proportional * filtered - g.derivative * filtered_rate + integral;
+    let (feed_forward, demand) = design.demand(&desired, filtered, filtered_rate, integral);
+    let transfer = match (previous_design, previous) {
+        (Some(old), Some(state)) if old.parameters != design.parameters => {
+            let desired_before = old.reference.desired(&reference, setpoint, old.speed(inputs));
+            let (_, before) = old.demand(&desired_before, filtered, filtered_rate, integral);
+            state.transfer * old.transfer_decay + before - demand
+        }
+        (_, Some(state)) => state.transfer * design.transfer_decay,
+        (_, None) => 0.0,
+    };
+    let unlimited = demand + transfer;
     let (turning_command, limit_reached) = limit_rudder(unlimited, limit);
     // Conditional integration: no growth deeper into the limit.
     let growth = -g.integral * h * filtered;
@@ -166,12 +208,13 @@ pub fn sample(
 
     let mut alarm = previous.map(|s| s.alarm.clone()).unwrap_or_default();
     let deviation = smallest_signed_angle(inputs.heading - desired.heading);
-    let alarm_raised = alarm.update(
+    let alarm_raised = alarm.update_outside_turns(
         index,
         h,
         deviation,
         p.off_heading_limit,
         p.off_heading_delay,
+        commanded_turn(&reference, setpoint),
     );
 
     let direction = p.direction();
@@ -190,12 +233,13 @@ pub fn sample(
     };
     let state = ControllerState {
         heading,
-        reference: design.reference.advance(&reference, setpoint),
+        reference: design.reference.advance(&reference, setpoint, design.speed(inputs)),
         setpoint,
         setpoint_input: inputs.heading_setpoint,
         error,
         filter,
         integral: next_integral,
+        transfer,
         alarm,
     };
     (rebased_near_zero(state), outputs)
@@ -225,9 +269,9 @@ mod tests {
 
     /// The state `samples` samples from the start with `design` and the same inputs.
     fn run(design: &Design, samples: u64, inputs: &Inputs) -> ControllerState {
-        let mut state = sample(design, None, inputs, 0).0;
+        let mut state = sample(design, None, None, inputs, 0).0;
         for index in 1..samples {
-            state = sample(design, Some(&state), inputs, index).0;
+            state = sample(design, None, Some(&state), inputs, index).0;
         }
         state
     }
@@ -241,13 +285,13 @@ mod tests {
         // at once, r_d' = wn^2 (psi_r - psi_d) and delta_ff = T r_d' / K.
         let p = &design.parameters;
         let new = Inputs { heading_setpoint: 0.1 - 0.3 + TAU, ..at_rest };
-        let (next, outputs) = sample(&design, Some(&state), &new, 5);
+        let (next, outputs) = sample(&design, None, Some(&state), &new, 5);
         let acceleration = p.reference_natural_frequency.powi(2) * -0.3;
         let expected = p.ship_time_constant * acceleration / p.ship_gain;
         assert!((outputs.feed_forward_rudder - expected).abs() < 1e-12, "{outputs:?}");
         assert!((next.setpoint - (0.1 - 0.3)).abs() < 1e-12, "{}", next.setpoint);
         // Held: the same setpoint at the next sample, psi_d on its way to it.
-        let (after, _) = sample(&design, Some(&next), &new, 6);
+        let (after, _) = sample(&design, None, Some(&next), &new, 6);
         assert_eq!(after.setpoint, next.setpoint);
         assert!(after.reference.heading < next.reference.heading);
     }
@@ -283,10 +327,10 @@ mod tests {
         for wave_filter in [true, false] {
             let design = Design::new(&Parameters { wave_filter, ..Parameters::default() });
             let turning = Inputs { heading_setpoint: 1.0, heading: 0.0, rudder_angle: 0.0, ..Inputs::default() };
-            let (mut state, _) = sample(&design, None, &turning, 0);
+            let (mut state, _) = sample(&design, None, None, &turning, 0);
             for index in 1..50 {
                 let inputs = Inputs { heading: 0.001 * index as f64, ..turning };
-                let (next, outputs) = sample(&design, Some(&state), &inputs, index);
+                let (next, outputs) = sample(&design, None, Some(&state), &inputs, index);
                 let error_rate = match wave_filter {
                     true => WaveFilter::output(&next.filter).1,
                     false => (next.error - state.error) / design.parameters.sample_period,

@@ -32,6 +32,25 @@ impl OffHeadingAlarm {
         let duration = (sample - since) as f64 * sample_period;
         duration > delay + 1e-9 * sample_period
     }
+
+    /// As `update`, but during a commanded turn (`turning`) the alarm is suppressed and
+    /// its delay starts afresh: the heading lags the desired one by the turn's own
+    /// dynamics for as long as the turn lasts, and is judged as before afterwards.
+    pub fn update_outside_turns(
+        &mut self,
+        sample: u64,
+        sample_period: f64,
+        deviation: f64,
+        limit: f64,
+        delay: f64,
+        turning: bool,
+    ) -> bool {
+        if turning {
+            self.off_since = None;
+            return false;
+        }
+        self.update(sample, sample_period, deviation, limit, delay)
+    }
 }
 
 #[cfg(test)]
@@ -62,6 +81,17 @@ mod tests {
             !alarm.update(101, ts, 0.3, limit, delay),
             "the delay starts again"
         );
+    }
+
+    #[test]
+    fn a_commanded_turn_suppresses_the_alarm_and_its_delay_starts_after_it() {
+        let mut alarm = OffHeadingAlarm::default();
+        for k in 0..100 {
+            assert!(!alarm.update_outside_turns(k, 0.1, 1.0, 0.2, 2.0, true), "k = {k}");
+        }
+        // The turn is over: raised 2 s after it, not at once.
+        let first = (100..200).find(|&k| alarm.update_outside_turns(k, 0.1, 1.0, 0.2, 2.0, false));
+        assert_eq!(first, Some(121));
     }
 
     #[test]

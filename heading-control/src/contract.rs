@@ -15,6 +15,7 @@ pub struct Contract {
     pub rate_of_turn: u32,
     pub rudder_angle: u32,
     pub manual_rudder_command: u32,
+    pub ship_speed: u32,
     pub heading_valid: u32,
     pub second_heading_valid: u32,
     pub rate_of_turn_valid: u32,
@@ -37,6 +38,7 @@ macro_rules! contract_of {
             rate_of_turn: $vr::RATE_OF_TURN,
             rudder_angle: $vr::RUDDER_ANGLE,
             manual_rudder_command: $vr::MANUAL_RUDDER_COMMAND,
+            ship_speed: $vr::SHIP_SPEED,
             heading_valid: $vr::HEADING_VALID,
             second_heading_valid: $vr::SECOND_HEADING_VALID,
             rate_of_turn_valid: $vr::RATE_OF_TURN_VALID,
@@ -58,6 +60,7 @@ impl Contract {
             v if v == self.rate_of_turn => &mut inputs.rate_of_turn,
             v if v == self.rudder_angle => &mut inputs.rudder_angle,
             v if v == self.manual_rudder_command => &mut inputs.manual_rudder_command,
+            v if v == self.ship_speed => &mut inputs.ship_speed,
             _ => return None,
         })
     }
@@ -114,6 +117,7 @@ mod tests {
         rate_of_turn: 3,
         rudder_angle: 4,
         manual_rudder_command: 5,
+        ship_speed: 6,
         heading_valid: 0,
         second_heading_valid: 1,
         rate_of_turn_valid: 2,
@@ -127,15 +131,16 @@ mod tests {
     #[test]
     fn every_input_reads_back_as_set_and_nothing_else_is_taken() {
         let mut inputs = Inputs::default();
-        for vr in 0..6 {
+        for vr in 0..7 {
             assert!(CONTRACT.set_real(vr, &mut inputs, 0.5 + vr as f64));
         }
-        for vr in 0..6 {
+        for vr in 0..7 {
             assert_eq!(CONTRACT.get_real(vr, &inputs), Some(0.5 + vr as f64));
         }
         assert_eq!(inputs.manual_rudder_command, 5.5);
-        assert!(!CONTRACT.set_real(6, &mut inputs, 1.0));
-        assert_eq!(CONTRACT.get_real(6, &inputs), None);
+        assert_eq!(inputs.ship_speed, 6.5);
+        assert!(!CONTRACT.set_real(7, &mut inputs, 1.0));
+        assert_eq!(CONTRACT.get_real(7, &inputs), None);
         let defaults = Inputs::default();
         let outputs = SystemOutputs { heading_monitor_alarm: true, ..SystemOutputs::default() };
         let read: Vec<_> = (0..8).map(|vr| CONTRACT.get_boolean(vr, &defaults, &outputs)).collect();

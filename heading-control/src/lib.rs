@@ -11,6 +11,8 @@
 //! - `clock`: the integer sample clock of a sampled-data controller inside doStep;
 //! - `signals`: the connection contract (inputs) and what the system reports, and
 //!   `contract`: its FMI mapping;
+//! - `turn`: turns at a set rate of turn or radius (`turnMode`), and `speed`: the
+//!   design scheduled on the ship's speed by the Nomoto scaling;
 //! - `system`: the heading control system around a control law (heading in use,
 //!   heading monitor, manual steering, steering failure).
 //!
@@ -24,5 +26,7 @@ pub mod contract;
 pub mod reference;
 pub mod rudder;
 pub mod signals;
+pub mod speed;
 pub mod system;
+pub mod turn;
 pub mod zoh;

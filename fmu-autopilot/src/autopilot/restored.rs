@@ -72,6 +72,9 @@ impl Autopilot {
         if let Some(state) = run.state.as_ref() {
             state.check_wave_state(&run.design)?;
         }
+        if !run.speed.is_consistent() {
+            return Err("the speed ratio of the design is outside its bounds".into());
+        }
         run.system.check_restored()
     }
 }

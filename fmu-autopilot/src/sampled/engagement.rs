@@ -23,7 +23,7 @@ pub fn track(design: &Design, mut state: ControllerState, inputs: &Inputs) -> Co
     // The setpoint as the law will take it once engaged: the short way from the ship.
     state.setpoint = unwrap_towards(state.reference.heading, inputs.heading_setpoint);
     state.setpoint_input = inputs.heading_setpoint;
-    let desired = design.reference.desired(&state.reference, state.setpoint);
+    let desired = design.reference.desired(&state.reference, state.setpoint, design.speed(inputs));
     let rudder = p.direction() * inputs.rudder_angle;
     state.demand_offset = (rudder - design.law.demand(&z_law, &desired)) / design.offset_decay;
     state.alarm = OffHeadingAlarm::default();

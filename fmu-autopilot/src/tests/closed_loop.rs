@@ -165,33 +165,40 @@ fn reference_heading(wn: f64, t: f64, step: f64) -> f64 {
 #[test]
 fn off_heading_alarm_with_a_jammed_rudder() {
     // The rudder stays at 0 whatever the command: the ship keeps heading 0 while phi_d
-    // runs towards the 1 rad setpoint.
+    // runs towards the 1 rad setpoint. The alarm is suppressed while the commanded turn
+    // lasts (phi_d more than 0.2 deg from the setpoint or moving), and raised
+    // offHeadingDelay after it.
     let mut autopilot = Autopilot::new();
     autopilot.inputs.heading_setpoint = 1.0;
     autopilot.initialize(0.0).unwrap();
     let p = autopilot.parameters().clone();
     let h = 0.1;
-    let mut first_off = None;
+    let mut turn_end = None;
     let mut first_alarm = None;
-    for n in 0..1000 {
+    let wn = p.reference_natural_frequency;
+    for n in 0..4000 {
         let time = n as f64 * h;
         autopilot.step(time, h).unwrap();
-        let phi_d = reference_heading(p.reference_natural_frequency, time, 1.0);
+        let phi_d = reference_heading(wn, time, 1.0);
         assert!((autopilot.outputs().heading_reference - phi_d).abs() < 1e-9);
-        if phi_d > p.off_heading_limit && first_off.is_none() {
-            first_off = Some(time);
+        let rate = wn * wn * time * (-wn * time).exp();
+        let turning = (1.0 - phi_d).abs() > 0.2_f64.to_radians() || rate > 0.01_f64.to_radians();
+        if !turning && turn_end.is_none() {
+            turn_end = Some(time);
         }
         if autopilot.outputs().off_heading_alarm {
+            assert!(turn_end.is_some(), "alarm in the turn at {time}");
             first_alarm.get_or_insert(time);
         } else {
             assert!(first_alarm.is_none(), "alarm dropped at {time}");
         }
     }
-    let (off, alarm) = (first_off.unwrap(), first_alarm.expect("alarm raised"));
+    let (end, alarm) = (turn_end.unwrap(), first_alarm.expect("alarm raised"));
     let delay = p.off_heading_delay;
+    assert!(end > 200.0, "the turn lasts: {end}");
     assert!(
-        alarm - off > delay && alarm - off <= delay + h + 1e-9,
-        "off at {off}, alarm at {alarm}"
+        alarm - end > delay && alarm - end <= delay + h + 1e-9,
+        "turn over at {end}, alarm at {alarm}"
     );
     assert!(
         autopilot.outputs().rudder_limit_reached,
@@ -201,6 +208,6 @@ fn off_heading_alarm_with_a_jammed_rudder() {
     // Back within the limit: the alarm clears at the next sample.
     let phi_d = autopilot.controller_state().unwrap().reference.heading;
     autopilot.inputs.heading = phi_d;
-    autopilot.step(1000.0 * h, h).unwrap();
+    autopilot.step(4000.0 * h, h).unwrap();
     assert!(!autopilot.outputs().off_heading_alarm);
 }

@@ -35,7 +35,11 @@ impl PidAutopilot {
         if has_state != (clock.next_sample() > 0) {
             return Err("the controller state does not match the samples taken".into());
         }
-        self.run.as_ref().map_or(Ok(()), |run| run.system.check_restored())
+        match self.run.as_ref() {
+            Some(run) if !run.speed.is_consistent() => Err("the speed ratio of the design is outside its bounds".into()),
+            Some(run) => run.system.check_restored(),
+            None => Ok(()),
+        }
     }
 }
 

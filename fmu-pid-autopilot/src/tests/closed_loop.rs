@@ -194,7 +194,7 @@ fn conditional_integration_stops_only_the_growth_into_the_limit() {
         heading: 0.0,
         rudder_angle: 0.0, ..Inputs::default()
     };
-    let (mut state, _) = sample(&design, None, &inputs, 0);
+    let (mut state, _) = sample(&design, None, None, &inputs, 0);
     state.heading = -1.0;
     state.error = -1.0;
     state.filter = [-4.0, 0.0, -1.0, 0.0];
@@ -202,7 +202,7 @@ fn conditional_integration_stops_only_the_growth_into_the_limit() {
         heading: -1.0,
         ..inputs
     };
-    let (next, outputs) = sample(&design, Some(&state), &port, 1);
+    let (next, outputs) = sample(&design, None, Some(&state), &port, 1);
     assert!(outputs.rudder_limit_reached && outputs.rudder_command == limit);
     assert_eq!(next.integral, state.integral);
     // Clipped the other way by a large negative integral (a lowered limit): the growth
@@ -210,6 +210,7 @@ fn conditional_integration_stops_only_the_growth_into_the_limit() {
     state.integral = -limit;
     let (next, outputs) = sample(
         &design,
+        None,
         Some(&state),
         &Inputs {
             heading: -0.01,
@@ -226,7 +227,7 @@ fn conditional_integration_stops_only_the_growth_into_the_limit() {
     turning.heading = 0.01;
     turning.error = 0.01;
     turning.filter = [0.0, 0.0, 0.01, -0.01];
-    let (next, outputs) = sample(&design, Some(&turning), &Inputs { heading: 0.01, ..inputs }, 1);
+    let (next, outputs) = sample(&design, None, Some(&turning), &Inputs { heading: 0.01, ..inputs }, 1);
     assert!(outputs.rudder_limit_reached && outputs.rudder_command == limit);
     assert!(next.integral < limit, "{}", next.integral);
     // Within the limit the integral grows by -Ki h e_f.
@@ -237,6 +238,7 @@ fn conditional_integration_stops_only_the_growth_into_the_limit() {
     calm.filter = design_at_rest(-0.001);
     let (next, outputs) = sample(
         &design,
+        None,
         Some(&calm),
         &Inputs {
             heading: -0.001,
@@ -387,7 +389,7 @@ fn headings_of_any_range_and_endless_circling_keep_precision() {
             heading,
             rudder_angle: 0.0, ..Inputs::default()
         };
-        let (next, outputs) = sample(&design, state.as_ref(), &inputs, k);
+        let (next, outputs) = sample(&design, None, state.as_ref(), &inputs, k);
         assert!(outputs.all_finite());
         largest = largest.max(next.heading.abs());
         state = Some(next);
@@ -399,7 +401,7 @@ fn headings_of_any_range_and_endless_circling_keep_precision() {
             heading,
             rudder_angle: 0.0, ..Inputs::default()
         };
-        let (_, outputs) = sample(&design, None, &inputs, 0);
+        let (_, outputs) = sample(&design, None, None, &inputs, 0);
         assert!(outputs.all_finite(), "{heading}");
     }
 }
