@@ -226,6 +226,12 @@ impl Autopilot {
     }
 
     /// The controller state left by the last sample (for tests of the crate).
+    /// The parameters of the design the last sample used (scheduled on the speed).
+    #[cfg(test)]
+    pub(crate) fn design_parameters(&self) -> Option<&Parameters> {
+        self.run.as_ref().map(|run| &run.design.parameters)
+    }
+
     #[cfg(test)]
     pub(crate) fn controller_state(&self) -> Option<&ControllerState> {
         self.run.as_ref().and_then(|run| run.state.as_ref())

@@ -8,4 +8,5 @@ mod closed_loop;
 mod parameters;
 mod robustness;
 mod sampling;
+mod turns_and_speed;
 pub(crate) mod test_ship;

@@ -178,6 +178,12 @@ impl PidAutopilot {
         })
     }
 
+    /// The parameters of the design the last sample used (scheduled on the speed).
+    #[cfg(test)]
+    pub(crate) fn design_parameters(&self) -> Option<&Parameters> {
+        self.run.as_ref().map(|run| &run.design.parameters)
+    }
+
     /// Whether [`PidAutopilot::step`] takes this step (bounded work per call).
     pub fn check_step(&self, time: f64, step_size: f64) -> Result<(), String> {
         match self.run.as_ref() {

@@ -4,4 +4,5 @@
 
 mod closed_loop;
 mod parameters;
+mod turns_and_speed;
 pub(crate) mod test_ship;

@@ -13,11 +13,15 @@
 //! out online from the present desired heading and rate, so a setpoint or speed that
 //! changes in the middle of a turn is followed from where the turn is.
 //!
-//! The ramps are sized on the Nomoto ship the autopilot is designed for (K, T): the
-//! ramp takes at least T, so the feed-forward rudder (T r' + r) / K of the ramp's end is
-//! at most twice the turn's steady rudder r / K, and never more than
-//! [`TURN_RUDDER_SHARE`] of the rudder limit; a rate of turn that would need more than
-//! [`MAX_RATE_SHARE`] of that rudder in the steady turn is cut to it.
+//! The ramps are sized on the Nomoto ship the autopilot is designed for (K, T): a ramp
+//! takes at least [`RAMP_TIME_FACTOR`] T, so the feed-forward rudder (T r' + r) / K of
+//! its end is at most 1.5 times the turn's steady rudder r / K, and (F T r' + r) / K
+//! (F the factor) at most [`TURN_RUDDER_SHARE`] of the rudder limit; a rate of turn that
+//! would need more than [`MAX_RATE_SHARE`] of that rudder in the steady turn is cut to
+//! it. A ramp of 2 T rather than T leaves the ship's own lag (about T) less to catch up
+//! at the ramp out: in a seaway, where the autopilot's estimate of the disturbance
+//! lags as well, the overshoot of a 20 deg turn of the full-load bulk carrier at Hs 7 m
+//! halves (benchmarks/turns_and_seas.py).
 
 use serde::{Deserialize, Serialize};
 
@@ -44,6 +48,8 @@ impl TurnMode {
     }
 }
 
+/// The ramps take at least this many times the design ship's T.
+pub const RAMP_TIME_FACTOR: f64 = 2.0;
 /// The share of the rudder limit the feed-forward of a turn may ask for; the rest is
 /// left to the feedback, against the sea and the model's error.
 pub const TURN_RUDDER_SHARE: f64 = 0.8;
@@ -83,17 +89,17 @@ impl TurnDesign {
         TURN_RUDDER_SHARE * self.rudder_limit
     }
 
-    /// The angular acceleration of the ramps for a turn at `rate` [rad/s^2]: rate / T,
-    /// or less where the feed-forward rudder at the ramp's end would pass the budget.
+    /// The angular acceleration of the ramps for a turn at `rate` [rad/s^2]:
+    /// rate / (F T), or less where (F T r' + r) / K would pass the rudder budget.
     pub fn acceleration(&self, rate: f64) -> f64 {
         let room = self.ship_gain * self.rudder_budget() - rate;
-        rate.min(room) / self.ship_time_constant
+        rate.min(room) / (RAMP_TIME_FACTOR * self.ship_time_constant)
     }
 }
 
 /// One sample of the trapezoid: the desired heading and rate one sample period `h`
 /// later, from `state`, for the setpoint `target` (continuous), at most `rate`, ramps
-/// of `acceleration`. The heading moves by the mean of the two rates times h (exact for
+/// of `acceleration` (steeper where the present rate could not brake in time). The heading moves by the mean of the two rates times h (exact for
 /// a rate that ramps linearly), and the next rate is the largest that keeps the
 /// setpoint within the braking distance v^2 / (2 a) of a ramp out, so the heading lands
 /// on the setpoint without passing it.
@@ -103,19 +109,28 @@ pub fn profile_step(state: &ReferenceState, target: f64, rate: f64, acceleration
     let distance = remaining.abs();
     // The rate towards the setpoint.
     let speed = direction * state.rate;
+    // A turn that already goes faster than its ramp can brake from (a setpoint moved
+    // nearer, a mode changed in the turn) brakes harder, as hard as it must to stop on
+    // the setpoint, rather than pass it; at most to rest in one sample.
+    let acceleration = if speed > 0.0 && distance > 0.0 {
+        acceleration.max((speed * speed / (2.0 * distance)).min(speed / h))
+    } else {
+        acceleration
+    };
     let step = acceleration * h;
     // Largest v with v^2 / (2 a) + v h / 2 <= distance - speed h / 2.
     let half = step / 2.0;
     let radicand = half * half + 2.0 * acceleration * (distance - speed * h / 2.0);
     let braking = if radicand >= 0.0 { -half + radicand.sqrt() } else { f64::NEG_INFINITY };
     let next = rate.min(braking).clamp(speed - step, speed + step);
-    let moved = (speed + next) / 2.0 * h;
-    // The last step: the rate is down to one ramp step and this step reaches the
-    // setpoint; land on it at rest (what is left is below a h^2 / 8).
-    if next <= step && next >= 0.0 && moved >= distance - step * h {
+    let moved = (speed + next.max(0.0)) / 2.0 * h;
+    // The last step: the rate is down to one ramp step (so stopping is no jump beyond
+    // a ramp step) and this step reaches the setpoint; land on it at rest (what is
+    // left is below a h^2 / 2).
+    if speed.abs() <= step && moved >= distance - step * h {
         return ReferenceState { heading: target, rate: 0.0 };
     }
-    ReferenceState { heading: state.heading + direction * moved, rate: direction * next }
+    ReferenceState { heading: state.heading + direction * (speed + next) / 2.0 * h, rate: direction * next }
 }
 
 /// What shapes the setpoint into the desired heading, its rate and acceleration:

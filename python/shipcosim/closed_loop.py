@@ -123,6 +123,7 @@ def closed_loop(
     rudder_override=None,
     ship_outputs=None,
     autopilot_outputs=None,
+    connections=None,
 ):
     """Run the closed loop; returns a dict of numpy arrays, one per output plus
     ``time`` and ``headingSetpoint``, sampled at every communication point (t = 0
@@ -136,6 +137,9 @@ def closed_loop(
     ``setpoint`` is a number [rad] or a function of time. ``rudder_override(t)``, when
     given and not None at t, replaces the autopilot's command to the ship (a jammed or
     hand-steered rudder); the autopilot still sees the actual rudder angle.
+
+    ``connections``: further Real ship outputs passed to autopilot inputs at each
+    step, {ship output: autopilot input}, e.g. {"speed": "shipSpeed"}.
     """
     constant_setpoint = not callable(setpoint)
     setpoint_at = (lambda _t, s=setpoint: s) if constant_setpoint else setpoint
@@ -150,12 +154,15 @@ def closed_loop(
             headingSetpoint=setpoint_at(0.0),
             heading=ship.get("heading"),
             rudderAngle=ship.get("rudderAngle"),
+            **{to: ship.get(source) for source, to in (connections or {}).items()},
         )
+        passed = tuple(SHIP_TO_AUTOPILOT) + tuple(connections or {})
+        autopilot_input_names = AUTOPILOT_INPUTS + tuple((connections or {}).values())
         ship_outputs = _present(ship, SHIP_OUTPUTS) if ship_outputs is None else tuple(ship_outputs)
         autopilot_outputs = (_present(autopilot, AUTOPILOT_OUTPUTS) if autopilot_outputs is None
                              else tuple(autopilot_outputs))
         steps = int(round(stop_time / step))
-        ship_record = _Recorder(ship, ship_outputs, steps + 1, first=SHIP_TO_AUTOPILOT)
+        ship_record = _Recorder(ship, ship_outputs, steps + 1, first=passed)
         autopilot_record = _Recorder(autopilot, autopilot_outputs, steps + 1, first=(AUTOPILOT_TO_SHIP,))
         setpoints = np.empty(steps + 1)
 
@@ -167,12 +174,13 @@ def closed_loop(
         ship_do_step = ship.c_function("fmi2DoStep", typed=False)
         autopilot_set = autopilot.c_function("fmi2SetReal", typed=False)
         autopilot_do_step = autopilot.c_function("fmi2DoStep", typed=False)
-        h, no_rollback, one, three = real(step), ctypes.c_int(1), ctypes.c_size_t(1), ctypes.c_size_t(3)
+        h, no_rollback, one = real(step), ctypes.c_int(1), ctypes.c_size_t(1)
+        inputs_count = ctypes.c_size_t(len(autopilot_input_names))
         ship_command_vr = ship.value_references([AUTOPILOT_TO_SHIP])
         ship_command = (ctypes.c_double * 1)()
-        autopilot_input_vrs = autopilot.value_references(AUTOPILOT_INPUTS)
-        autopilot_inputs = (ctypes.c_double * 3)()
-        # Row k of the Real records: heading and rudderAngle first in the ship's,
+        autopilot_input_vrs = autopilot.value_references(autopilot_input_names)
+        autopilot_inputs = (ctypes.c_double * len(autopilot_input_names))()
+        # Row k of the Real records: heading and rudderAngle (and the connections) first in the ship's,
         # rudderCommand first in the autopilot's.
         ship_values, ship_width = ship_record.real_values, ship_record.reals.width
         autopilot_values, autopilot_width = autopilot_record.real_values, autopilot_record.reals.width
@@ -201,7 +209,9 @@ def closed_loop(
             row = k * ship_width
             autopilot_inputs[1] = ship_values[row]
             autopilot_inputs[2] = ship_values[row + 1]
-            status = autopilot_set(ac, autopilot_input_vrs, three, autopilot_inputs)
+            for j in range(2, len(passed)):
+                autopilot_inputs[j + 1] = ship_values[row + j]
+            status = autopilot_set(ac, autopilot_input_vrs, inputs_count, autopilot_inputs)
             if status > 1:
                 autopilot.check(status, "fmi2SetReal")
             status = autopilot_do_step(ac, real(t_autopilot), h, no_rollback)

@@ -24,7 +24,15 @@ fn profile(turn: &TurnDesign, target: f64, speed: f64, h: f64, limit: usize) -> 
 
 #[test]
 fn a_turn_ramps_in_holds_the_rate_ramps_out_and_lands_on_the_setpoint() {
-    for (h, target, rate) in [(0.1, 20.0 * DEG, 10.0 * DEG / 60.0), (1.0, -90.0 * DEG, 30.0 * DEG / 60.0), (0.1, 170.0 * DEG, 60.0 * DEG / 60.0)] {
+    let cases = [
+        (0.1, 20.0 * DEG, 10.0 * DEG / 60.0),
+        (1.0, -90.0 * DEG, 30.0 * DEG / 60.0),
+        (0.1, 170.0 * DEG, 60.0 * DEG / 60.0),
+        (0.1, 170.0 * DEG, 5.0 * DEG / 60.0),
+        (1.0, -120.0 * DEG, 8.0 * DEG / 60.0),
+    ];
+    let mut trapezoids = 0;
+    for (h, target, rate) in cases {
         let turn = design(TurnMode::RateOfTurn, rate);
         let a = turn.acceleration(rate);
         let states = profile(&turn, target, 0.0, h, 1_000_000);
@@ -36,13 +44,17 @@ fn a_turn_ramps_in_holds_the_rate_ramps_out_and_lands_on_the_setpoint() {
             assert!(s * pair[1].rate >= 0.0 && s * pair[1].rate <= rate * (1.0 + 1e-12), "{:?}", pair[1]);
             assert!(s * (pair[1].heading - pair[0].heading) >= 0.0 && s * (target - pair[1].heading) >= -1e-15, "never past the setpoint");
         }
-        // The trapezoid's duration: the angle at the rate plus one ramp time.
+        // The duration: of the trapezoid, the angle at the rate plus one ramp time; of
+        // a turn too short to reach the rate, the triangle of two ramps.
         let duration = (states.len() - 1) as f64 * h;
-        let expected = target.abs() / rate + rate / a;
-        assert!((duration - expected).abs() <= 2.0 * h, "h = {h}: {duration} s, trapezoid {expected} s");
+        let trapezoid = target.abs() >= rate * rate / a;
+        let expected = if trapezoid { target.abs() / rate + rate / a } else { 2.0 * (target.abs() / a).sqrt() };
+        assert!((duration - expected).abs() <= 2.0 * h, "h = {h}: {duration} s, expected {expected} s");
         let steady = states.iter().filter(|x| (x.rate.abs() - rate).abs() < 1e-12).count();
-        assert!(steady as f64 * h > 0.3 * duration, "a steady part at the turn rate");
+        assert_eq!(steady as f64 * h > 0.2 * duration, trapezoid, "a steady part at the turn rate");
+        trapezoids += usize::from(trapezoid);
     }
+    assert_eq!(trapezoids, 2);
 }
 
 #[test]
@@ -62,10 +74,14 @@ fn the_acceleration_is_the_rate_over_t_within_the_rudder_budget() {
     let turn = design(TurnMode::RateOfTurn, 0.0);
     let (k, t, budget) = (turn.ship_gain, turn.ship_time_constant, TURN_RUDDER_SHARE * turn.rudder_limit);
     let slow = 10.0 * DEG / 60.0;
-    assert!((turn.acceleration(slow) - slow / t).abs() < 1e-15);
-    // Near the budget the feed-forward at the ramp's end, (T a + r) / K, is the budget.
+    assert!((turn.acceleration(slow) - slow / (RAMP_TIME_FACTOR * t)).abs() < 1e-15);
+    // Near the budget (F T a + r) / K is the budget, and the feed-forward at the ramp's
+    // end, (T a + r) / K, below it.
     let fast = 0.7 * k * budget;
-    assert!(((t * turn.acceleration(fast) + fast) / k - budget).abs() < 1e-12);
+    let a = turn.acceleration(fast);
+    assert!(a < fast / (RAMP_TIME_FACTOR * t));
+    assert!(((RAMP_TIME_FACTOR * t * a + fast) / k - budget).abs() < 1e-12);
+    assert!((t * a + fast) / k < budget);
     // A rate beyond what the budget turns the ship at is cut.
     let cut = MAX_RATE_SHARE * k * budget;
     assert_eq!(design(TurnMode::RateOfTurn, 10.0 * cut).rate(0.0), cut);
@@ -150,4 +166,22 @@ fn a_commanded_turn_lasts_while_the_reference_moves_or_is_off_the_setpoint() {
     assert_eq!(TurnMode::from_item(3), TurnMode::Radius);
     assert_eq!(TurnMode::from_item(1), TurnMode::Heading);
     assert_eq!(TurnMode::Radius as i32, 3);
+}
+
+#[test]
+fn a_turn_faster_than_its_ramp_can_brake_brakes_harder_and_does_not_pass_the_setpoint() {
+    let turn = design(TurnMode::RateOfTurn, 10.0 * DEG / 60.0);
+    let shaper = SetpointShaper::new(1.0, 0.03, 0.1, Some(turn));
+    // Turning at 30 deg/min, 10 deg short of the setpoint: the ramp of 10 deg/min would
+    // need far more than 10 deg to brake.
+    let rate = 30.0 * DEG / 60.0;
+    assert!(rate * rate / (2.0 * turn.acceleration(turn.turn_rate)) > 100.0 * DEG);
+    let mut state = ReferenceState { heading: 0.0, rate };
+    let mut previous = state;
+    for _ in 0..100_000 {
+        state = shaper.advance(&state, 10.0 * DEG, 0.0);
+        assert!(state.heading <= 10.0 * DEG && state.rate >= 0.0 && state.rate <= previous.rate, "{state:?}");
+        previous = state;
+    }
+    assert_eq!((state.heading, state.rate), (10.0 * DEG, 0.0));
 }
