@@ -57,9 +57,12 @@ LC_SPEED = {c: 7.2 if c <= 3 else 7.07 if c <= 6 else 6.945 for c in range(1, 10
 COURSE = 0.5
 SHIP_RATE_LIMIT = 4 * DEG  # NomotoShip's default rudderRateLimit
 SERVO_RATE_LIMIT = 0.05  # LadrcAutopilot's default servoRateLimit k1
-# The setpoint of the long turns leads the turn by more than the braking distance
-# of a ramp at 60 deg/min (about 150 deg), and less than half a turn.
-LEAD, LONG_TURN = 175 * DEG, 600.0
+# The setpoint of the long turns leads the turn: it starts LEAD ahead and moves at the
+# turn rate. The gap to the desired heading then grows by the ramp in (half the ramp
+# time at the rate: less than 160 deg up to 60 deg/min) and always exceeds the braking
+# distance, so the turn reaches its rate and keeps it, and stays below half a turn, so
+# the setpoint is always ahead the short way.
+LEAD, LONG_TURN = 20 * DEG, 600.0
 
 
 def _nomoto(condition, hs, seed, **extra):

@@ -1,0 +1,114 @@
+"""Turns at a set rate or radius and the design scheduled on the speed, through FMI:
+both autopilots on NomotoShip and on the full-scale Kvlcc2Ship (speed -> shipSpeed),
+in closed loop with FMPy. The full tables per seed are benchmarks/turns_and_seas.py's."""
+
+import math
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+
+from shipcosim import closed_loop
+from shipcosim.identify import autopilot_parameters, fit_nomoto, zigzag
+
+DEG = math.pi / 180
+NM = 1852.0
+COURSE = 0.5
+MODES = {"heading": 1, "rateOfTurn": 2, "radius": 3}
+
+
+def _wrap(x):
+    return x % (2 * math.pi)
+
+
+def led_setpoint(start, total, rate, lead=20 * DEG):
+    """A setpoint that leads a long turn at ``rate`` from ``start`` on, up to ``total``:
+    ``lead`` ahead, moving at the rate, so that the gap to the desired heading grows by
+    the ramp in (less than 160 deg up to 60 deg/min) and stays within half a turn; the
+    turn reaches its steady rate and holds it."""
+    return lambda t: _wrap(COURSE + (min(total, lead + rate * (t - start)) if t >= start else 0.0))
+
+
+@pytest.fixture(params=["autopilot_fmu", "pid_autopilot_fmu"])
+def any_autopilot(request):
+    return request.getfixturevalue(request.param)
+
+
+def test_the_new_variables_are_declared_alike_in_both_autopilots(autopilot_fmu, pid_autopilot_fmu):
+    described = []
+    for fmu in (autopilot_fmu, pid_autopilot_fmu):
+        md = read_model_description(str(fmu))
+        variables = {v.name: v for v in md.modelVariables}
+        types = {t.name: {i.name: int(i.value) for i in t.items} for t in md.typeDefinitions}
+        assert types["TurnMode"] == MODES
+        assert variables["turnMode"].declaredType.name == "TurnMode" and variables["turnMode"].start == "1"
+        # Unconnected, the speed is the nominal one: nothing is scheduled.
+        assert variables["shipSpeed"].causality == "input"
+        assert float(variables["shipSpeed"].start) == float(variables["nominalSpeed"].start)
+        described.append({n: (variables[n].causality, variables[n].variability, variables[n].start, variables[n].unit)
+                          for n in ("shipSpeed", "nominalSpeed", "turnRate", "turnRadius", "turnMode")})
+    assert described[0] == described[1]
+
+
+@pytest.mark.parametrize("condition", [2, 9])
+@pytest.mark.parametrize("rate_dpm", [5, 60])
+def test_a_turn_at_a_set_rate_holds_it_and_lands_on_the_setpoint(ship_fmu, any_autopilot, condition, rate_dpm):
+    rate = rate_dpm * DEG / 60
+    total = 20 * DEG + rate * 1200
+    run = closed_loop(ship_fmu, any_autopilot, stop_time=1800 + total / rate, step=0.1,
+                      setpoint=led_setpoint(0.0, total, rate),
+                      ship_parameters=dict(loadingCondition=condition, initialHeading=COURSE),
+                      autopilot_parameters=dict(turnMode=MODES["rateOfTurn"], turnRate=rate),
+                      ship_outputs=("lowFrequencyHeading", "rudderAngle"),
+                      autopilot_outputs=("rudderCommand", "headingReferenceRate", "offHeadingAlarm"))
+    t = run["time"]
+    lf = COURSE + np.unwrap(run["lowFrequencyHeading"] - COURSE)
+    steady = np.nonzero(np.abs(run["headingReferenceRate"] - rate) <= 1e-9 * rate)[0]
+    first, last = steady[0] + (steady[-1] - steady[0]) // 2, steady[-1]
+    measured = (lf[last] - lf[first]) / (t[last] - t[first])
+    assert measured == pytest.approx(rate, rel=0.03)
+    target = COURSE + total
+    assert np.max(lf - target) < 0.5 * DEG
+    assert abs(lf[-1] - target) < 0.3 * DEG
+    # The rate ramps in and out: the reference's rate never steps.
+    assert np.max(np.abs(np.diff(run["headingReferenceRate"]))) < rate / 100
+    assert not run["offHeadingAlarm"].any()
+
+
+@pytest.fixture(scope="module")
+def kvlcc2_tuned(kvlcc2_fmu):
+    zz = zigzag(kvlcc2_fmu, rudder=10 * DEG, heading_change=10 * DEG, stop_time=300, parameters={"scale": 2})
+    fit = fit_nomoto(zz["time"], zz["heading"], zz["rudderAngle"])
+    md = read_model_description(str(kvlcc2_fmu))
+    return fit, md
+
+
+def _circle_radius(north, east):
+    a = np.column_stack([north, east, np.ones_like(north)])
+    (cx2, cy2, c), *_ = np.linalg.lstsq(a, north**2 + east**2, rcond=None)
+    return math.sqrt(c + (cx2 / 2) ** 2 + (cy2 / 2) ** 2)
+
+
+@pytest.mark.parametrize("radius_nm", [1, 3])
+def test_the_radius_mode_keeps_the_radius_as_the_tanker_slows_down(kvlcc2_fmu, any_autopilot, kvlcc2_tuned, radius_nm):
+    fit, _ = kvlcc2_tuned
+    service = 15.5 * 1852 / 3600
+    if "Pid" in str(any_autopilot):
+        parameters = dict(shipGain=abs(fit.gain), shipTimeConstant=fit.time_constant, rudderDirection=fit.rudder_direction)
+    else:
+        parameters = autopilot_parameters(fit)
+    parameters.update(rudderLimit=30 * DEG, nominalSpeed=service, turnMode=MODES["radius"], turnRadius=radius_nm * NM)
+    rate = service / (radius_nm * NM)
+    total = 300 * DEG
+    run = closed_loop(kvlcc2_fmu, any_autopilot, stop_time=60 + 2.5 * total / rate, step=0.1,
+                      setpoint=led_setpoint(60.0, total, rate), ship_parameters=dict(scale=2, initialHeading=COURSE),
+                      autopilot_parameters=parameters, connections={"speed": "shipSpeed"},
+                      ship_outputs=("northPosition", "eastPosition", "speed", "rudderAngle"),
+                      autopilot_outputs=("rudderCommand", "headingReferenceRate"))
+    wanted = run["speed"] / (radius_nm * NM)
+    steady = np.nonzero(np.abs(run["headingReferenceRate"] - wanted) <= 0.02 * wanted)[0]
+    window = slice(steady[0] + (steady[-1] - steady[0]) // 3, steady[-1])
+    # The tanker loses speed in the turn; the rate follows it, the radius stays.
+    assert run["speed"][window].min() < 0.97 * service
+    radius = _circle_radius(run["northPosition"][window], run["eastPosition"][window])
+    assert radius == pytest.approx(radius_nm * NM, rel=0.05)
