@@ -45,6 +45,7 @@ sys.path.insert(0, str(ROOT / "python"))
 from shipcosim import closed_loop  # noqa: E402
 from shipcosim.fmu import Fmu  # noqa: E402
 from shipcosim.identify import autopilot_parameters, fit_nomoto, fit_steering_gear, rudder_step, zigzag  # noqa: E402
+from shipcosim.turns import circle_radius, led_setpoint, steady_rate  # noqa: E402
 
 DEG = math.pi / 180
 NM = 1852.0
@@ -123,10 +124,7 @@ def rate_case(case):
     rate = rate_dpm * DEG / 60
     settle = 300.0 if hs > 0 else 0.0
     total = LEAD + rate * LONG_TURN
-
-    def setpoint(t):
-        return _wrap(COURSE + (min(total, LEAD + rate * (t - settle)) if t >= settle else 0.0))
-
+    setpoint = led_setpoint(COURSE, settle, total, rate, LEAD)
     run = closed_loop(FMU / "NomotoShip.fmu", FMU / AUTOPILOTS[autopilot], stop_time=settle + LONG_TURN + 1200.0,
                       step=STEP, setpoint=setpoint, ship_parameters=_nomoto(condition, hs, seed),
                       autopilot_parameters=dict(turnMode=MODES["rateOfTurn"], turnRate=rate),
@@ -134,13 +132,9 @@ def rate_case(case):
                       autopilot_outputs=("rudderCommand", "headingReferenceRate", "headingReference"))
     t = run["time"]
     lf = COURSE + np.unwrap(run["lowFrequencyHeading"] - COURSE)
-    steady = np.nonzero(np.abs(run["headingReferenceRate"] - rate) <= 1e-9 * rate)[0]
-    # The steady part of the ship's turn: the reference's, less its first half (the
-    # ship's own lag of a few T).
-    first, last = steady[0] + (steady[-1] - steady[0]) // 2, steady[-1]
-    measured = (lf[last] - lf[first]) / (t[last] - t[first])
+    measured, window = steady_rate(t, lf, run["headingReferenceRate"], rate)
     return dict(part="rate", autopilot=autopilot, condition=condition, rate_dpm=rate_dpm, hs=hs, seed=seed,
-                steady_s=float(t[last] - t[first]), rate_error_pct=100 * (measured / rate - 1),
+                steady_s=window, rate_error_pct=100 * (measured / rate - 1),
                 overshoot_deg=_overshoot(lf, t, settle, total, run["headingReference"]))
 
 
@@ -169,23 +163,12 @@ def kvlcc2_tuning():
     return dict(Ladrc=ladrc, Pid=pid, service_speed=service, self_propulsion=n_sp)
 
 
-def _circle_radius(north, east):
-    """Least-squares (Kasa) circle through the points: its radius."""
-    a = np.column_stack([north, east, np.ones_like(north)])
-    b = north**2 + east**2
-    (cx2, cy2, c), *_ = np.linalg.lstsq(a, b, rcond=None)
-    cx, cy = cx2 / 2, cy2 / 2
-    return math.sqrt(c + cx**2 + cy**2)
-
-
 def radius_case(case):
     autopilot, radius_nm, tuning = case
     total, start = 300 * DEG, 60.0
     parameters = dict(tuning[autopilot], turnMode=MODES["radius"], turnRadius=radius_nm * NM)
 
-    def setpoint(t):
-        return _wrap(COURSE + (min(total, LEAD + (t - start) * tuning["service_speed"] / (radius_nm * NM))
-                               if t >= start else 0.0))
+    setpoint = led_setpoint(COURSE, start, total, tuning["service_speed"] / (radius_nm * NM), LEAD)
 
     stop = start + total / (0.5 * tuning["service_speed"] / (radius_nm * NM)) + 600
     run = closed_loop(FMU / "Kvlcc2Ship.fmu", FMU / AUTOPILOTS[autopilot], stop_time=stop, step=STEP,
@@ -201,7 +184,7 @@ def radius_case(case):
     steady = np.nonzero(np.abs(rate - wanted) <= 0.02 * wanted)[0]
     first = steady[0] + (steady[-1] - steady[0]) // 3
     window = slice(first, steady[-1])
-    measured = _circle_radius(run["northPosition"][window], run["eastPosition"][window])
+    measured = circle_radius(run["northPosition"][window], run["eastPosition"][window])
     return dict(part="radius", autopilot=autopilot, radius_nm=radius_nm, radius_error_pct=100 * (measured / (radius_nm * NM) - 1),
                 steady_s=float(run["time"][steady[-1]] - run["time"][first]),
                 speed_drop_pct=100 * (1 - float(np.min(run["speed"][moving])) / tuning["service_speed"]),

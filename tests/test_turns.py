@@ -10,23 +10,12 @@ from fmpy import read_model_description
 
 from shipcosim import closed_loop
 from shipcosim.identify import autopilot_parameters, fit_nomoto, zigzag
+from shipcosim.turns import circle_radius, led_setpoint, steady_rate
 
 DEG = math.pi / 180
 NM = 1852.0
 COURSE = 0.5
 MODES = {"heading": 1, "rateOfTurn": 2, "radius": 3}
-
-
-def _wrap(x):
-    return x % (2 * math.pi)
-
-
-def led_setpoint(start, total, rate, lead=20 * DEG):
-    """A setpoint that leads a long turn at ``rate`` from ``start`` on, up to ``total``:
-    ``lead`` ahead, moving at the rate, so that the gap to the desired heading grows by
-    the ramp in (less than 160 deg up to 60 deg/min) and stays within half a turn; the
-    turn reaches its steady rate and holds it."""
-    return lambda t: _wrap(COURSE + (min(total, lead + rate * (t - start)) if t >= start else 0.0))
 
 
 @pytest.fixture(params=["autopilot_fmu", "pid_autopilot_fmu"])
@@ -56,16 +45,14 @@ def test_a_turn_at_a_set_rate_holds_it_and_lands_on_the_setpoint(ship_fmu, any_a
     rate = rate_dpm * DEG / 60
     total = 20 * DEG + rate * 1200
     run = closed_loop(ship_fmu, any_autopilot, stop_time=1800 + total / rate, step=0.1,
-                      setpoint=led_setpoint(0.0, total, rate),
+                      setpoint=led_setpoint(COURSE, 0.0, total, rate),
                       ship_parameters=dict(loadingCondition=condition, initialHeading=COURSE),
                       autopilot_parameters=dict(turnMode=MODES["rateOfTurn"], turnRate=rate),
                       ship_outputs=("lowFrequencyHeading", "rudderAngle"),
                       autopilot_outputs=("rudderCommand", "headingReferenceRate", "offHeadingAlarm"))
     t = run["time"]
     lf = COURSE + np.unwrap(run["lowFrequencyHeading"] - COURSE)
-    steady = np.nonzero(np.abs(run["headingReferenceRate"] - rate) <= 1e-9 * rate)[0]
-    first, last = steady[0] + (steady[-1] - steady[0]) // 2, steady[-1]
-    measured = (lf[last] - lf[first]) / (t[last] - t[first])
+    measured, _ = steady_rate(t, lf, run["headingReferenceRate"], rate)
     assert measured == pytest.approx(rate, rel=0.03)
     target = COURSE + total
     assert np.max(lf - target) < 0.5 * DEG
@@ -83,12 +70,6 @@ def kvlcc2_tuned(kvlcc2_fmu):
     return fit, md
 
 
-def _circle_radius(north, east):
-    a = np.column_stack([north, east, np.ones_like(north)])
-    (cx2, cy2, c), *_ = np.linalg.lstsq(a, north**2 + east**2, rcond=None)
-    return math.sqrt(c + (cx2 / 2) ** 2 + (cy2 / 2) ** 2)
-
-
 @pytest.mark.parametrize("radius_nm", [1, 3])
 def test_the_radius_mode_keeps_the_radius_as_the_tanker_slows_down(kvlcc2_fmu, any_autopilot, kvlcc2_tuned, radius_nm):
     fit, _ = kvlcc2_tuned
@@ -101,7 +82,7 @@ def test_the_radius_mode_keeps_the_radius_as_the_tanker_slows_down(kvlcc2_fmu, a
     rate = service / (radius_nm * NM)
     total = 300 * DEG
     run = closed_loop(kvlcc2_fmu, any_autopilot, stop_time=60 + 2.5 * total / rate, step=0.1,
-                      setpoint=led_setpoint(60.0, total, rate), ship_parameters=dict(scale=2, initialHeading=COURSE),
+                      setpoint=led_setpoint(COURSE, 60.0, total, rate), ship_parameters=dict(scale=2, initialHeading=COURSE),
                       autopilot_parameters=parameters, connections={"speed": "shipSpeed"},
                       ship_outputs=("northPosition", "eastPosition", "speed", "rudderAngle"),
                       autopilot_outputs=("rudderCommand", "headingReferenceRate"))
@@ -110,5 +91,5 @@ def test_the_radius_mode_keeps_the_radius_as_the_tanker_slows_down(kvlcc2_fmu, a
     window = slice(steady[0] + (steady[-1] - steady[0]) // 3, steady[-1])
     # The tanker loses speed in the turn; the rate follows it, the radius stays.
     assert run["speed"][window].min() < 0.97 * service
-    radius = _circle_radius(run["northPosition"][window], run["eastPosition"][window])
+    radius = circle_radius(run["northPosition"][window], run["eastPosition"][window])
     assert radius == pytest.approx(radius_nm * NM, rel=0.05)
