@@ -193,7 +193,9 @@ def radius_case(case):
 
 def speed_case(case):
     autopilot, fraction, connected, hs, seed, tuning = case
-    settle, hold, after = 2400.0, 1200.0, 900.0
+    # The ship settles at its speed (from the service speed it starts at), keeps its
+    # course (the statistics), then turns by 20 deg and is watched for a limit cycle.
+    settle, hold, after = 2400.0, 1200.0, 1800.0
     change = 20 * DEG
     hull = dict(FULL_SCALE, propellerSpeed=fraction * tuning["self_propulsion"], initialHeading=COURSE,
                 significantWaveHeight=hs, waveSeed=seed, waveSpectrum=2)
@@ -204,14 +206,19 @@ def speed_case(case):
     t = run["time"]
     lf = COURSE + np.unwrap(run["lowFrequencyHeading"] - COURSE)
     keep = (t >= settle - hold) & (t < settle)
-    last = t >= settle + after - 400
+    last = t >= settle + after - 600
     rudder = run["rudderAngle"]
     return dict(part="speed", autopilot=autopilot, propeller_pct=round(100 * fraction), speed_input=connected, hs=hs,
                 seed=seed, speed=float(np.mean(run["speed"][keep])),
                 lf_error_deg=float(np.sqrt(np.mean((lf[keep] - COURSE) ** 2))) / DEG,
                 travel_deg_h=float(np.sum(np.abs(np.diff(rudder[keep])))) / DEG / (hold / 3600),
                 overshoot_deg=_overshoot(lf, t, settle, change, run["headingReference"]),
-                oscillation_deg=float(np.ptp(lf[last])) / 2 / DEG)
+                # In calm water: half the peak-to-peak LF heading over the last 600 s,
+                # and how often it crosses the setpoint in the last 1200 s (a limit
+                # cycle crosses it again and again; a slow tail not at all).
+                oscillation_deg=float(np.ptp(lf[last])) / 2 / DEG if hs == 0 else math.nan,
+                crossings=int(np.count_nonzero(np.diff(np.sign(lf[t >= settle + after - 1200] - (COURSE + change))) != 0))
+                if hs == 0 else -1)
 
 
 # ---------------------------------------------------------------- seas (NomotoShip)
@@ -292,17 +299,25 @@ def summary(rows):
         calm = [r for r in speed if r["autopilot"] == a and r["hs"] == 0.0]
         if calm:
             w = max(calm, key=lambda r: r["overshoot_deg"])
-            out.append(f"- speed, {a}, calm 20 deg turns: worst overshoot {w['overshoot_deg']:.2f} deg "
-                       f"({w['propeller_pct']} %, input {w['speed_input']}), worst oscillation after "
-                       f"{max(r['oscillation_deg'] for r in calm):.3f} deg (target 1 deg, no limit cycle)")
+            connected = [r for r in calm if r["speed_input"]]
+            w = max(connected, key=lambda r: r["overshoot_deg"])
+            out.append(f"- speed, {a}, calm 20 deg turns with the input: worst overshoot {w['overshoot_deg']:.2f} deg "
+                       f"({w['propeller_pct']} %), largest oscillation over the last 600 s "
+                       f"{max(r['oscillation_deg'] for r in connected):.4f} deg, crossings of the setpoint in the last "
+                       f"1200 s at most {max(r['crossings'] for r in connected)} (target 1 deg, no limit cycle); without "
+                       f"the input worst overshoot {max(r['overshoot_deg'] for r in calm if not r['speed_input']):.2f} deg")
+        sea_turns = [r for r in speed if r["autopilot"] == a and r["hs"] > 0 and r["speed_input"]]
+        if sea_turns:
+            out.append(f"- speed, {a}, Hs 5 20 deg turns with the input: worst overshoot {max(r['overshoot_deg'] for r in sea_turns):.2f} deg")
         sea = [r for r in speed if r["autopilot"] == a and r["hs"] > 0]
         for pct in sorted({r["propeller_pct"] for r in sea}):
             pairs = [(w, o) for w in sea for o in sea if w["propeller_pct"] == o["propeller_pct"] == pct and w["seed"] == o["seed"]
                      and w["speed_input"] and not o["speed_input"]]
             if pairs:
-                lf = sum(w["lf_error_deg"] <= o["lf_error_deg"] for w, o in pairs)
-                tr = sum(w["travel_deg_h"] <= o["travel_deg_h"] for w, o in pairs)
-                out.append(f"- speed, {a}, {pct} %, Hs 5: with the input LF error no worse at {lf} of {len(pairs)} seeds, "
+                # "No worse": within 0.001 deg, 1 deg/h (the figures' last digit).
+                lf = sum(w["lf_error_deg"] <= o["lf_error_deg"] + 1e-3 for w, o in pairs)
+                tr = sum(w["travel_deg_h"] <= o["travel_deg_h"] + 1.0 for w, o in pairs)
+                out.append(f"- speed, {a}, {pct} %, Hs 5: with the input LF error no worse (0.001 deg) at {lf} of {len(pairs)} seeds, "
                            f"travel no worse at {tr} of {len(pairs)} (mean LF {np.mean([w['lf_error_deg'] for w, _ in pairs]):.3f} / "
                            f"{np.mean([o['lf_error_deg'] for _, o in pairs]):.3f} deg, travel {np.mean([w['travel_deg_h'] for w, _ in pairs]):.0f} / "
                            f"{np.mean([o['travel_deg_h'] for _, o in pairs]):.0f} deg/h)")
@@ -377,7 +392,7 @@ def main():
                  for hs, ss in ((0.0, [1]), (5.0, seeds)) for s in ss]
         part = _run_all(speed_case, cases, args.workers)
         print(_table(part, ["autopilot", "propeller_pct", "speed_input", "hs", "seed", "speed", "lf_error_deg", "travel_deg_h",
-                            "overshoot_deg", "oscillation_deg"]), "\n")
+                            "overshoot_deg", "oscillation_deg", "crossings"]), "\n")
         rows += part
     if "seas" in args.parts:
         cases = [(a, d_set, c, d, hs, s) for c in (2, 9) for d in (180, 135, 90, 45, 0) for hs in (5.0, 7.0) for s in seeds

@@ -288,8 +288,8 @@
       <Enumeration declaredType="HeadingSource"/>
     </ScalarVariable>
     <!-- 47 -->
-    <ScalarVariable name="shipSpeed" valueReference="34" causality="input" variability="continuous" description="The ship's speed through the water U (connect the hull's speed): the design is scheduled on it by the Nomoto scaling (K and the frequencies times U / nominalSpeed, b0 times its square, within 0.25 to 2), and the radius mode turns at U / turnRadius. The start is nominalSpeed's start; 0 or below (no speed log): the nominal design">
-      <Real unit="m/s" start="6.945" min="-50" max="50"/>
+    <ScalarVariable name="shipSpeed" valueReference="34" causality="input" variability="continuous" description="The ship's speed through the water U (connect the hull's speed): the design is scheduled on it by the Nomoto scaling (K and the frequencies times U / nominalSpeed, b0 times its square, within 0.25 to 2), and the radius mode turns at U / turnRadius. 0 or below (the start: no speed log connected): the nominal design">
+      <Real unit="m/s" start="0" min="-50" max="50"/>
     </ScalarVariable>
     <!-- 48 -->
     <ScalarVariable name="nominalSpeed" valueReference="35" causality="parameter" variability="fixed" description="The speed U0 at which the design was given (shipGain and shipTimeConstant, controlGain and the bandwidths). Default: 6.945 m/s, the default loading condition's speed in Table 5">

@@ -31,9 +31,9 @@ def test_the_new_variables_are_declared_alike_in_both_autopilots(autopilot_fmu, 
         types = {t.name: {i.name: int(i.value) for i in t.items} for t in md.typeDefinitions}
         assert types["TurnMode"] == MODES
         assert variables["turnMode"].declaredType.name == "TurnMode" and variables["turnMode"].start == "1"
-        # Unconnected, the speed is the nominal one: nothing is scheduled.
-        assert variables["shipSpeed"].causality == "input"
-        assert float(variables["shipSpeed"].start) == float(variables["nominalSpeed"].start)
+        # Unconnected, there is no speed log (0): the design is the nominal one,
+        # whatever nominalSpeed is set to.
+        assert variables["shipSpeed"].causality == "input" and float(variables["shipSpeed"].start) == 0.0
         described.append({n: (variables[n].causality, variables[n].variability, variables[n].start, variables[n].unit)
                           for n in ("shipSpeed", "nominalSpeed", "turnRate", "turnRadius", "turnMode")})
     assert described[0] == described[1]

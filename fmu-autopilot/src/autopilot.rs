@@ -183,7 +183,7 @@ impl Autopilot {
         let calculated = CalculatedParameters::new(&self.parameters)?;
         let mut speed = SpeedSchedule::default();
         let ratio = speed.update(self.inputs.ship_speed, self.parameters.nominal_speed);
-        let design = Design::new(&calculated.apply(&self.parameters).at_speed(ratio));
+        let design = Design::scheduled(&calculated.apply(&self.parameters).at_speed(ratio), ratio);
         // The preview runs the system on a copy: the first sample proper starts afresh.
         let mut system = HeadingControlSystem::default();
         let (_, preview) = sample_in_system(&mut system, &design, None, None, &self.inputs, 0);
@@ -250,12 +250,13 @@ impl Autopilot {
     fn take_sample(&mut self) -> Result<(), String> {
         let mut in_use = self.parameters_in_use();
         let run = self.run.as_mut().expect("initialized");
-        in_use = in_use.at_speed(run.speed.update(self.inputs.ship_speed, in_use.nominal_speed));
+        let ratio = run.speed.update(self.inputs.ship_speed, in_use.nominal_speed);
+        in_use = in_use.at_speed(ratio);
         if in_use.sample_period != run.clock.sample_period() {
             return Err("samplePeriod changed after initialization".into());
         }
-        let previous_design = (run.design.parameters != in_use).then(|| {
-            let new = Design::new(&in_use);
+        let previous_design = (run.design.parameters != in_use || run.design.speed_ratio() != ratio).then(|| {
+            let new = Design::scheduled(&in_use, ratio);
             std::mem::replace(&mut run.design, new)
         });
         let (state, outputs) = sample_in_system(

@@ -55,8 +55,8 @@ impl Parameters {
 
     /// The design at rho = U / nominalSpeed (`heading_control::speed`, the Nomoto
     /// scaling): the design ship's K times rho and T over rho, b0 times rho^2, the
-    /// control, observer and reference bandwidths times rho. At rho = 1 the parameters
-    /// themselves.
+    /// control, observer and reference bandwidths times rho (and, in `Design`, the
+    /// steering modes' LF observer bandwidths). At rho = 1 the parameters themselves.
     pub fn at_speed(&self, ratio: f64) -> Parameters {
         Parameters {
             control_gain: self.control_gain * ratio * ratio,

@@ -70,10 +70,20 @@ pub struct Design {
     offset_decay: f64,
     /// The wave-frequency estimator's constants, with the wave filter on.
     estimator: Option<EstimatorDesign>,
+    /// rho = U / nominalSpeed the design is scheduled at (`Parameters::at_speed`): the
+    /// steering modes' LF observer bandwidths are scaled by it too.
+    speed_ratio: f64,
 }
 
 impl Design {
+    /// The design of `parameters` at the nominal speed.
     pub fn new(parameters: &Parameters) -> Self {
+        Self::scheduled(parameters, 1.0)
+    }
+
+    /// The design at rho = `speed_ratio`, of the parameters scheduled at it
+    /// (`Parameters::at_speed(speed_ratio)`).
+    pub fn scheduled(parameters: &Parameters, speed_ratio: f64) -> Self {
         let p = parameters;
         Self {
             parameters: p.clone(),
@@ -92,7 +102,12 @@ impl Design {
             },
             offset_decay: (-p.control_bandwidth * p.sample_period).exp(),
             estimator: p.wave_filter.then(|| EstimatorDesign::new(p.sample_period)),
+            speed_ratio,
         }
+    }
+
+    pub fn speed_ratio(&self) -> f64 {
+        self.speed_ratio
     }
 
     /// The ship's speed the radius mode turns at.
@@ -202,11 +217,8 @@ impl Design {
     /// observer's gain moves no estimate: the switch is bumpless by itself.
     fn wave_observer_bandwidth(&self, turning: bool) -> f64 {
         let mode = self.parameters.mode().observer_bandwidth();
-        if turning {
-            mode.max(SteeringMode::Precise.observer_bandwidth())
-        } else {
-            mode
-        }
+        let bandwidth = if turning { mode.max(SteeringMode::Precise.observer_bandwidth()) } else { mode };
+        bandwidth * self.speed_ratio
     }
 
     fn wave_observer(&self, wave_frequency: f64, turning: bool) -> Option<WaveObserver> {

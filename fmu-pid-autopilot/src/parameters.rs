@@ -20,14 +20,16 @@ impl Parameters {
 
     /// The design at rho = U / nominalSpeed (`heading_control::speed`, the Nomoto
     /// scaling): the design ship's K times rho and T over rho, the pole placement's and
-    /// the reference model's natural frequencies times rho. At rho = 1 the parameters
-    /// themselves.
+    /// the reference model's natural frequencies and the wave filter's low-pass corner
+    /// (it sits in the loop, so the whole loop keeps its shape) times rho; the notch
+    /// stays on the waves. At rho = 1 the parameters themselves.
     pub fn at_speed(&self, ratio: f64) -> Parameters {
         Parameters {
             ship_gain: self.ship_gain * ratio,
             ship_time_constant: self.ship_time_constant / ratio,
             design_natural_frequency: self.design_natural_frequency * ratio,
             reference_natural_frequency: self.reference_natural_frequency * ratio,
+            low_pass_frequency: self.low_pass_frequency * ratio,
             ..self.clone()
         }
     }

@@ -27,17 +27,14 @@ pub struct Inputs {
     /// The helm's order while not engaged.
     pub manual_rudder_command: f64,
     /// The ship's speed through the water [m/s] (`speed`): the design is scheduled on
-    /// it, and the radius mode turns at it; 0 or below, the nominal speed.
+    /// it, and the radius mode turns at it; 0 or below (the start: no speed log), the
+    /// nominal speed.
     pub ship_speed: f64,
 }
 
-/// shipSpeed's start in both model descriptions: their nominalSpeed's start, the speed
-/// of the default loading condition of the paper's bulk carrier (Table 5).
-pub const DEFAULT_SHIP_SPEED: f64 = 6.945;
-
 impl Default for Inputs {
     /// The start values of the model descriptions: a valid primary heading, no second
-    /// source, no rate of turn, engaged.
+    /// source, no rate of turn, no speed log, engaged.
     fn default() -> Self {
         Self {
             heading_setpoint: 0.0,
@@ -50,7 +47,7 @@ impl Default for Inputs {
             rudder_angle: 0.0,
             autopilot_engaged: true,
             manual_rudder_command: 0.0,
-            ship_speed: DEFAULT_SHIP_SPEED,
+            ship_speed: 0.0,
         }
     }
 }

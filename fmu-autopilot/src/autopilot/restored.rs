@@ -62,7 +62,7 @@ impl Autopilot {
             .validate()
             .map_err(|rule| format!("the design of the last sample: {rule}"))?;
         if run.design.parameters.sample_period != run.clock.sample_period()
-            || run.design != Design::new(&run.design.parameters)
+            || run.design != Design::scheduled(&run.design.parameters, run.design.speed_ratio())
         {
             return Err("the design of the last sample is not the one its parameters give".into());
         }
@@ -72,8 +72,8 @@ impl Autopilot {
         if let Some(state) = run.state.as_ref() {
             state.check_wave_state(&run.design)?;
         }
-        if !run.speed.is_consistent() {
-            return Err("the speed ratio of the design is outside its bounds".into());
+        if !run.speed.is_consistent() || run.design.speed_ratio() != run.speed.ratio {
+            return Err("the speed ratio of the design is outside its bounds or not the schedule's".into());
         }
         run.system.check_restored()
     }

@@ -93,15 +93,14 @@ fn the_design_follows_the_speed_by_the_nomoto_scaling() {
 
 #[test]
 fn at_the_nominal_speed_nothing_changes() {
+    // `None`: no speed log (shipSpeed 0, its start).
     let run = |speed: Option<f64>| {
         let mut ship = TestShip::full_load(0.0);
         ship.disturbance = 1e-5;
-        let mut ap = autopilot(&ship, 0.5, |_| (), speed.unwrap_or(NOMINAL));
-        if speed.is_none() {
-            ap.inputs = crate::Inputs { ship_speed: NOMINAL, ..ap.inputs };
-        }
+        let mut ap = autopilot(&ship, 0.5, |_| (), speed.unwrap_or(0.0));
         closed_loop(&mut ap, &mut ship, 0.5, 0.0, 300.0, 0.1).iter().map(|r| r.outputs.rudder_command).collect::<Vec<_>>()
     };
+    assert_eq!(crate::Inputs::default().ship_speed, 0.0);
     // A log reading the nominal speed to within the schedule's fraction moves nothing.
     assert_eq!(run(Some(NOMINAL * 1.004)), run(None));
     assert_eq!(run(Some(NOMINAL)), run(None));
