@@ -14,7 +14,8 @@ the paper's scenario: calm water, full load, 1 rad step, 600 s), and must agree:
    process on a model error, and it logs (its own messages and the FMUs') to stdout;
 4. the Rust `fmi` crate as master (importer-check/tests/rust_fmi_master.rs, run by
    `cargo test`, Gauss-Seidel and Jacobi over the system-files crate's connections),
-   whose trajectories are read here.
+   whose trajectories are read here; it runs the FMI 3.0 archives of target/fmu/fmi3
+   too ("rust-fmi3"), which give the FMI 2.0 trajectories bit for bit.
 
 Every importer runs the step, stop time and parameter values of the system files.
 Masters of one algorithm agree to round-off. A Jacobi master hands each FMU the outputs
@@ -27,6 +28,7 @@ the autopilot's adaptive wave filter (on by default) answers (with the gyros' re
 CROSS_ALGORITHM_LIMIT, measured, not to the 0.05 deg of the loop without sensors.
 """
 
+import itertools
 import math
 import subprocess
 import sys
@@ -254,16 +256,19 @@ def runs(scenario, ship_fmu, autopilot_fmu, gyro_fmu, tmp_path_factory):
         notes += [f"{name}, importer limitation (tolerated): {why}"
                   for known, why in LIBCOSIM_LIMITATIONS.items() if any(known in line for line in limitations)]
 
-    # 4. rust-fmi, from `cargo test -p importer-check`.
-    for algorithm in ("gauss-seidel", "jacobi"):
-        csv = RUST_CSV / f"rust-fmi-{algorithm}.csv"
+    # 4. rust-fmi, from `cargo test -p importer-check`: the FMI 2.0 archives
+    # ("rust-fmi") and the FMI 3.0 ones of target/fmu/fmi3 ("rust-fmi3").
+    fmi3 = [ship_fmu.parent / "fmi3" / f.name for f in (ship_fmu, autopilot_fmu, gyro_fmu)]
+    for importer, algorithm in itertools.product(("rust-fmi", "rust-fmi3"), ("gauss-seidel", "jacobi")):
+        csv = RUST_CSV / f"{importer}-{algorithm}.csv"
         if not csv.is_file():
             pytest.fail(f"{csv} is missing: run `cargo test --release -p importer-check` (tests/run.sh does)")
-        if csv.stat().st_mtime < max(f.stat().st_mtime for f in (ship_fmu, autopilot_fmu, gyro_fmu, OSP / "OspSystemStructure.xml")):
+        sources = (ship_fmu, autopilot_fmu, gyro_fmu, OSP / "OspSystemStructure.xml", *fmi3)
+        if csv.stat().st_mtime < max(f.stat().st_mtime for f in sources):
             pytest.fail(f"{csv} is older than the FMUs: rerun `cargo test --release -p importer-check`")
         data = np.loadtxt(csv, delimiter=",", skiprows=1)
-        result[f"rust-fmi {algorithm}"] = (data[1:, 0], data[1:, 1])
-        logs[f"rust-fmi {algorithm}"] = []  # asserted clean by the Rust test itself
+        result[f"{importer} {algorithm}"] = (data[1:, 0], data[1:, 1])
+        logs[f"{importer} {algorithm}"] = []  # asserted clean by the Rust test itself
 
     for note in notes:
         print("importer note:", note)
@@ -346,7 +351,8 @@ def test_the_osp_model_descriptions_fit_the_fmus():
 
 
 ALGORITHM = {"FMPy loop": "gauss-seidel", "rust-fmi gauss-seidel": "gauss-seidel", "fmpy.ssp": "jacobi",
-             "libcosim ssp": "jacobi", "libcosim osp": "jacobi", "rust-fmi jacobi": "jacobi"}
+             "libcosim ssp": "jacobi", "libcosim osp": "jacobi", "rust-fmi jacobi": "jacobi",
+             "rust-fmi3 gauss-seidel": "gauss-seidel", "rust-fmi3 jacobi": "jacobi"}
 
 
 def test_all_importers_agree_on_the_heading(runs, scenario):
@@ -364,10 +370,12 @@ def test_all_importers_agree_on_the_heading(runs, scenario):
 def test_importers_of_one_master_algorithm_agree_to_round_off(runs, scenario):
     """Same algorithm, same FMUs, same numbers: FMPy's (shipcosim.heading_system) and
     rust-fmi's Gauss-Seidel loops, and libcosim's two configurations and rust-fmi's
-    Jacobi loop."""
+    Jacobi loop; rust-fmi over the FMI 3.0 archives as over the FMI 2.0 ones (bit for
+    bit, which importer-check asserts itself)."""
     table = _pairwise(runs["result"], scenario["step"])
     for pair in [("FMPy loop", "rust-fmi gauss-seidel"), ("libcosim ssp", "libcosim osp"),
-                 ("libcosim ssp", "rust-fmi jacobi")]:
+                 ("libcosim ssp", "rust-fmi jacobi"), ("FMPy loop", "rust-fmi3 gauss-seidel"),
+                 ("libcosim ssp", "rust-fmi3 jacobi")]:
         assert table[pair][1] < 1e-9, (pair, table[pair])
 
 

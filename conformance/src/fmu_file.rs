@@ -1,6 +1,9 @@
-//! The FMUs of this workspace for the tests: the packaged ones of `target/fmu`, loaded
-//! by `fmi2-host` and refused when older than their sources, and NomotoShip linked in.
+//! The FMUs of this workspace for the tests: the packaged ones of `target/fmu` (FMI 2.0,
+//! loaded by `fmi2-host`) and `target/fmu/fmi3` (FMI 3.0, [`LoadedFmu3`]), refused when
+//! older than their sources, and NomotoShip linked in.
 
+use crate::fmi3_host::fmi3_archive_of;
+pub use crate::fmi3_host::LoadedFmu3;
 use fmi2_description::ModelDescription;
 pub use fmi2_host::LoadedFmu;
 use fmi2_host::Fmi2Api;
@@ -76,6 +79,30 @@ impl Packaged for LoadedFmu {
         let stale = path.as_deref().and_then(|path| stale_reason(model_identifier, path));
         match choice(model_identifier, path, stale, under_ci()) {
             Ok(Some(path)) => Some(LoadedFmu::open(&path).unwrap_or_else(|e| panic!("load {}: {e}", path.display()))),
+            Ok(None) => None,
+            Err(failure) => panic!("{failure}"),
+        }
+    }
+}
+
+impl Packaged for LoadedFmu3 {
+    /// `target/fmu/fmi3/<model_identifier>.fmu` with the variables of
+    /// `target/fmu/<model_identifier>.fmu` (build-fmu writes both).
+    fn packaged(model_identifier: &str) -> Option<Result<LoadedFmu3, String>> {
+        let fmi2 = packaged_fmu(model_identifier)?;
+        let fmi3 = fmi3_archive_of(&fmi2);
+        fmi3.is_file().then(|| LoadedFmu3::open(&fmi3, &fmi2))
+    }
+
+    fn fresh(model_identifier: &str) -> Option<LoadedFmu3> {
+        let fmi2 = packaged_fmu(model_identifier);
+        let path = fmi2.as_deref().map(fmi3_archive_of).filter(|p| p.is_file());
+        let stale = path.as_deref().and_then(|path| stale_reason(model_identifier, path));
+        match choice(model_identifier, path, stale, under_ci()) {
+            Ok(Some(path)) => Some(
+                LoadedFmu3::open(&path, fmi2.as_deref().expect("beside the FMI 2.0 archive"))
+                    .unwrap_or_else(|e| panic!("load {}: {e}", path.display())),
+            ),
             Ok(None) => None,
             Err(failure) => panic!("{failure}"),
         }

@@ -7,54 +7,32 @@
 //! `target/fmu/HeadingControl/OspSystemStructure.xml`, so that it runs what the system
 //! files say.
 //!
+//! Each FMU is imported twice, as its FMI 2.0 archive `target/fmu/<model>.fmu` and as
+//! its FMI 3.0 archive `target/fmu/fmi3/<model>.fmu` (rust-fmi's `fmi3` feature), and the
+//! same master runs both: the FMI 3.0 system must give the FMI 2.0 trajectory bit for
+//! bit (one binary, one model, serves both archives).
+//!
 //! Two master algorithms: Gauss-Seidel (in `GAUSS_SEIDEL_ORDER`: the gyros on the
 //! ship's present outputs, the autopilot on the gyros' new ones, the ship on the new
 //! command, as `shipcosim.heading_system` does) and Jacobi (all step on the values of
 //! the last exchange, as libcosim and fmpy.ssp do). Before the first step every
 //! connected input is given its source's initial output (as libcosim's initialization
-//! does). Each writes its trajectory to `target/importer-check/rust-fmi-<algorithm>.csv`;
-//! tests/test_importers.py compares them with the other importers. Every FMI call must
+//! does). Each writes its trajectory to `target/importer-check/rust-fmi-<algorithm>.csv` (FMI
+//! 2.0) and `rust-fmi3-<algorithm>.csv` (FMI 3.0); tests/test_importers.py compares them
+//! with the other importers. Every FMI call must
 //! return OK (not Warning), and the FMUs must log nothing but OK-status lines.
 //!
 //! Needs the FMUs: `cargo run --release -p build-fmu` first (tests/run.sh does).
 
-use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::fmi2::Fmi2Res;
-use fmi::traits::{FmiImport, FmiInstance};
-use std::path::{Path, PathBuf};
-use std::sync::Mutex;
+mod importers;
+
+use fmi::fmi2::instance::Common as _;
+use fmi::fmi3::GetSet as _;
+use importers::fmi2::Fmi2Component;
+use importers::fmi3::Fmi3Component;
+use importers::{fmu_dir, install_logger, logged, Component, Value};
+use std::path::PathBuf;
 use system_files::system::{COMPONENTS, CONNECTIONS, GAUSS_SEIDEL_ORDER};
-
-/// Every line the FMUs logged (the fmi crate forwards them to the `log` crate with
-/// module path "logger" and the instance name as target): (level, instance, message).
-static FMU_LOG: Mutex<Vec<(log::Level, String, String)>> = Mutex::new(Vec::new());
-
-struct Recorder;
-
-impl log::Log for Recorder {
-    fn enabled(&self, _: &log::Metadata) -> bool {
-        true
-    }
-    fn log(&self, record: &log::Record) {
-        if record.module_path() == Some("logger") {
-            FMU_LOG.lock().unwrap().push((record.level(), record.target().to_string(), record.args().to_string()));
-        }
-    }
-    fn flush(&self) {}
-}
-
-fn install_logger() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        log::set_logger(&Recorder).expect("no other logger");
-        log::set_max_level(log::LevelFilter::Trace);
-    });
-}
-
-fn fmu_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("target").join("fmu")
-}
 
 /// An initial value of the OSP system structure.
 #[derive(Clone, Copy, Debug)]
@@ -117,115 +95,34 @@ fn read_scenario() -> Scenario {
     }
 }
 
-/// A value passed along a connection.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Value {
-    Real(f64),
-    Boolean(bool),
+/// Initialization from t = 0: the scenario's initial values of this component, then
+/// `inputs` (its connected inputs).
+fn initialize(component: &mut dyn Component, scenario: &Scenario, inputs: &[(&str, Value)]) {
+    component.enter_initialization_mode(scenario.stop);
+    let name = component.name();
+    for (_, variable, value) in scenario.initial_values.iter().filter(|(s, _, _)| s == name) {
+        match *value {
+            Initial::Real(x) => component.set_real(variable, x),
+            Initial::Integer(i) => component.set_integer(variable, i),
+        }
+    }
+    for (variable, value) in inputs {
+        component.set_value(variable, *value);
+    }
+    component.exit_initialization_mode();
 }
 
-/// One FMU, imported and instantiated, addressed by variable names.
-struct Slave {
-    name: &'static str,
-    import: Fmi2Import,
-    instance: InstanceCS,
+/// Which archives the system is made of.
+#[derive(Clone, Copy, PartialEq, Debug)]
+enum Version {
+    Fmi2,
+    Fmi3,
 }
 
-fn ok(result: Result<Fmi2Res, fmi::fmi2::Fmi2Error>, what: &str) {
-    match result {
-        Ok(Fmi2Res::OK) => {}
-        other => panic!("{what}: {other:?}; the FMUs logged {:?}", FMU_LOG.lock().unwrap()),
-    }
-}
-
-impl Slave {
-    fn new(model: &str, name: &'static str) -> Self {
-        let path = fmu_dir().join(format!("{model}.fmu"));
-        assert!(path.is_file(), "{} is missing: run `cargo run --release -p build-fmu` first", path.display());
-        let import: Fmi2Import = fmi::import::from_path(&path).expect("rust-fmi imports the FMU");
-        let instance = import.instantiate_cs(name, false, false).expect("rust-fmi instantiates it");
-        Self { name, import, instance }
-    }
-
-    fn vr(&self, variable: &str) -> u32 {
-        self.import
-            .model_description()
-            .model_variable_by_name(variable)
-            .unwrap_or_else(|_| panic!("{} has no variable '{variable}'", self.name))
-            .value_reference
-    }
-
-    fn set(&mut self, variable: &str, value: f64) {
-        let vr = self.vr(variable);
-        let what = format!("{}.set_real({variable})", self.name);
-        ok(self.instance.set_real(&[vr], &[value]), &what);
-    }
-
-    fn set_integer(&mut self, variable: &str, value: i32) {
-        let vr = self.vr(variable);
-        let what = format!("{}.set_integer({variable})", self.name);
-        ok(self.instance.set_integer(&[vr], &[value]), &what);
-    }
-
-    fn is_boolean(&self, variable: &str) -> bool {
-        let v = self.import.model_description().model_variable_by_name(variable).expect("known variable");
-        matches!(v.elem, fmi::schema::fmi2::ScalarVariableElement::Boolean(_))
-    }
-
-    /// A connected variable's value, Real or Boolean.
-    fn get_value(&mut self, variable: &str) -> Value {
-        if self.is_boolean(variable) {
-            let vr = self.vr(variable);
-            let mut value = [0];
-            let what = format!("{}.get_boolean({variable})", self.name);
-            ok(self.instance.get_boolean(&[vr], &mut value), &what);
-            Value::Boolean(value[0] != 0)
-        } else {
-            Value::Real(self.get(variable))
-        }
-    }
-
-    fn set_value(&mut self, variable: &str, value: Value) {
-        match value {
-            Value::Real(x) => self.set(variable, x),
-            Value::Boolean(b) => {
-                let vr = self.vr(variable);
-                let what = format!("{}.set_boolean({variable})", self.name);
-                ok(self.instance.set_boolean(&[vr], &[i32::from(b)]), &what);
-            }
-        }
-    }
-
-    fn get(&mut self, variable: &str) -> f64 {
-        let vr = self.vr(variable);
-        let mut value = [f64::NAN];
-        let what = format!("{}.get_real({variable})", self.name);
-        ok(self.instance.get_real(&[vr], &mut value), &what);
-        value[0]
-    }
-
-    fn initialize(&mut self, scenario: &Scenario, inputs: &[(&str, Value)]) {
-        ok(FmiInstance::enter_initialization_mode(&mut self.instance, None, 0.0, Some(scenario.stop)), "enter init");
-        let name = self.name;
-        for (_, variable, value) in scenario.initial_values.iter().filter(|(s, _, _)| s == name) {
-            match *value {
-                Initial::Real(x) => self.set(variable, x),
-                Initial::Integer(i) => self.set_integer(variable, i),
-            }
-        }
-        for (variable, value) in inputs {
-            self.set_value(variable, *value);
-        }
-        ok(FmiInstance::exit_initialization_mode(&mut self.instance), "exit init");
-    }
-
-    fn step(&mut self, time: f64, step: f64) {
-        let what = format!("{}.do_step({time})", self.name);
-        ok(self.instance.do_step(time, step, true), &what);
-    }
-
-    fn finish(mut self) {
-        ok(FmiInstance::terminate(&mut self.instance), "terminate");
+fn import(version: Version, model: &str, instance: &'static str) -> Box<dyn Component> {
+    match version {
+        Version::Fmi2 => Box::new(Fmi2Component::new(model, instance)),
+        Version::Fmi3 => Box::new(Fmi3Component::new(model, instance)),
     }
 }
 
@@ -237,12 +134,12 @@ enum Algorithm {
 
 /// The system's components, instantiated, by instance name.
 struct System {
-    slaves: Vec<Slave>,
+    slaves: Vec<Box<dyn Component>>,
 }
 
 impl System {
-    fn slave(&mut self, instance: &str) -> &mut Slave {
-        self.slaves.iter_mut().find(|s| s.name == instance).unwrap_or_else(|| panic!("no component {instance}"))
+    fn slave(&mut self, instance: &str) -> &mut dyn Component {
+        self.slaves.iter_mut().map(|s| s.as_mut()).find(|s| s.name() == instance).unwrap_or_else(|| panic!("no component {instance}"))
     }
 
     /// The values of the connections ending at `instance`, from their sources now.
@@ -257,25 +154,25 @@ impl System {
 
 /// Runs the system; returns rows (time, ship heading, ship rudderAngle, autopilot
 /// rudderCommand).
-fn run(scenario: &Scenario, algorithm: Algorithm) -> Vec<[f64; 4]> {
-    let mut system = System { slaves: COMPONENTS.iter().map(|(instance, model)| Slave::new(model, instance)).collect() };
+fn run(scenario: &Scenario, algorithm: Algorithm, version: Version) -> Vec<[f64; 4]> {
+    let mut system = System { slaves: COMPONENTS.iter().map(|(instance, model)| import(version, model, instance)).collect() };
     // Initialized in Gauss-Seidel order after the ship (whose one input, the command,
     // starts at its start value): each component's connected inputs start at its
     // sources' initial outputs (bumpless start), as libcosim's initialization gives them.
-    system.slave("ship").initialize(scenario, &[]);
+    initialize(system.slave("ship"), scenario, &[]);
     for instance in GAUSS_SEIDEL_ORDER.iter().filter(|i| **i != "ship") {
         let inputs: Vec<_> = CONNECTIONS
             .iter()
             .filter(|(oi, _, ii, _)| ii == instance && *oi != "autopilot")
             .map(|(oi, ov, _, iv)| (*iv, system.slave(oi).get_value(ov)))
             .collect();
-        system.slave(instance).initialize(scenario, &inputs);
+        initialize(system.slave(instance), scenario, &inputs);
     }
     let steps = (scenario.stop / scenario.step).round() as usize;
     let row = |system: &mut System, t: f64| {
         let ship = system.slave("ship");
-        let (heading, rudder) = (ship.get("heading"), ship.get("rudderAngle"));
-        [t, heading, rudder, system.slave("autopilot").get("rudderCommand")]
+        let (heading, rudder) = (ship.get_real("heading"), ship.get_real("rudderAngle"));
+        [t, heading, rudder, system.slave("autopilot").get_real("rudderCommand")]
     };
     let mut rows = vec![row(&mut system, 0.0)];
     for k in 0..steps {
@@ -286,7 +183,7 @@ fn run(scenario: &Scenario, algorithm: Algorithm) -> Vec<[f64; 4]> {
                     for (variable, value) in system.inputs_of(instance) {
                         system.slave(instance).set_value(variable, value);
                     }
-                    system.slave(instance).step(t, scenario.step);
+                    system.slave(instance).do_step(t, scenario.step);
                 }
             }
             Algorithm::Jacobi => {
@@ -297,24 +194,28 @@ fn run(scenario: &Scenario, algorithm: Algorithm) -> Vec<[f64; 4]> {
                     }
                 }
                 for slave in &mut system.slaves {
-                    slave.step(t, scenario.step);
+                    slave.do_step(t, scenario.step);
                 }
             }
         }
         rows.push(row(&mut system, (k + 1) as f64 * scenario.step));
     }
-    for slave in system.slaves {
-        slave.finish();
+    for mut slave in system.slaves {
+        slave.terminate();
     }
     rows
 }
 
-fn write_csv(rows: &[[f64; 4]], algorithm: Algorithm) -> PathBuf {
+fn write_csv(rows: &[[f64; 4]], algorithm: Algorithm, version: Version) -> PathBuf {
     let dir = fmu_dir().parent().unwrap().join("importer-check");
     std::fs::create_dir_all(&dir).unwrap();
+    let importer = match version {
+        Version::Fmi2 => "rust-fmi",
+        Version::Fmi3 => "rust-fmi3",
+    };
     let file = match algorithm {
-        Algorithm::GaussSeidel => "rust-fmi-gauss-seidel.csv",
-        Algorithm::Jacobi => "rust-fmi-jacobi.csv",
+        Algorithm::GaussSeidel => format!("{importer}-gauss-seidel.csv"),
+        Algorithm::Jacobi => format!("{importer}-jacobi.csv"),
     };
     let mut text = String::from("time,heading,rudderAngle,rudderCommand\n");
     for r in rows {
@@ -326,28 +227,53 @@ fn write_csv(rows: &[[f64; 4]], algorithm: Algorithm) -> PathBuf {
 }
 
 #[test]
-fn rust_fmi_runs_the_heading_control_system_cleanly_with_both_master_algorithms() {
+fn rust_fmi_runs_the_heading_control_system_cleanly_through_fmi_2_and_3_with_both_master_algorithms() {
     install_logger();
     let scenario = read_scenario();
     assert!(scenario.step > 0.0 && scenario.stop > 0.0);
     // The OSP file is the one written from these connections (not a stale one).
     assert_eq!(scenario.connections, CONNECTIONS.len(), "OspSystemStructure.xml is stale: run build-fmu");
     for algorithm in [Algorithm::GaussSeidel, Algorithm::Jacobi] {
-        let rows = run(&scenario, algorithm);
+        let rows = run(&scenario, algorithm, Version::Fmi2);
         let last = rows.last().unwrap();
         assert!((last[0] - scenario.stop).abs() < 1e-9);
         // The turn completes: within 0.1 deg of the 1 rad setpoint at 600 s.
         assert!((last[1] - 1.0).abs() < 0.1f64.to_radians(), "{algorithm:?}: heading {} at {} s", last[1], last[0]);
         // The rudder stays within its 35 deg limit.
         assert!(rows.iter().all(|r| r[2].abs() <= 35f64.to_radians() + 1e-12));
-        let path = write_csv(&rows, algorithm);
-        println!("{algorithm:?}: {} rows -> {}", rows.len(), path.display());
+        let path = write_csv(&rows, algorithm, Version::Fmi2);
+        println!("{algorithm:?}, FMI 2.0: {} rows -> {}", rows.len(), path.display());
+        // The FMI 3.0 archives hold the same binaries: the same trajectory, bit for bit.
+        let rows3 = run(&scenario, algorithm, Version::Fmi3);
+        assert_eq!(rows3.len(), rows.len());
+        for (r3, r2) in rows3.iter().zip(&rows) {
+            assert_eq!(r3.map(f64::to_bits), r2.map(f64::to_bits), "{algorithm:?}: FMI 3.0 {r3:?}, FMI 2.0 {r2:?}");
+        }
+        let path = write_csv(&rows3, algorithm, Version::Fmi3);
+        println!("{algorithm:?}, FMI 3.0: the FMI 2.0 trajectory bit for bit -> {}", path.display());
     }
-    let log = FMU_LOG.lock().unwrap();
     let ours = |instance: &String| COMPONENTS.iter().any(|(i, _)| i == instance);
-    let bad: Vec<_> = log.iter().filter(|(level, instance, _)| ours(instance) && *level != log::Level::Info).collect();
-    assert!(bad.is_empty(), "the FMUs logged warnings or errors under rust-fmi: {bad:?}");
-    println!("FMU log lines under rust-fmi: {}", log.len());
+    let log2 = logged(2);
+    let bad: Vec<_> = log2.iter().filter(|(level, instance, _)| ours(instance) && *level != log::Level::Info).collect();
+    assert!(bad.is_empty(), "the FMI 2.0 FMUs logged warnings or errors under rust-fmi: {bad:?}");
+    // Only the error and warning categories are on: a clean FMI 3.0 run logs nothing.
+    let log3 = logged(3);
+    assert!(log3.is_empty(), "the FMI 3.0 FMUs logged under rust-fmi: {log3:?}");
+    println!("FMU log lines under rust-fmi: {} (FMI 2.0), none (FMI 3.0)", log2.len());
+
+    // An out-of-range parameter through FMI 3.0: the FMU refuses it and says why in
+    // logStatusError, and the recorder receives it, so the clean-run check is not blind.
+    let mut probe = Fmi3Component::new("LadrcAutopilot", "probe3");
+    let (vr, _) = probe.variable("observerBandwidth");
+    probe.enter_initialization_mode(scenario.stop);
+    assert!(probe.instance().set_float64(&[vr], &[-1.0]).is_err());
+    let log3 = logged(3);
+    assert!(
+        log3.iter().any(|(level, category, message)| *level == log::Level::Error
+            && category == "logStatusError"
+            && message.contains("observerBandwidth")),
+        "{log3:?}"
+    );
 }
 
 #[test]
@@ -355,11 +281,11 @@ fn the_log_capture_sees_an_fmu_error() {
     // An out-of-range parameter: the FMU refuses it and says why, and the recorder
     // above receives it, so the clean-run check is not blind.
     install_logger();
-    let mut probe = Slave::new("LadrcAutopilot", "probe");
+    let mut probe = Fmi2Component::new("LadrcAutopilot", "probe");
     let vr = probe.vr("observerBandwidth");
-    ok(FmiInstance::enter_initialization_mode(&mut probe.instance, None, 0.0, None), "enter init");
-    assert!(probe.instance.set_real(&[vr], &[-1.0]).is_err());
-    let log = FMU_LOG.lock().unwrap();
+    probe.enter_initialization_mode(600.0);
+    assert!(probe.instance().set_real(&[vr], &[-1.0]).is_err());
+    let log = logged(2);
     assert!(
         log.iter().any(|(level, instance, message)| *level == log::Level::Error
             && instance == "probe"
