@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
-# The win64 binaries of the packaged FMUs, run under Wine; called by tests/run.sh.
+# The Windows binaries of the packaged FMUs (FMI 2.0 and FMI 3.0), run under Wine;
+# called by tests/run.sh.
 #
 #   bash tests/win64.sh install   # the Rust target, the mingw-w64 linker and Wine, when missing
 #   bash tests/win64.sh check     # after build-fmu --platform win64 and a release build
 #
 # `check` cross-compiles the conformance crate's platform_check program for Windows and
-# runs it under Wine against the win64 DLLs unpacked from target/fmu/*.fmu, and natively
-# against the linux64 ones: state-machine and bad-argument checks of every FMU, the
-# closed loop of Fig. 8 (full load, calm and Hs = 7 m, 600 s), the trajectories of both
-# platforms within 1e-9 rad, and FMU states serialized on each platform restored on the
-# other, continuing the same trajectory.
+# runs it under Wine against the Windows DLLs unpacked from the FMI 2.0 archives
+# target/fmu/*.fmu (binaries/win64) and the FMI 3.0 archives target/fmu/fmi3/*.fmu
+# (binaries/x86_64-windows), and natively against the Linux ones: through both C APIs,
+# the state-machine and bad-argument checks of every FMU, the closed loop of Fig. 8
+# (full load, calm and Hs = 7 m, 600 s; the FMI 3.0 loop bit for bit the FMI 2.0 one),
+# the trajectories of both platforms within 1e-9 rad, and FMU states serialized on each
+# platform restored on the other, continuing the same trajectory.
 #
 # `install` exits 0 when everything is there (installing what is missing with rustup
 # and apt-get), and 2 when it cannot install (not root, no apt-get) outside CI, so that
@@ -66,6 +69,8 @@ check() {
     local wine out exe native
     wine=$(wine_command) || { echo "tests/win64.sh: error: no wine64; run tests/win64.sh install" >&2; exit 1; }
     local target_dir=${CARGO_TARGET_DIR:-target}
+    # Absolute, so that WINEPREFIX below is right for a relative or absolute target dir.
+    case $target_dir in /*) ;; *) target_dir=$PWD/$target_dir ;; esac
     out=$target_dir/platform-check
     rm -rf "$out"
     cargo build --release -p fmu-conformance --bin platform_check
@@ -75,7 +80,7 @@ check() {
     # Test-only: Wine 8 has no bcryptprimitives.dll (Windows 10's ProcessPrng, which
     # Rust's std imports); the shim sits next to the test program, never in an FMU.
     "$MINGW_GCC" -O2 -shared -o "$(dirname "$exe")/bcryptprimitives.dll" tests/wine/bcryptprimitives.c -ladvapi32
-    export WINEPREFIX=${WINEPREFIX:-$PWD/$target_dir/wine-prefix} WINEDEBUG=${WINEDEBUG:--all}
+    export WINEPREFIX=${WINEPREFIX:-$target_dir/wine-prefix} WINEDEBUG=${WINEDEBUG:--all}
     local fmus=$target_dir/fmu
     "$native" record "$fmus" "$out/linux64"
     "$wine" "$exe" record "$fmus" "$out/win64"

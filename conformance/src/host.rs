@@ -73,10 +73,14 @@ pub trait Host {
     fn exit_initialization_mode(&mut self) -> Status;
     fn terminate(&mut self) -> Status;
     fn reset(&mut self) -> Status;
-    /// A step from `t`; on success the next communication point is `t + h`.
+    /// A step from `t`, with noSetFMUStatePriorToCurrentPoint false (the checks restore
+    /// earlier states); on success the next communication point is `t + h`.
     fn do_step(&mut self, t: f64, h: f64) -> Status;
     /// The next communication point.
     fn time(&self) -> f64;
+    /// Sets the next communication point, as a master does after restoring a state
+    /// saved at another time.
+    fn set_time(&mut self, time: f64);
     /// Reals (FMI 3.0 Float64) by this API's value references, as many as `values`;
     /// NULL arrays when `None`.
     fn get_reals(&self, vrs: Option<&[u32]>, values: Option<&mut [f64]>) -> Status;
@@ -189,7 +193,7 @@ impl Host for Slave {
         unsafe { (self.api.fmi2Reset)(self.c) }.into()
     }
     fn do_step(&mut self, t: f64, h: f64) -> Status {
-        let status = unsafe { (self.api.fmi2DoStep)(self.c, t, h, 1) };
+        let status = unsafe { (self.api.fmi2DoStep)(self.c, t, h, 0) };
         if status == fmi2Status::fmi2OK {
             self.time = t + h;
         }
@@ -197,6 +201,9 @@ impl Host for Slave {
     }
     fn time(&self) -> f64 {
         self.time
+    }
+    fn set_time(&mut self, time: f64) {
+        self.time = time;
     }
     fn get_reals(&self, vrs: Option<&[u32]>, values: Option<&mut [f64]>) -> Status {
         let n = values.as_ref().map_or(vrs.map_or(1, <[u32]>::len), |v| v.len());
@@ -273,7 +280,7 @@ impl Host for Slave3 {
     }
     fn do_step(&mut self, t: f64, h: f64) -> Status {
         let (mut event, mut terminate, mut early, mut last) = (1, 1, 1, f64::NAN);
-        let status = unsafe { (self.api.fmi3DoStep)(self.c, t, h, 1, &mut event, &mut terminate, &mut early, &mut last) };
+        let status = unsafe { (self.api.fmi3DoStep)(self.c, t, h, 0, &mut event, &mut terminate, &mut early, &mut last) };
         if status == fmi3Status::fmi3OK {
             assert_eq!((event, terminate, early), (0, 0, 0), "fmi3DoStep: no event, termination or early return");
             self.time = last;
@@ -282,6 +289,9 @@ impl Host for Slave3 {
     }
     fn time(&self) -> f64 {
         self.time
+    }
+    fn set_time(&mut self, time: f64) {
+        self.time = time;
     }
     fn get_reals(&self, vrs: Option<&[u32]>, values: Option<&mut [f64]>) -> Status {
         let n = values.as_ref().map_or(vrs.map_or(1, <[u32]>::len), |v| v.len());

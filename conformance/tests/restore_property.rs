@@ -1,19 +1,22 @@
-//! A state an FMU saved is a state it restores (FMI 2.0.4 section 2.1.8), for every FMU
-//! of the workspace, under random masters: start times from 0 to 1e12 s, communication
+//! A state an FMU saved is a state it restores (FMI 2.0.4 section 2.1.8, FMI 3.0
+//! section 2.2.6.4), for every FMU of the workspace through both C APIs, under random
+//! masters: start times from 0 to 1e12 s, communication
 //! points added up (t += h) or exact (t0 + k h), steps from far below to far above the
 //! internal step or sample period, both wave spectra, calm water and a seaway, and
 //! rollbacks. At random points the state is serialized, the run goes on, and then the
 //! state is deserialized both into the same instance (a rollback) and into a new one:
-//! each must accept it and continue bit for bit as the first run did.
+//! each must accept it and continue bit for bit as the first run did. A state saved
+//! through FMI 3.0 is also restored into a new instance through FMI 2.0 (the same
+//! bytes serve both APIs).
 //!
 //! Also the two master loops that found the defects, as fixed cases: a master adding
 //! up 0.1 s steps from 1.7e9 s, whose points drift an internal step away from the
 //! hull's exact clock.
 
 use fmi2_description::{BaseType, Causality, ModelDescription};
-use fmi2_export::ffi::fmi2Status;
-use fmu_conformance::fmu_file::{linked_ship, model_identifiers, LoadedFmu, Packaged};
-use fmu_conformance::{Fmi2Api, Slave};
+use fmu_conformance::fmu_file::{linked_ship, model_identifiers, LoadedFmu, LoadedFmu3, Packaged};
+use fmu_conformance::host::{Host, Status};
+use fmu_conformance::{Slave, Slave3};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use std::sync::Arc;
@@ -79,17 +82,29 @@ fn runs() -> impl Strategy<Value = Run> {
         })
 }
 
-/// The FMU under test: its functions, description and the default of the period its
-/// steps are measured in.
+/// Makes a named instance of the FMU through one of its APIs.
+type Maker = Box<dyn Fn(&str) -> Box<dyn Host>>;
+
+/// The FMU under test: its instances, description and the default of the period its
+/// steps are measured in; `other`, if any, makes instances through the other API.
 struct Subject {
-    api: Fmi2Api,
+    make: Maker,
+    other: Option<Maker>,
     description: Arc<ModelDescription>,
     period_name: &'static str,
     default_period: f64,
 }
 
+fn fmi2(fmu: LoadedFmu) -> Maker {
+    Box::new(move |name| Box::new(Slave::new(&fmu.api, &fmu.description, name)))
+}
+
+fn fmi3(fmu: LoadedFmu3) -> Maker {
+    Box::new(move |name| Box::new(Slave3::new(&fmu.api, &fmu.description, name)))
+}
+
 impl Subject {
-    fn new(api: Fmi2Api, description: Arc<ModelDescription>) -> Subject {
+    fn new(make: Maker, other: Option<Maker>, description: Arc<ModelDescription>) -> Subject {
         let period_name = ["internalStepSize", "samplePeriod"]
             .into_iter()
             .find(|name| description.by_name(name).is_some())
@@ -98,7 +113,7 @@ impl Subject {
             Some(fmi2_description::StartValue::Real(x)) => x,
             other => panic!("{period_name} has no Real start value: {other:?}"),
         };
-        Subject { api, description, period_name, default_period }
+        Subject { make, other, description, period_name, default_period }
     }
 
     fn has(&self, name: &str) -> bool {
@@ -106,8 +121,8 @@ impl Subject {
     }
 
     /// Setup at the run's start time, the run's parameters, initialized.
-    fn initialized(&self, run: &Run) -> Result<(Slave, f64), TestCaseError> {
-        let mut slave = Slave::new(&self.api, &self.description, "restored");
+    fn initialized(&self, run: &Run) -> Result<(Box<dyn Host>, f64), TestCaseError> {
+        let mut slave = (self.make)("restored");
         let period = (self.default_period * run.period_scale).max(self.minimum_period());
         let mut parameters = vec![(self.period_name, period)];
         if self.has("waveSpectrum") {
@@ -115,12 +130,11 @@ impl Subject {
             parameters.push(("significantWaveHeight", run.significant_wave_height));
             parameters.push(("waveComponents", 100.0));
         }
-        ok(slave.setup_experiment(run.start_time, None), "fmi2SetupExperiment", &slave)?;
-        ok(slave.enter_initialization_mode(), "fmi2EnterInitializationMode", &slave)?;
+        ok(slave.enter_initialization_mode(run.start_time, None), "enter initialization mode", &*slave)?;
         for (name, value) in parameters {
-            ok(slave.set(name, value), name, &slave)?;
+            ok(slave.set(name, value), name, &*slave)?;
         }
-        ok(slave.exit_initialization_mode(), "fmi2ExitInitializationMode", &slave)?;
+        ok(slave.exit_initialization_mode(), "exit initialization mode", &*slave)?;
         Ok((slave, period * run.step_ratio))
     }
 
@@ -129,35 +143,36 @@ impl Subject {
     }
 
     /// Every variable's value after a step, as bits: what "bit for bit" compares.
-    fn values(&self, slave: &Slave) -> Vec<u64> {
+    fn values(&self, slave: &dyn Host) -> Vec<u64> {
         self.description
             .variables
             .iter()
             .map(|v| match v.access_type() {
-                BaseType::Real => slave.get_real(v.value_reference).map(f64::to_bits).unwrap_or(u64::MAX),
-                BaseType::Integer => slave.get_integer(v.value_reference).map(|i| i as u64).unwrap_or(u64::MAX),
-                BaseType::Boolean => slave.get_boolean(v.value_reference).map(|b| b as u64).unwrap_or(u64::MAX),
+                BaseType::Real => slave.get_real(slave.vr_of(v)).map(f64::to_bits).unwrap_or(u64::MAX),
+                BaseType::Integer => slave.get_integer(v).map(|i| i as u64).unwrap_or(u64::MAX),
+                BaseType::Boolean => slave.get_boolean(v).map(|b| b as u64).unwrap_or(u64::MAX),
                 _ => 0,
             })
             .collect()
     }
 
     /// Sets every Real input to a value of step `k` (the same in every replay).
-    fn set_inputs(&self, slave: &mut Slave, k: usize) -> Result<(), TestCaseError> {
+    fn set_inputs(&self, slave: &mut dyn Host, k: usize) -> Result<(), TestCaseError> {
         let inputs = self.description.variables.iter().filter(|v| v.causality == Causality::Input && v.access_type() == BaseType::Real);
         for (i, v) in inputs.enumerate() {
             let value = 0.1 * (0.013 * (i + 1) as f64 * k as f64 + i as f64).sin();
-            ok(slave.set_real(v.value_reference, value), &v.name, slave)?;
+            let vr = slave.vr_of(v);
+            ok(slave.set_real(vr, value), &v.name, slave)?;
         }
         Ok(())
     }
 }
 
-fn ok(status: fmi2Status, what: &str, slave: &Slave) -> Result<(), TestCaseError> {
-    if status == fmi2Status::fmi2OK {
+fn ok(status: Status, what: &str, slave: &dyn Host) -> Result<(), TestCaseError> {
+    if status == Status::Ok {
         Ok(())
     } else {
-        Err(TestCaseError::fail(format!("{what} returned {status:?}: {:?}", slave.log.lines())))
+        Err(TestCaseError::fail(format!("{} {what} returned {status:?}: {:?}", slave.abi(), slave.take_log())))
     }
 }
 
@@ -177,14 +192,13 @@ fn communication_points(run: &Run, step: f64) -> Vec<(f64, f64)> {
 }
 
 /// Steps `slave` through `points[from..to]`, recording every variable after each step.
-fn replay(subject: &Subject, slave: &mut Slave, points: &[(f64, f64)], from: usize, to: usize) -> Result<Vec<Vec<u64>>, TestCaseError> {
+fn replay(subject: &Subject, slave: &mut dyn Host, points: &[(f64, f64)], from: usize, to: usize) -> Result<Vec<Vec<u64>>, TestCaseError> {
     (from..to)
         .map(|k| {
             subject.set_inputs(slave, k)?;
             let (t, h) = points[k];
-            // SAFETY: a live component of this API.
-            let status = unsafe { (slave.api.fmi2DoStep)(slave.c, t, h, 0) };
-            ok(status, &format!("fmi2DoStep({t}, {h}) at step {k}"), slave)?;
+            let status = slave.do_step(t, h);
+            ok(status, &format!("doStep({t}, {h}) at step {k}"), slave)?;
             Ok(subject.values(slave))
         })
         .collect()
@@ -198,18 +212,20 @@ fn saved_states_restore(subject: &Subject, run: &Run) -> Result<(), TestCaseErro
     let mut k = 0;
     while k < run.steps {
         let next = (k + run.save_every).min(run.steps);
-        replay(subject, &mut slave, &points, k, next)?;
+        replay(subject, &mut *slave, &points, k, next)?;
         k = next;
         let saved = slave.serialize().map_err(|s| TestCaseError::fail(format!("serialize at step {k}: {s:?}")))?;
         let end = (k + run.check_steps).min(run.steps);
-        let first = replay(subject, &mut slave, &points, k, end)?;
+        let first = replay(subject, &mut *slave, &points, k, end)?;
         let rolled_back = slave.restore(&saved);
-        prop_assert!(rolled_back.is_ok(), "rollback to step {k}: {:?}", slave.log.lines());
-        prop_assert_eq!(&replay(subject, &mut slave, &points, k, end)?, &first, "the rollback to step {} continues otherwise", k);
-        let mut other = Slave::new(&subject.api, &subject.description, "other");
-        let restored = other.restore(&saved);
-        prop_assert!(restored.is_ok(), "restore of step {k} in a new instance: {:?}", other.log.lines());
-        prop_assert_eq!(&replay(subject, &mut other, &points, k, end)?, &first, "the new instance continues otherwise from step {}", k);
+        prop_assert!(rolled_back.is_ok(), "rollback to step {k}: {:?}", slave.take_log());
+        prop_assert_eq!(&replay(subject, &mut *slave, &points, k, end)?, &first, "the rollback to step {} continues otherwise", k);
+        for make in std::iter::once(&subject.make).chain(&subject.other) {
+            let mut other = make("other");
+            let restored = other.restore(&saved);
+            prop_assert!(restored.is_ok(), "restore of step {k} in a new {} instance: {:?}", other.abi(), other.take_log());
+            prop_assert_eq!(&replay(subject, &mut *other, &points, k, end)?, &first, "the new {} instance continues otherwise from step {}", other.abi(), k);
+        }
         k = end;
     }
     Ok(())
@@ -224,13 +240,25 @@ fn check_every_run(subject: &Subject, cases: u32) {
 }
 
 /// Every packaged FMU of the workspace (each a skip when not built, a failure under CI
-/// when missing or stale), under random masters.
+/// when missing or stale), under random masters, through FMI 2.0.
 #[test]
 fn every_fmu_restores_every_state_it_saved_under_random_masters() {
     for identifier in model_identifiers() {
         if let Some(fmu) = LoadedFmu::fresh(&identifier) {
-            check_every_run(&Subject::new(fmu.api, fmu.description), cases());
+            let description = fmu.description.clone();
+            check_every_run(&Subject::new(fmi2(fmu), None, description), cases());
         }
+    }
+}
+
+/// The same through FMI 3.0; each state is restored into a new instance through FMI
+/// 3.0 and through FMI 2.0.
+#[test]
+fn every_fmu_restores_every_state_it_saved_through_fmi_3_under_random_masters() {
+    for identifier in model_identifiers() {
+        let (Some(fmu3), Some(fmu2)) = (LoadedFmu3::fresh(&identifier), LoadedFmu::fresh(&identifier)) else { continue };
+        let description = fmu3.description.clone();
+        check_every_run(&Subject::new(fmi3(fmu3), Some(fmi2(fmu2)), description), cases());
     }
 }
 
@@ -243,7 +271,8 @@ fn cases() -> u32 {
 #[test]
 fn the_linked_ship_restores_every_state_it_saved_under_random_masters() {
     let (api, description) = linked_ship();
-    check_every_run(&Subject::new(api, description), cases());
+    let make: Maker = { let description = description.clone(); Box::new(move |name| Box::new(Slave::new(&api, &description, name))) };
+    check_every_run(&Subject::new(make, None, description), cases());
 }
 
 /// The master of the defect report: 0.1 s steps added up from 1.7e9 s, 1,100 of them
@@ -252,7 +281,8 @@ fn the_linked_ship_restores_every_state_it_saved_under_random_masters() {
 #[test]
 fn an_adding_master_at_epoch_times_restores_the_ship() {
     let (api, description) = linked_ship();
-    let subject = Subject::new(api, description);
+    let make: Maker = { let description = description.clone(); Box::new(move |name| Box::new(Slave::new(&api, &description, name))) };
+    let subject = Subject::new(make, None, description);
     let run = Run {
         start_time: 1.7e9,
         master: Master::Adding,

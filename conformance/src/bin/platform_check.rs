@@ -1,21 +1,28 @@
-//! The same FMUs on two platforms: this program runs natively (linux64 binaries) and,
-//! cross-compiled for x86_64-pc-windows-gnu, under Wine (win64 binaries), each time
-//! against the binaries of its own platform unpacked from the packaged `.fmu` archives.
-//! tests/run.sh drives it (see `tests/win64.sh`):
+//! The same FMUs on two platforms and through both C APIs: this program runs natively
+//! (linux64 / x86_64-linux binaries) and, cross-compiled for x86_64-pc-windows-gnu,
+//! under Wine (win64 / x86_64-windows binaries), each time against the binaries of its
+//! own platform unpacked from the packaged FMI 2.0 archives `<fmu-folder>/*.fmu` and
+//! FMI 3.0 archives `<fmu-folder>/fmi3/*.fmu`. tests/run.sh drives it (see
+//! `tests/win64.sh`):
 //!
 //! - `platform_check record <fmu-folder> <out>`: the state-machine and bad-argument
-//!   checks of every `.fmu` in the folder, then the closed loop of the paper's Fig. 8
-//!   (full load, calm and Hs = 7 m, 600 s), writing each trajectory and both FMUs'
-//!   serialized states at t = 300 s into `<out>`;
+//!   checks of every `.fmu` in the folder, through FMI 2.0 and FMI 3.0, then the closed
+//!   loop of the paper's Fig. 8 (full load, calm and Hs = 7 m, 600 s) through each API,
+//!   writing each trajectory and both FMUs' serialized states at t = 300 s into `<out>`
+//!   (FMI 3.0's with the prefix `fmi3-`); the FMI 3.0 loop must give the FMI 2.0
+//!   trajectory bit for bit (the same binary);
 //! - `platform_check resume <fmu-folder> <states> <out>`: restores the states another
-//!   platform serialized at t = 300 s and runs the loop on to 600 s;
+//!   platform serialized at t = 300 s, each through the API that saved it, and runs the
+//!   loops on to 600 s;
 //! - `platform_check compare <a> <b> <b-resumed-from-a> <a-resumed-from-b>`: the
-//!   largest difference between the trajectories, which must stay below 1e-9 rad.
+//!   largest difference between the trajectories of each API, which must stay below
+//!   1e-9 rad.
 
 use fmu_conformance::closed_loop::ClosedLoop;
-use fmu_conformance::fmu_file::LoadedFmu;
+use fmu_conformance::fmu_file::{LoadedFmu, LoadedFmu3};
+use fmu_conformance::host::Host;
 use fmu_conformance::platform_checks;
-use fmu_conformance::Slave;
+use fmu_conformance::{Slave, Slave3};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -53,7 +60,7 @@ struct Trajectory {
 }
 
 impl Trajectory {
-    fn record(&mut self, lp: &ClosedLoop) {
+    fn record<H: Host>(&mut self, lp: &ClosedLoop<H>) {
         self.time.push(lp.time());
         self.heading.push(lp.ship.get("heading"));
         self.low_frequency_heading.push(lp.ship.get("lowFrequencyHeading"));
@@ -70,20 +77,41 @@ fn platform() -> &'static str {
     }
 }
 
-fn load(folder: &Path, identifier: &str) -> Result<LoadedFmu, String> {
-    LoadedFmu::open(&folder.join(format!("{identifier}.fmu")))
+/// The two C APIs, each run the same way; their files in `<out>` differ by a prefix.
+#[derive(Clone, Copy, PartialEq, Debug)]
+enum Api {
+    Fmi2,
+    Fmi3,
 }
 
-fn new_loop(folder: &Path, sea: &[(&str, f64)]) -> Result<ClosedLoop, String> {
-    let ship = load(folder, SHIP)?;
-    let autopilot = load(folder, AUTOPILOT)?;
-    Ok(ClosedLoop::new(
-        Slave::new(&ship.api, &ship.description, "ship"),
-        Slave::new(&autopilot.api, &autopilot.description, "autopilot"),
-        sea,
-        &AUTOPILOT_PARAMETERS,
-        SETPOINT,
-    ))
+impl Api {
+    fn prefix(self) -> &'static str {
+        match self {
+            Api::Fmi2 => "",
+            Api::Fmi3 => "fmi3-",
+        }
+    }
+}
+
+fn fmi2_archive(folder: &Path, identifier: &str) -> PathBuf {
+    folder.join(format!("{identifier}.fmu"))
+}
+
+/// One instance of the FMU `identifier` through FMI 2.0.
+fn fmi2_slave(folder: &Path, identifier: &str, name: &str) -> Result<Slave, String> {
+    let fmu = LoadedFmu::open(&fmi2_archive(folder, identifier))?;
+    Slave::try_new(&fmu.api, &fmu.description, name, false)
+}
+
+/// One instance of the FMU `identifier` through FMI 3.0.
+fn fmi3_slave(folder: &Path, identifier: &str, name: &str) -> Result<Slave3, String> {
+    let fmi2 = fmi2_archive(folder, identifier);
+    let fmu = LoadedFmu3::open(&fmu_conformance::fmi3_host::fmi3_archive_of(&fmi2), &fmi2)?;
+    Slave3::try_new(&fmu.api, &fmu.description, name)
+}
+
+fn new_loop<H: Host>(slave: &impl Fn(&str, &str) -> Result<H, String>, sea: &[(&str, f64)]) -> Result<ClosedLoop<H>, String> {
+    Ok(ClosedLoop::new(slave(SHIP, "ship")?, slave(AUTOPILOT, "autopilot")?, sea, &AUTOPILOT_PARAMETERS, SETPOINT))
 }
 
 fn write(path: &Path, bytes: &[u8]) -> Result<(), String> {
@@ -94,41 +122,42 @@ fn read(path: &Path) -> Result<Vec<u8>, String> {
     std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
 }
 
-fn state_file(folder: &Path, scenario: &str, identifier: &str) -> PathBuf {
-    folder.join(format!("{scenario}-{identifier}.state"))
+fn state_file(folder: &Path, api: Api, scenario: &str, identifier: &str) -> PathBuf {
+    folder.join(format!("{}{scenario}-{identifier}.state", api.prefix()))
 }
 
-fn trajectory_file(folder: &Path, scenario: &str) -> PathBuf {
-    folder.join(format!("{scenario}.json"))
+fn trajectory_file(folder: &Path, api: Api, scenario: &str) -> PathBuf {
+    folder.join(format!("{}{scenario}.json", api.prefix()))
 }
 
-fn save_trajectory(folder: &Path, scenario: &str, trajectory: &Trajectory) -> Result<(), String> {
-    write(&trajectory_file(folder, scenario), serde_json::to_string(trajectory).unwrap().as_bytes())
+fn save_trajectory(folder: &Path, api: Api, scenario: &str, trajectory: &Trajectory) -> Result<(), String> {
+    write(&trajectory_file(folder, api, scenario), serde_json::to_string(trajectory).unwrap().as_bytes())
 }
 
-fn load_trajectory(folder: &Path, scenario: &str) -> Result<Trajectory, String> {
-    let path = trajectory_file(folder, scenario);
+fn load_trajectory(folder: &Path, api: Api, scenario: &str) -> Result<Trajectory, String> {
+    let path = trajectory_file(folder, api, scenario);
     serde_json::from_slice(&read(&path)?).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-fn record(fmu_folder: &Path, out: &Path) -> Result<(), String> {
-    let mut archives: Vec<PathBuf> = std::fs::read_dir(fmu_folder)
-        .map_err(|e| format!("cannot list {}: {e}", fmu_folder.display()))?
+/// The `.fmu` files of a folder, sorted.
+fn archives_in(folder: &Path) -> Result<Vec<PathBuf>, String> {
+    let mut archives: Vec<PathBuf> = std::fs::read_dir(folder)
+        .map_err(|e| format!("cannot list {}: {e}", folder.display()))?
         .flatten()
         .map(|e| e.path())
         .filter(|p| p.extension().is_some_and(|x| x == "fmu") && p.is_file())
         .collect();
     archives.sort();
     if archives.is_empty() {
-        return Err(format!("no .fmu in {}", fmu_folder.display()));
+        return Err(format!("no .fmu in {}", folder.display()));
     }
-    for archive in &archives {
-        let fmu = LoadedFmu::open(archive)?;
-        let passed = platform_checks::check_fmu(&fmu).map_err(|e| format!("{}: {e}", archive.display()))?;
-        println!("platform_check {}: {} state-machine and bad-argument checks passed ({})", platform(), passed, archive.display());
-    }
+    Ok(archives)
+}
+
+/// The Fig. 8 loops through one API, with the states at STATE_AT_STEP written to `out`.
+fn record_loops<H: Host>(api: Api, slave: impl Fn(&str, &str) -> Result<H, String>, out: &Path) -> Result<(), String> {
     for (scenario, sea) in SCENARIOS {
-        let mut lp = new_loop(fmu_folder, &sea)?;
+        let mut lp = new_loop(&slave, &sea)?;
         let mut trajectory = Trajectory { platform: platform().into(), ..Default::default() };
         trajectory.record(&lp);
         for k in 1..=STEPS {
@@ -136,27 +165,52 @@ fn record(fmu_folder: &Path, out: &Path) -> Result<(), String> {
             trajectory.record(&lp);
             if k == STATE_AT_STEP {
                 for slave in [&lp.ship, &lp.autopilot] {
-                    let bytes = slave.serialize().map_err(|s| format!("{scenario}: serialize: {s:?}"))?;
-                    write(&state_file(out, scenario, &slave.description.model_identifier), &bytes)?;
+                    let bytes = slave.serialize().map_err(|s| format!("{api:?} {scenario}: serialize: {s:?}"))?;
+                    write(&state_file(out, api, scenario, &slave.description().model_identifier), &bytes)?;
                 }
             }
         }
-        save_trajectory(out, scenario, &trajectory)?;
-        println!("platform_check {}: {scenario} closed loop, {STEPS} steps, final heading {:.6} rad", platform(), trajectory.heading[STEPS]);
+        save_trajectory(out, api, scenario, &trajectory)?;
+        println!("platform_check {} {api:?}: {scenario} closed loop, {STEPS} steps, final heading {:.6} rad", platform(), trajectory.heading[STEPS]);
     }
     Ok(())
 }
 
-fn resume(fmu_folder: &Path, states: &Path, out: &Path) -> Result<(), String> {
+fn record(fmu_folder: &Path, out: &Path) -> Result<(), String> {
+    for archive in archives_in(fmu_folder)? {
+        let fmu = LoadedFmu::open(&archive)?;
+        let passed = platform_checks::check_fmu(&fmu).map_err(|e| format!("{}: {e}", archive.display()))?;
+        println!("platform_check {}: {} state-machine and bad-argument checks passed ({})", platform(), passed, archive.display());
+        let fmi3 = fmu_conformance::fmi3_host::fmi3_archive_of(&archive);
+        let fmu3 = LoadedFmu3::open(&fmi3, &archive)?;
+        let passed = platform_checks::check_fmu3(&fmu3).map_err(|e| format!("{}: {e}", fmi3.display()))?;
+        println!("platform_check {}: {} state-machine and bad-argument checks passed ({})", platform(), passed, fmi3.display());
+    }
+    record_loops(Api::Fmi2, |id: &str, name: &str| fmi2_slave(fmu_folder, id, name), out)?;
+    record_loops(Api::Fmi3, |id: &str, name: &str| fmi3_slave(fmu_folder, id, name), out)?;
+    // One binary behind both APIs: the same numbers.
+    for (scenario, _) in SCENARIOS {
+        let (a, b) = (load_trajectory(out, Api::Fmi2, scenario)?, load_trajectory(out, Api::Fmi3, scenario)?);
+        let bits = |t: &Trajectory| [&t.time, &t.heading, &t.low_frequency_heading, &t.rudder_angle, &t.rudder_command].map(|v| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+        if bits(&a) != bits(&b) {
+            return Err(format!("{scenario}: the FMI 3.0 loop is not the FMI 2.0 loop bit for bit"));
+        }
+        println!("platform_check {}: {scenario}, FMI 3.0 and FMI 2.0 bit for bit", platform());
+    }
+    Ok(())
+}
+
+/// The loops through one API from the states another platform saved through it.
+fn resume_loops<H: Host>(api: Api, slave: impl Fn(&str, &str) -> Result<H, String>, states: &Path, out: &Path) -> Result<(), String> {
     for (scenario, sea) in SCENARIOS {
         // The communication point at which the other platform saved the states, as its
         // master counted it (3000 sums of 0.1, not 300.0).
-        let saved_at = load_trajectory(states, scenario)?.time[STATE_AT_STEP];
-        let mut lp = new_loop(fmu_folder, &sea)?;
+        let saved_at = load_trajectory(states, api, scenario)?.time[STATE_AT_STEP];
+        let mut lp = new_loop(&slave, &sea)?;
         for slave in [&mut lp.ship, &mut lp.autopilot] {
-            let path = state_file(states, scenario, &slave.description.model_identifier);
-            slave.restore(&read(&path)?).map_err(|s| format!("{}: fmi2DeSerializeFMUstate/SetFMUstate: {s:?}", path.display()))?;
-            slave.time = saved_at;
+            let path = state_file(states, api, scenario, &slave.description().model_identifier);
+            slave.restore(&read(&path)?).map_err(|s| format!("{}: deserialize and set the FMU state: {s:?}", path.display()))?;
+            slave.set_time(saved_at);
         }
         let mut trajectory = Trajectory { platform: platform().into(), ..Default::default() };
         trajectory.record(&lp);
@@ -164,10 +218,15 @@ fn resume(fmu_folder: &Path, states: &Path, out: &Path) -> Result<(), String> {
             lp.step(STEP, SETPOINT)?;
             trajectory.record(&lp);
         }
-        save_trajectory(out, scenario, &trajectory)?;
-        println!("platform_check {}: {scenario} resumed from the states in {}", platform(), states.display());
+        save_trajectory(out, api, scenario, &trajectory)?;
+        println!("platform_check {} {api:?}: {scenario} resumed from the states in {}", platform(), states.display());
     }
     Ok(())
+}
+
+fn resume(fmu_folder: &Path, states: &Path, out: &Path) -> Result<(), String> {
+    resume_loops(Api::Fmi2, |id: &str, name: &str| fmi2_slave(fmu_folder, id, name), states, out)?;
+    resume_loops(Api::Fmi3, |id: &str, name: &str| fmi3_slave(fmu_folder, id, name), states, out)
 }
 
 /// The difference of two angles, wrapped to [-pi, pi].
@@ -203,21 +262,21 @@ fn largest_difference(a: &Trajectory, b: &Trajectory) -> Result<f64, String> {
 
 fn compare(a: &Path, b: &Path, b_from_a: &Path, a_from_b: &Path) -> Result<(), String> {
     let mut failures = Vec::new();
-    for (scenario, _) in SCENARIOS {
-        let run_a = load_trajectory(a, scenario)?;
-        let run_b = load_trajectory(b, scenario)?;
-        let resumed_b = load_trajectory(b_from_a, scenario)?;
-        let resumed_a = load_trajectory(a_from_b, scenario)?;
+    for (api, (scenario, _)) in [Api::Fmi2, Api::Fmi3].into_iter().flat_map(|api| SCENARIOS.map(|s| (api, s))) {
+        let run_a = load_trajectory(a, api, scenario)?;
+        let run_b = load_trajectory(b, api, scenario)?;
+        let resumed_b = load_trajectory(b_from_a, api, scenario)?;
+        let resumed_a = load_trajectory(a_from_b, api, scenario)?;
         let comparisons = [
             (format!("{} and {}", run_a.platform, run_b.platform), &run_a, &run_b),
             (format!("{} resumed from a {} state, against {}", resumed_b.platform, run_a.platform, run_a.platform), &run_a, &resumed_b),
             (format!("{} resumed from a {} state, against {}", resumed_a.platform, run_b.platform, run_b.platform), &run_b, &resumed_a),
         ];
         for (what, x, y) in comparisons {
-            let d = largest_difference(x, y).map_err(|e| format!("{scenario}, {what}: {e}"))?;
-            println!("platform_check: {scenario}, {what}: largest angle difference {d:.3e} rad over {} samples", y.time.len());
+            let d = largest_difference(x, y).map_err(|e| format!("{api:?} {scenario}, {what}: {e}"))?;
+            println!("platform_check {api:?}: {scenario}, {what}: largest angle difference {d:.3e} rad over {} samples", y.time.len());
             if d > TOLERANCE {
-                failures.push(format!("{scenario}, {what}: {d:.3e} rad > {TOLERANCE:e} rad"));
+                failures.push(format!("{api:?} {scenario}, {what}: {d:.3e} rad > {TOLERANCE:e} rad"));
             }
         }
     }
