@@ -70,18 +70,44 @@ pub struct Fmi3Api {
     pub fmi3SerializedFMUStateSize: unsafe extern "C" fn(fmi3Instance, fmi3FMUState, *mut usize) -> fmi3Status,
     pub fmi3SerializeFMUState: unsafe extern "C" fn(fmi3Instance, fmi3FMUState, *mut fmi3Byte, usize) -> fmi3Status,
     pub fmi3DeserializeFMUState: unsafe extern "C" fn(fmi3Instance, *const fmi3Byte, usize, *mut fmi3FMUState) -> fmi3Status,
-    /// Keeps the loaded library mapped as long as any copy of the table lives.
-    _library: Option<Arc<libloading::Library>>,
+    /// Keeps a loaded library mapped as long as any copy of the table lives; `None` for
+    /// functions linked into this process. Public only for [`linked_fmi3_api!`].
+    #[doc(hidden)]
+    pub library: Option<Arc<libloading::Library>>,
 }
 
-macro_rules! fmi3_functions {
-    ($callback:ident) => {
-        $callback!(fmi3GetVersion fmi3SetDebugLogging fmi3InstantiateCoSimulation fmi3FreeInstance
+/// Calls `$callback!($argument; <the names of the functions of [`Fmi3Api`]>)`: the one
+/// list from which the table is filled from a library or from linked functions.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __with_fmi3_functions {
+    ([$($callback:tt)+], $argument:tt) => {
+        $($callback)+!($argument;
+            fmi3GetVersion fmi3SetDebugLogging fmi3InstantiateCoSimulation fmi3FreeInstance
             fmi3EnterInitializationMode fmi3ExitInitializationMode fmi3Terminate fmi3Reset
             fmi3GetFloat64 fmi3SetFloat64 fmi3GetInt32 fmi3SetInt32 fmi3GetInt64 fmi3SetInt64
             fmi3GetBoolean fmi3SetBoolean fmi3DoStep fmi3GetFMUState fmi3SetFMUState fmi3FreeFMUState
             fmi3SerializedFMUStateSize fmi3SerializeFMUState fmi3DeserializeFMUState)
     };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __linked_fmi3_table {
+    ($module:ident; $($name:ident)*) => {
+        $crate::fmi3_host::Fmi3Api { $($name: $module::$name,)* library: None }
+    };
+}
+
+/// The [`Fmi3Api`] of an FMU crate linked into this process, from the module its
+/// `export_fmi3!` wrote (`fmu_ship::fmi3_functions`): the very code of the FMU's shared
+/// library, for tests that call the C functions directly.
+#[macro_export]
+macro_rules! linked_fmi3_api {
+    ($($module:ident)::+) => {{
+        use $($module)::+ as linked_functions;
+        $crate::__with_fmi3_functions!([$crate::__linked_fmi3_table], linked_functions)
+    }};
 }
 
 impl Fmi3Api {
@@ -93,17 +119,17 @@ impl Fmi3Api {
     pub unsafe fn load(path: &Path) -> Result<Fmi3Api, String> {
         let library = libloading::Library::new(path).map_err(|e| format!("cannot load {}: {e}", path.display()))?;
         macro_rules! loaded {
-            ($($name:ident)*) => {
+            ($unused:tt; $($name:ident)*) => {
                 Fmi3Api {
                     $($name: *library
                         .get(concat!(stringify!($name), "\0").as_bytes())
                         .map_err(|e| format!("{} does not export {}: {e}", path.display(), stringify!($name)))?,)*
-                    _library: None,
+                    library: None,
                 }
             };
         }
-        let api = fmi3_functions!(loaded);
-        Ok(Fmi3Api { _library: Some(Arc::new(library)), ..api })
+        let api = __with_fmi3_functions!([loaded], ());
+        Ok(Fmi3Api { library: Some(Arc::new(library)), ..api })
     }
 
     /// What `fmi3GetVersion` returns ("3.0").

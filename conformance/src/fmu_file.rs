@@ -229,6 +229,13 @@ pub fn stale_reason(model_identifier: &str, fmu: &Path) -> Option<String> {
     })
 }
 
+/// NomotoShip linked into this process through FMI 3.0: its `fmi3*` functions and its
+/// variables (FMI 2.0 value references, see [`crate::fmi3_host`]).
+pub fn linked_ship3() -> (crate::fmi3_host::Fmi3Api, Arc<ModelDescription>) {
+    let description = fmi2_export::description_of::<fmu_ship::Ship>().expect("NomotoShip model description");
+    (crate::linked_fmi3_api!(fmu_ship::fmi3_functions), Arc::new(description))
+}
+
 /// NomotoShip linked into this process (its exported functions, the same code as the
 /// shared library inside NomotoShip.fmu) and its model description (GUID as packaged).
 pub fn linked_ship() -> (Fmi2Api, Arc<ModelDescription>) {

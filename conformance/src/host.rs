@@ -10,7 +10,7 @@ use fmi2_host::Slave;
 use fmi3_sys::*;
 
 /// fmi2Status and fmi3Status, which have the same five values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Status {
     Ok,
     Warning,

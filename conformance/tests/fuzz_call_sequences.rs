@@ -1,13 +1,16 @@
 //! A seeded fuzz test: random sequences of FMI calls with random, often hostile,
-//! arguments through the exported C functions of NomotoShip, checked after every call
+//! arguments through the exported C functions of NomotoShip, FMI 2.0 (`fmi2*`) and FMI
+//! 3.0 (`fmi3*`) alike: one sequence generator and one oracle over the [`Target`]
+//! below, which says how each call is made through each API. Checked after every call
 //! against an oracle written from the standard: the status is OK, Discard or Error
 //! (never Fatal, never a crash); an illegal call is refused; every non-OK status logs
 //! exactly one line and an OK none; a refused call changes nothing (serialized FMU
 //! state compares equal); the state after a successful call is the standard's; a step
 //! with valid arguments succeeds with finite outputs; reset gives a fresh instance.
 //!
-//! Bounded in time: FUZZ_SECONDS (default 8 s; CI), FUZZ_SEED (default 1); longer (up
-//! to 4 FUZZ_SECONDS) until every state is reached and a step has failed as expected.
+//! Bounded in time: FUZZ_SECONDS per API (default 8 s; CI), FUZZ_SEED (default 1);
+//! longer (up to 4 FUZZ_SECONDS) until every state is reached and a step has failed as
+//! expected.
 //! The end check (issue 14): every FMI state reached, at least one step that must fail
 //! (Expect::Failure: wave states set to f64::MAX in calm water) failed into the error
 //! state, and each main call both accepted and refused.
@@ -15,16 +18,206 @@
 
 use fmi2_export::ffi::*;
 use fmi2_export::State;
-use fmu_conformance::fmu_file::linked_ship;
+use fmi3_export::ffi::*;
+use fmu_conformance::fmu_file::{linked_ship, linked_ship3};
 use fmu_conformance::fmu_state;
-use fmu_conformance::watchdog::Watchdog;
+use fmu_conformance::host::{Host, Status};
 use fmu_conformance::rng::Rng;
-use fmu_conformance::Slave;
+use fmu_conformance::watchdog::Watchdog;
+use fmu_conformance::{Slave, Slave3};
 use std::collections::BTreeMap;
-use std::ffi::CString;
+use std::ffi::{c_void, CString};
+use std::os::raw::c_char;
 use std::time::{Duration, Instant};
 
-use fmi2Status::*;
+/// An FMU state pointer of either API (both are `void *`).
+type StatePointer = *mut c_void;
+
+/// The calls whose form differs between the two APIs, on top of [`Host`]; each returns
+/// the status of the C function it calls.
+trait Target: Host {
+    fn new(name: &str) -> Self;
+    /// The state the linked instance is in (the export layer's own).
+    fn actual_state(&self) -> State;
+    /// FMI 2.0: fmi2SetupExperiment (Instantiated stays). FMI 3.0:
+    /// fmi3EnterInitializationMode with these times (Instantiated -> InitializationMode).
+    fn experiment(&mut self, start: f64, stop: Option<f64>) -> Status;
+    /// Whether [`Target::experiment`] enters initialization mode.
+    const EXPERIMENT_ENTERS: bool;
+    /// fmi2EnterInitializationMode; fmi3EnterInitializationMode at `start` to `stop`.
+    fn enter(&mut self, start: f64, stop: Option<f64>) -> Status;
+    fn get_integers(&self, vrs: &[u32], values: &mut [i32]) -> Status;
+    fn set_integers(&mut self, vrs: &[u32], values: &[i32]) -> Status;
+    fn set_reals_from_null(&mut self, vrs: &[u32]) -> Status;
+    /// Calls that must be refused: a Boolean that is neither true nor false, Strings.
+    fn refused_call(&mut self, rng: &mut Rng) -> (&'static str, Status);
+    /// Calls these FMUs do not support or whose answer depends: (name, status, whether
+    /// it must be refused).
+    fn other_call(&mut self, rng: &mut Rng) -> (&'static str, Status, bool);
+    fn get_state(&mut self, state: &mut StatePointer) -> Status;
+    fn set_state(&mut self, state: StatePointer) -> Status;
+    fn free_state(&mut self, state: &mut StatePointer) -> Status;
+    fn serialize_state(&mut self, state: StatePointer) -> (Status, Vec<u8>);
+    fn deserialize_state(&mut self, bytes: &[u8], state: &mut StatePointer) -> Status;
+    fn set_debug_logging(&mut self, categories: &[*const c_char]) -> Status;
+    /// The category whose lines a refused call writes, which [`Target::set_debug_logging`]
+    /// keeps on (FMI 2.0 writes errors whatever is on).
+    const ERROR_CATEGORY: Option<&'static str>;
+}
+
+impl Target for Slave {
+    const EXPERIMENT_ENTERS: bool = false;
+    const ERROR_CATEGORY: Option<&'static str> = None;
+    fn new(name: &str) -> Self {
+        let (api, description) = linked_ship();
+        Slave::new(&api, &description, name)
+    }
+    fn actual_state(&self) -> State {
+        unsafe { fmi2_export::abi::component::<fmu_ship::Ship>(self.c).expect("live").instance.state() }
+    }
+    fn experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+        unsafe { (self.api.fmi2SetupExperiment)(self.c, 0, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0)) }.into()
+    }
+    fn enter(&mut self, _start: f64, _stop: Option<f64>) -> Status {
+        unsafe { (self.api.fmi2EnterInitializationMode)(self.c) }.into()
+    }
+    fn get_integers(&self, vrs: &[u32], values: &mut [i32]) -> Status {
+        unsafe { (self.api.fmi2GetInteger)(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) }.into()
+    }
+    fn set_integers(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        unsafe { (self.api.fmi2SetInteger)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }.into()
+    }
+    fn set_reals_from_null(&mut self, vrs: &[u32]) -> Status {
+        unsafe { (self.api.fmi2SetReal)(self.c, vrs.as_ptr(), vrs.len(), std::ptr::null()) }.into()
+    }
+    fn refused_call(&mut self, rng: &mut Rng) -> (&'static str, Status) {
+        let (api, c) = (&self.api, self.c);
+        let vr = rng.below(3) as u32;
+        let b = rng.nasty_integer();
+        let mut text: fmi2String = std::ptr::null();
+        unsafe {
+            match rng.below(3) {
+                0 => ("SetBoolean", (api.fmi2SetBoolean)(c, &vr, 1, &b).into()),
+                1 => ("GetString", (api.fmi2GetString)(c, &vr, 1, &mut text).into()),
+                _ => ("SetString", (api.fmi2SetString)(c, &vr, 1, &text).into()),
+            }
+        }
+    }
+    fn other_call(&mut self, rng: &mut Rng) -> (&'static str, Status, bool) {
+        let (api, c) = (&self.api, self.c);
+        let mut x = 0.0;
+        let mut status = fmi2Status::fmi2OK;
+        let kind = rng.below(5) as i32 - 1;
+        unsafe {
+            match rng.below(4) {
+                0 => ("GetRealStatus", (api.fmi2GetRealStatus)(c, kind, &mut x).into(), false),
+                1 => ("GetStatus", (api.fmi2GetStatus)(c, kind, &mut status).into(), false),
+                2 => ("CancelStep", (api.fmi2CancelStep)(c).into(), true),
+                _ => ("GetDirectionalDerivative", (api.fmi2GetDirectionalDerivative)(c, &1, 1, &0, 1, &1.0, &mut x).into(), true),
+            }
+        }
+    }
+    fn get_state(&mut self, state: &mut StatePointer) -> Status {
+        unsafe { (self.api.fmi2GetFMUstate)(self.c, state) }.into()
+    }
+    fn set_state(&mut self, state: StatePointer) -> Status {
+        unsafe { (self.api.fmi2SetFMUstate)(self.c, state) }.into()
+    }
+    fn free_state(&mut self, state: &mut StatePointer) -> Status {
+        unsafe { (self.api.fmi2FreeFMUstate)(self.c, state) }.into()
+    }
+    fn serialize_state(&mut self, state: StatePointer) -> (Status, Vec<u8>) {
+        let mut size = 0;
+        let r = unsafe { (self.api.fmi2SerializedFMUstateSize)(self.c, state, &mut size) };
+        assert_eq!(r, fmi2Status::fmi2OK);
+        let mut bytes = vec![0u8; size];
+        let r = unsafe { (self.api.fmi2SerializeFMUstate)(self.c, state, bytes.as_mut_ptr() as *mut fmi2Byte, size) };
+        (r.into(), bytes)
+    }
+    fn deserialize_state(&mut self, bytes: &[u8], state: &mut StatePointer) -> Status {
+        unsafe { (self.api.fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), state) }.into()
+    }
+    fn set_debug_logging(&mut self, categories: &[*const c_char]) -> Status {
+        unsafe { (self.api.fmi2SetDebugLogging)(self.c, 1, categories.len(), categories.as_ptr()) }.into()
+    }
+}
+
+impl Target for Slave3 {
+    const EXPERIMENT_ENTERS: bool = true;
+    const ERROR_CATEGORY: Option<&'static str> = Some("logStatusError");
+    fn new(name: &str) -> Self {
+        let (api, description) = linked_ship3();
+        Slave3::new(&api, &description, name)
+    }
+    fn actual_state(&self) -> State {
+        unsafe { fmi3_export::abi::component::<fmu_ship::Ship>(self.c).expect("live").instance.state() }
+    }
+    fn experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
+        self.enter(start, stop)
+    }
+    fn enter(&mut self, start: f64, stop: Option<f64>) -> Status {
+        unsafe { (self.api.fmi3EnterInitializationMode)(self.c, 0, 0.0, start, stop.is_some() as u8, stop.unwrap_or(0.0)) }.into()
+    }
+    fn get_integers(&self, vrs: &[u32], values: &mut [i32]) -> Status {
+        unsafe { (self.api.fmi3GetInt32)(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), values.len()) }.into()
+    }
+    fn set_integers(&mut self, vrs: &[u32], values: &[i32]) -> Status {
+        unsafe { (self.api.fmi3SetInt32)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) }.into()
+    }
+    fn set_reals_from_null(&mut self, vrs: &[u32]) -> Status {
+        unsafe { (self.api.fmi3SetFloat64)(self.c, vrs.as_ptr(), vrs.len(), std::ptr::null(), vrs.len()) }.into()
+    }
+    fn refused_call(&mut self, rng: &mut Rng) -> (&'static str, Status) {
+        use fmu_ship::fmi3_functions as f;
+        let vr = rng.below(3) as u32;
+        let b = 2 + rng.below(254) as u8;
+        let mut text: fmi3String = std::ptr::null();
+        let c = self.c;
+        unsafe {
+            match rng.below(3) {
+                0 => ("SetBoolean", (self.api.fmi3SetBoolean)(c, &vr, 1, &b, 1).into()),
+                1 => ("GetString", f::fmi3GetString(c, &vr, 1, &mut text, 1).into()),
+                _ => ("SetString", f::fmi3SetString(c, &vr, 1, &text, 1).into()),
+            }
+        }
+    }
+    fn other_call(&mut self, rng: &mut Rng) -> (&'static str, Status, bool) {
+        use fmu_ship::fmi3_functions as f;
+        let c = self.c;
+        let mut x = 0.0;
+        unsafe {
+            match rng.below(4) {
+                0 => ("EnterEventMode", f::fmi3EnterEventMode(c).into(), true),
+                1 => ("EnterStepMode", f::fmi3EnterStepMode(c).into(), true),
+                2 => ("GetOutputDerivatives", f::fmi3GetOutputDerivatives(c, &0, 1, &1, &mut x, 1).into(), true),
+                _ => ("GetDirectionalDerivative", f::fmi3GetDirectionalDerivative(c, &1, 1, &0, 1, &1.0, 1, &mut x, 1).into(), true),
+            }
+        }
+    }
+    fn get_state(&mut self, state: &mut StatePointer) -> Status {
+        unsafe { (self.api.fmi3GetFMUState)(self.c, state) }.into()
+    }
+    fn set_state(&mut self, state: StatePointer) -> Status {
+        unsafe { (self.api.fmi3SetFMUState)(self.c, state) }.into()
+    }
+    fn free_state(&mut self, state: &mut StatePointer) -> Status {
+        unsafe { (self.api.fmi3FreeFMUState)(self.c, state) }.into()
+    }
+    fn serialize_state(&mut self, state: StatePointer) -> (Status, Vec<u8>) {
+        let mut size = 0;
+        let r = unsafe { (self.api.fmi3SerializedFMUStateSize)(self.c, state, &mut size) };
+        assert_eq!(r, fmi3Status::fmi3OK);
+        let mut bytes = vec![0u8; size];
+        let r = unsafe { (self.api.fmi3SerializeFMUState)(self.c, state, bytes.as_mut_ptr(), size) };
+        (r.into(), bytes)
+    }
+    fn deserialize_state(&mut self, bytes: &[u8], state: &mut StatePointer) -> Status {
+        unsafe { (self.api.fmi3DeserializeFMUState)(self.c, bytes.as_ptr(), bytes.len(), state) }.into()
+    }
+    fn set_debug_logging(&mut self, categories: &[*const c_char]) -> Status {
+        unsafe { (self.api.fmi3SetDebugLogging)(self.c, 1, categories.len(), categories.as_ptr()) }.into()
+    }
+}
 
 #[derive(PartialEq)]
 enum Expect {
@@ -49,13 +242,9 @@ struct Oracle {
 }
 
 struct Pool {
-    states: Vec<(fmi2FMUstate, Oracle)>,
+    states: Vec<(StatePointer, Oracle)>,
     /// (bytes, state, start, stop, time, tainted, explodes) of each serialized state.
     buffers: Vec<(Vec<u8>, State, f64, Option<f64>, f64, bool, bool)>,
-}
-
-fn actual_state(c: fmi2Component) -> State {
-    unsafe { fmi2_export::abi::component::<fmu_ship::Ship>(c).expect("live").instance.state() }
 }
 
 fn reseal(mut bytes: Vec<u8>) -> Vec<u8> {
@@ -65,19 +254,18 @@ fn reseal(mut bytes: Vec<u8>) -> Vec<u8> {
     bytes
 }
 
-fn pick_vr(rng: &mut Rng, s: &Slave, kind: fmi2_description::BaseType) -> u32 {
-    let known: Vec<u32> = s.description.variables.iter().filter(|v| v.access_type() == kind).map(|v| v.value_reference).collect();
+fn pick_vr<T: Target>(rng: &mut Rng, s: &T, kind: fmi2_description::BaseType) -> u32 {
+    let known: Vec<u32> = s.description().variables.iter().filter(|v| v.access_type() == kind).map(|v| s.vr_of(v)).collect();
     if rng.chance(0.85) && !known.is_empty() {
         *rng.pick(&known)
     } else {
-        *rng.pick(&[999, u32::MAX, 50, 32, 43])
+        *rng.pick(&[999, u32::MAX, 50, 32, 43, 10_050, 20_000, 90_000])
     }
 }
 
 /// One random call; returns its name, status and what the oracle expects.
-unsafe fn random_call(rng: &mut Rng, s: &mut Slave, o: &mut Oracle, pool: &mut Pool, fresh: &[u8]) -> (&'static str, fmi2Status, Expect) {
+fn random_call<T: Target>(rng: &mut Rng, s: &mut T, o: &mut Oracle, pool: &mut Pool, fresh: &[u8]) -> (&'static str, Status, Expect) {
     use fmi2_description::BaseType::*;
-    let (api, c) = (s.api.clone(), s.c);
     let st = o.state;
     let in_step = matches!(st, State::StepComplete);
     let settable = matches!(st, State::Instantiated | State::InitializationMode | State::StepComplete);
@@ -87,29 +275,29 @@ unsafe fn random_call(rng: &mut Rng, s: &mut Slave, o: &mut Oracle, pool: &mut P
         0 => {
             let start = if rng.chance(0.8) { rng.uniform(-100.0, 100.0) } else { rng.nasty_real() };
             let stop = rng.chance(0.5).then(|| if rng.chance(0.8) { start + rng.uniform(-1.0, 50.0) } else { rng.nasty_real() });
-            let r = (api.fmi2SetupExperiment)(c, 0, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0));
+            let r = s.experiment(start, stop);
             let valid = start.is_finite() && stop.is_none_or(|t| t.is_finite() && t >= start);
-            if r == fmi2OK {
+            if r == Status::Ok {
                 (o.start, o.stop, o.time) = (start, stop, start);
             }
-            ("fmi2SetupExperiment", r, if st != State::Instantiated || !valid { Expect::Error } else { Expect::Ok })
+            ("experiment", r, if st != State::Instantiated || !valid { Expect::Error } else { Expect::Ok })
         }
-        1 => ("fmi2EnterInitializationMode", (api.fmi2EnterInitializationMode)(c), legal(st == State::Instantiated)),
+        1 => ("EnterInitializationMode", s.enter(o.start, o.stop), legal(st == State::Instantiated)),
         2 => {
-            let r = (api.fmi2ExitInitializationMode)(c);
-            if r == fmi2OK {
+            let r = s.exit_initialization_mode();
+            if r == Status::Ok {
                 o.time = o.start;
             }
-            ("fmi2ExitInitializationMode", r, if st == State::InitializationMode { Expect::Any } else { Expect::Error })
+            ("ExitInitializationMode", r, if st == State::InitializationMode { Expect::Any } else { Expect::Error })
         }
-        3 => ("fmi2Terminate", (api.fmi2Terminate)(c), legal(in_step)),
+        3 => ("Terminate", s.terminate(), legal(in_step)),
         4 => {
-            let r = (api.fmi2Reset)(c);
-            if r == fmi2OK {
+            let r = s.reset();
+            if r == Status::Ok {
                 *o = Oracle { state: State::Instantiated, start: 0.0, stop: None, time: 0.0, tainted: false, explodes: false };
                 assert_eq!(s.serialize().unwrap(), fresh, "reset is not a fresh instance");
             }
-            ("fmi2Reset", r, Expect::Ok)
+            ("Reset", r, Expect::Ok)
         }
         5..=8 => {
             let valid_time = rng.chance(0.9);
@@ -117,10 +305,12 @@ unsafe fn random_call(rng: &mut Rng, s: &mut Slave, o: &mut Oracle, pool: &mut P
             let h = if rng.chance(0.85) { *rng.pick(&[0.01, 0.1, 0.5, 1.0, 0.03]) * (1 + rng.below(5)) as f64 } else { rng.nasty_real() };
             // Long legal steps cost their internal steps: keep them rare and short.
             let h = if h > 100.0 && h < 1e12 && rng.chance(0.99) { h % 100.0 } else { h };
-            let r = (api.fmi2DoStep)(c, t, h, 1);
+            let r = s.do_step(t, h);
             let fits = o.stop.is_none_or(|stop| t + h <= stop + fmi2_export::time_tolerance(stop, o.start));
-            let valid = h.is_finite() && h > 0.0 && (t - o.time).abs() <= fmi2_export::time_tolerance(o.time, o.start) && fits;
-            if r == fmi2OK {
+            // (A start near -f64::MAX and a time near f64::MAX make the tolerance
+            // infinite: a non-finite point is refused all the same.)
+            let valid = h.is_finite() && h > 0.0 && t.is_finite() && (t - o.time).abs() <= fmi2_export::time_tolerance(o.time, o.start) && fits;
+            if r == Status::Ok {
                 o.time = t + h;
             }
             let too_long = in_step && h / s.get("internalStepSize") > fmu_ship::ship::MAX_INTERNAL_STEPS_PER_CALL;
@@ -133,73 +323,63 @@ unsafe fn random_call(rng: &mut Rng, s: &mut Slave, o: &mut Oracle, pool: &mut P
             } else {
                 Expect::Ok
             };
-            ("fmi2DoStep", r, expect)
+            ("DoStep", r, expect)
         }
         9 => {
             let vrs: Vec<u32> = (0..n).map(|_| pick_vr(rng, s, Real)).collect();
             let mut out = vec![0.0; n];
-            let p = if null { std::ptr::null_mut() } else { out.as_mut_ptr() };
-            ("fmi2GetReal", (api.fmi2GetReal)(c, vrs.as_ptr(), n, p), if st == State::Instantiated && n > 0 { Expect::Error } else { Expect::Any })
+            let r = s.get_reals(Some(&vrs), if null { None } else { Some(&mut out) });
+            ("GetReal", r, if st == State::Instantiated && n > 0 { Expect::Error } else { Expect::Any })
         }
         10 => {
             let vrs: Vec<u32> = (0..n).map(|_| pick_vr(rng, s, Integer)).collect();
             let mut out = vec![0; n];
-            ("fmi2GetInteger", (api.fmi2GetInteger)(c, vrs.as_ptr(), n, out.as_mut_ptr()), if st == State::Instantiated { Expect::Error } else { Expect::Any })
+            ("GetInteger", s.get_integers(&vrs, &mut out), if st == State::Instantiated { Expect::Error } else { Expect::Any })
         }
         11 | 12 => {
             let vrs: Vec<u32> = (0..n).map(|_| pick_vr(rng, s, Real)).collect();
             let values: Vec<f64> = (0..n).map(|_| if rng.chance(0.5) { rng.uniform(0.0, 1.0) } else { rng.nasty_real() }).collect();
-            let p = if null { std::ptr::null() } else { values.as_ptr() };
-            ("fmi2SetReal", (api.fmi2SetReal)(c, vrs.as_ptr(), n, p), if settable { Expect::Any } else { Expect::Error })
+            let r = if null { s.set_reals_from_null(&vrs) } else { s.set_reals(&vrs, &values) };
+            ("SetReal", r, if settable { Expect::Any } else { Expect::Error })
         }
         13 => {
             let vrs: Vec<u32> = (0..n).map(|_| pick_vr(rng, s, Integer)).collect();
             let values: Vec<i32> = (0..n).map(|_| rng.nasty_integer()).collect();
-            ("fmi2SetInteger", (api.fmi2SetInteger)(c, vrs.as_ptr(), n, values.as_ptr()), if settable { Expect::Any } else { Expect::Error })
+            ("SetInteger", s.set_integers(&vrs, &values), if settable { Expect::Any } else { Expect::Error })
         }
         14 => {
-            let vr = rng.below(3) as u32;
-            let b = rng.nasty_integer();
-            let mut text: fmi2String = std::ptr::null();
-            match rng.below(3) {
-                0 => ("fmi2SetBoolean", (api.fmi2SetBoolean)(c, &vr, 1, &b), Expect::Error),
-                1 => ("fmi2GetString", (api.fmi2GetString)(c, &vr, 1, &mut text), Expect::Error),
-                _ => ("fmi2SetString", (api.fmi2SetString)(c, &vr, 1, &text), Expect::Error),
-            }
+            let (name, r) = s.refused_call(rng);
+            (name, r, Expect::Error)
         }
         15 => {
-            let mut state: fmi2FMUstate = std::ptr::null_mut();
-            let r = (api.fmi2GetFMUstate)(c, &mut state);
-            if r == fmi2OK {
+            let mut state: StatePointer = std::ptr::null_mut();
+            let r = s.get_state(&mut state);
+            if r == Status::Ok {
                 pool.states.push((state, Oracle { ..*o }));
             }
-            ("fmi2GetFMUstate", r, Expect::Ok)
+            ("GetFMUState", r, Expect::Ok)
         }
         16 if !pool.states.is_empty() => {
             let i = rng.below(pool.states.len());
             match rng.below(3) {
                 0 => {
-                    let r = (api.fmi2SetFMUstate)(c, pool.states[i].0);
-                    if r == fmi2OK {
+                    let r = s.set_state(pool.states[i].0);
+                    if r == Status::Ok {
                         *o = Oracle { ..pool.states[i].1 };
                     }
-                    ("fmi2SetFMUstate", r, Expect::Ok)
+                    ("SetFMUState", r, Expect::Ok)
                 }
                 1 => {
                     let (mut state, _) = pool.states.swap_remove(i);
-                    let r = (api.fmi2FreeFMUstate)(c, &mut state);
+                    let r = s.free_state(&mut state);
                     assert!(state.is_null());
-                    ("fmi2FreeFMUstate", r, Expect::Ok)
+                    ("FreeFMUState", r, Expect::Ok)
                 }
                 _ => {
-                    let mut size = 0;
-                    let r = (api.fmi2SerializedFMUstateSize)(c, pool.states[i].0, &mut size);
-                    assert_eq!(r, fmi2OK);
-                    let mut bytes = vec![0u8; size];
-                    let r = (api.fmi2SerializeFMUstate)(c, pool.states[i].0, bytes.as_mut_ptr() as *mut fmi2Byte, size);
+                    let (r, bytes) = s.serialize_state(pool.states[i].0);
                     let o2 = &pool.states[i].1;
                     pool.buffers.push((bytes, o2.state, o2.start, o2.stop, o2.time, o2.tainted, o2.explodes));
-                    ("fmi2SerializeFMUstate", r, Expect::Ok)
+                    ("SerializeFMUState", r, Expect::Ok)
                 }
             }
         }
@@ -249,34 +429,28 @@ unsafe fn random_call(rng: &mut Rng, s: &mut Slave, o: &mut Oracle, pool: &mut P
                     (altered, Expect::Any, true, false)
                 }
             };
-            let mut state: fmi2FMUstate = std::ptr::null_mut();
-            let r = (api.fmi2DeSerializeFMUstate)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut state);
-            if r == fmi2OK {
+            let mut state: StatePointer = std::ptr::null_mut();
+            let r = s.deserialize_state(&bytes, &mut state);
+            if r == Status::Ok {
                 pool.states.push((state, Oracle { state: bstate, start, stop, time, tainted: tainted || o.tainted, explodes: explodes && !o.tainted }));
             } else {
                 assert!(state.is_null());
             }
-            ("fmi2DeSerializeFMUstate", r, expect)
+            ("DeserializeFMUState", r, expect)
         }
         18 => {
-            let mut x = 0.0;
-            let mut status = fmi2OK;
-            let kind = rng.below(5) as i32 - 1;
-            match rng.below(4) {
-                0 => ("fmi2GetRealStatus", (api.fmi2GetRealStatus)(c, kind, &mut x), Expect::Any),
-                1 => ("fmi2GetStatus", (api.fmi2GetStatus)(c, kind, &mut status), Expect::Any),
-                2 => ("fmi2CancelStep", (api.fmi2CancelStep)(c), Expect::Error),
-                _ => ("fmi2GetDirectionalDerivative", (api.fmi2GetDirectionalDerivative)(c, &1, 1, &0, 1, &1.0, &mut x), Expect::Error),
-            }
+            let (name, r, refused) = s.other_call(rng);
+            (name, r, if refused { Expect::Error } else { Expect::Any })
         }
         _ => {
             let names = ["logStatusError", "logStatusWarning", "logNothing"];
-            let chosen: Vec<CString> = (0..rng.below(3)).map(|_| CString::new(*rng.pick(&names)).unwrap()).collect();
-            let pointers: Vec<fmi2String> = chosen.iter().map(|c| c.as_ptr()).collect();
+            let mut chosen: Vec<CString> = (0..rng.below(3)).map(|_| CString::new(*rng.pick(&names)).unwrap()).collect();
+            // Errors stay on, so every refused call keeps its line.
+            chosen.extend(T::ERROR_CATEGORY.map(|c| CString::new(c).unwrap()));
+            let pointers: Vec<*const c_char> = chosen.iter().map(|c| c.as_ptr()).collect();
             let valid = chosen.iter().all(|c| c.to_str().unwrap() != "logNothing");
-            // Errors and warnings stay on, so every refused call keeps its line.
-            let r = (api.fmi2SetDebugLogging)(c, 1, pointers.len(), pointers.as_ptr());
-            ("fmi2SetDebugLogging", r, if valid { Expect::Ok } else { Expect::Error })
+            let r = s.set_debug_logging(&pointers);
+            ("SetDebugLogging", r, if valid { Expect::Ok } else { Expect::Error })
         }
     }
 }
@@ -286,17 +460,25 @@ fn legal(yes: bool) -> Expect {
 }
 
 #[test]
-fn random_call_sequences_keep_every_promise_of_the_c_api() {
+fn random_call_sequences_keep_every_promise_of_the_fmi_2_c_api() {
+    fuzz::<Slave>();
+}
+
+#[test]
+fn random_call_sequences_keep_every_promise_of_the_fmi_3_c_api() {
+    fuzz::<Slave3>();
+}
+
+fn fuzz<T: Target>() {
     let seconds: f64 = std::env::var("FUZZ_SECONDS").ok().and_then(|s| s.parse().ok()).unwrap_or(8.0);
     let seed: u64 = std::env::var("FUZZ_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
     let deadline = Instant::now() + Duration::from_secs_f64(seconds);
-    let (api, description) = linked_ship();
     let mut rng = Rng::new(seed);
     let (mut calls, mut sequences) = (0u64, 0u64);
-    let mut tally: BTreeMap<(&str, i32), u64> = BTreeMap::new();
+    let mut tally: BTreeMap<(&str, Status), u64> = BTreeMap::new();
     let mut visited: BTreeMap<String, u64> = BTreeMap::new();
     let mut failures = 0u64;
-    let fresh = Slave::new(&api, &description, "fresh").serialize().unwrap();
+    let fresh = T::new("fresh").serialize().unwrap();
     let watchdog = Watchdog::new(Duration::from_secs(30));
     // Past the deadline the run goes on (up to four times as long) until it has reached
     // every state and seen a step fail, so a slow machine tests as much as a fast one.
@@ -307,61 +489,63 @@ fn random_call_sequences_keep_every_promise_of_the_c_api() {
     };
     while Instant::now() < deadline || (!covered(&visited, failures) && Instant::now() < hard_deadline) {
         sequences += 1;
-        let mut s = Slave::new(&api, &description, "fuzz");
+        let mut s = T::new("fuzz");
         let mut o = Oracle { state: State::Instantiated, start: 0.0, stop: None, time: 0.0, tainted: false, explodes: false };
         let mut pool = Pool { states: Vec::new(), buffers: Vec::new() };
         for _ in 0..1 + rng.below(300) {
             let before = s.serialize().unwrap();
             let state_before = o.state;
             watchdog.calling(format!("seed {seed}, sequence {sequences}, a call in {state_before:?}"));
-            let (name, status, expect) = unsafe { random_call(&mut rng, &mut s, &mut o, &mut pool, &fresh) };
+            let (name, status, expect) = random_call(&mut rng, &mut s, &mut o, &mut pool, &fresh);
             watchdog.returned();
-            // logCalls may be on (an empty category list switches every category).
-            let lines: Vec<_> = s.log.take().into_iter().filter(|l| l.category != "logCalls").collect();
-            let context = format!("seed {seed}, sequence {sequences}: {name} in {state_before:?} gave {status:?}; log {lines:?}");
+            // logCalls may be on (an empty category list switches every category); take_log skips it.
+            let lines = s.take_log();
+            let context = format!("{} fuzz, seed {seed}, sequence {sequences}: {name} in {state_before:?} gave {status:?}; log {lines:?}", s.abi());
             calls += 1;
-            *tally.entry((name, status as i32)).or_default() += 1;
-            assert!(matches!(status, fmi2OK | fmi2Discard | fmi2Error), "{context}");
-            assert_eq!(lines.len(), usize::from(status != fmi2OK), "{context}");
+            *tally.entry((name, status)).or_default() += 1;
+            assert!(matches!(status, Status::Ok | Status::Discard | Status::Error), "{context}");
+            assert_eq!(lines.len(), usize::from(status != Status::Ok), "{context}");
             match expect {
-                Expect::Ok => assert_eq!(status, fmi2OK, "{context}"),
-                Expect::Error => assert_eq!(status, fmi2Error, "{context}"),
+                Expect::Ok => assert_eq!(status, Status::Ok, "{context}"),
+                Expect::Error => assert_eq!(status, Status::Error, "{context}"),
                 Expect::Failure => {
-                    assert_eq!((status, actual_state(s.c)), (fmi2Error, State::Error), "{context}");
+                    assert_eq!((status, s.actual_state()), (Status::Error, State::Error), "{context}");
                     failures += 1;
                 }
                 Expect::Any => {}
             }
-            if status == fmi2OK {
+            if status == Status::Ok {
                 o.state = match name {
-                    "fmi2EnterInitializationMode" => State::InitializationMode,
-                    "fmi2ExitInitializationMode" | "fmi2DoStep" => State::StepComplete,
-                    "fmi2Terminate" => State::Terminated,
+                    "experiment" if T::EXPERIMENT_ENTERS => State::InitializationMode,
+                    "EnterInitializationMode" => State::InitializationMode,
+                    "ExitInitializationMode" | "DoStep" => State::StepComplete,
+                    "Terminate" => State::Terminated,
                     _ => o.state,
                 };
-            } else if actual_state(s.c) == State::Error && state_before != State::Error {
+            } else if s.actual_state() == State::Error && state_before != State::Error {
                 let may_fail = expect == Expect::Failure || o.tainted;
-                assert!(name == "fmi2DoStep" && may_fail, "{context}: only a step of altered physics may fail");
+                assert!(name == "DoStep" && may_fail, "{context}: only a step of altered physics may fail");
                 o.state = State::Error;
             } else {
                 assert_eq!(s.serialize().unwrap(), before, "{context}: a refused call changed the instance");
             }
-            assert_eq!(actual_state(s.c), o.state, "{context}");
-            if name == "fmi2DoStep" && status == fmi2OK {
-                for v in s.description.variables.iter().filter(|v| v.access_type() == fmi2_description::BaseType::Real) {
+            assert_eq!(s.actual_state(), o.state, "{context}");
+            if name == "DoStep" && status == Status::Ok {
+                for v in s.description().variables.iter().filter(|v| v.access_type() == fmi2_description::BaseType::Real) {
                     assert!(s.get(&v.name).is_finite(), "{context}: {} is not finite", v.name);
                 }
             }
             *visited.entry(format!("{:?}", o.state)).or_default() += 1;
         }
         for (mut state, _) in pool.states.drain(..) {
-            assert_eq!(unsafe { (s.api.fmi2FreeFMUstate)(s.c, &mut state) }, fmi2OK);
+            assert_eq!(s.free_state(&mut state), Status::Ok);
         }
     }
-    println!("fuzz: seed {seed}, {seconds} s: {calls} calls in {sequences} sequences ({:.0} calls/s)", calls as f64 / seconds);
-    println!("fuzz: states after a call: {visited:?}");
+    let abi = T::new("name").abi();
+    println!("{abi} fuzz: seed {seed}, {seconds} s: {calls} calls in {sequences} sequences ({:.0} calls/s)", calls as f64 / seconds);
+    println!("{abi} fuzz: states after a call: {visited:?}");
     for ((name, status), count) in &tally {
-        println!("fuzz: {name:32} status {status}: {count}");
+        println!("{abi} fuzz: {name:32} {status:?}: {count}");
     }
     // The run tested something: every state of the standard reached, a step that
     // fails as it must, and each main call both accepted and refused.
@@ -370,14 +554,13 @@ fn random_call_sequences_keep_every_promise_of_the_c_api() {
     }
     assert!(failures > 0, "no step was expected to fail (Expect::Failure) and did");
     for name in [
-        "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2Terminate", "fmi2Reset",
-        "fmi2DoStep", "fmi2GetReal", "fmi2GetInteger", "fmi2SetReal", "fmi2SetInteger", "fmi2SetFMUstate",
-        "fmi2DeSerializeFMUstate", "fmi2SetDebugLogging",
+        "experiment", "EnterInitializationMode", "ExitInitializationMode", "Terminate", "Reset", "DoStep", "GetReal",
+        "GetInteger", "SetReal", "SetInteger", "SetFMUState", "DeserializeFMUState", "SetDebugLogging",
     ] {
-        let ok = tally.get(&(name, fmi2OK as i32)).copied().unwrap_or(0);
-        let refused = tally.get(&(name, fmi2Error as i32)).copied().unwrap_or(0);
-        let must_refuse = !matches!(name, "fmi2Reset" | "fmi2SetFMUstate");
-        assert!(ok > 0 && (refused > 0 || !must_refuse), "{name}: {ok} accepted, {refused} refused");
+        let ok = tally.get(&(name, Status::Ok)).copied().unwrap_or(0);
+        let refused = tally.get(&(name, Status::Error)).copied().unwrap_or(0);
+        let must_refuse = !matches!(name, "Reset" | "SetFMUState");
+        assert!(ok > 0 && (refused > 0 || !must_refuse), "{abi} {name}: {ok} accepted, {refused} refused");
     }
-    println!("fuzz: {failures} steps failed as expected");
+    println!("{abi} fuzz: {failures} steps failed as expected");
 }
