@@ -57,6 +57,25 @@ pub struct Line {
     pub message: String,
 }
 
+/// The count and the pointers of a get call: as many values as `values` holds (as many
+/// as `vrs`, or one, when it is NULL), NULL for `None`.
+fn pointers(vrs: Option<&[u32]>, values: Option<&mut [f64]>) -> (usize, *const u32, *mut f64) {
+    let n = values.as_ref().map_or(vrs.map_or(1, <[u32]>::len), |v| v.len());
+    (n, vrs.map_or(std::ptr::null(), <[u32]>::as_ptr), values.map_or(std::ptr::null_mut(), <[f64]>::as_mut_ptr))
+}
+
+/// `time` and `set_time` of a slave whose `time` field is the next communication point.
+macro_rules! clock {
+    () => {
+        fn time(&self) -> f64 {
+            self.time
+        }
+        fn set_time(&mut self, time: f64) {
+            self.time = time;
+        }
+    };
+}
+
 /// One instance of an FMU through one of its C APIs.
 pub trait Host {
     /// "fmi2" or "fmi3": the prefix of the function names, for messages.
@@ -199,16 +218,9 @@ impl Host for Slave {
         }
         status.into()
     }
-    fn time(&self) -> f64 {
-        self.time
-    }
-    fn set_time(&mut self, time: f64) {
-        self.time = time;
-    }
+    clock!();
     fn get_reals(&self, vrs: Option<&[u32]>, values: Option<&mut [f64]>) -> Status {
-        let n = values.as_ref().map_or(vrs.map_or(1, <[u32]>::len), |v| v.len());
-        let vrs = vrs.map_or(std::ptr::null(), <[u32]>::as_ptr);
-        let values = values.map_or(std::ptr::null_mut(), <[f64]>::as_mut_ptr);
+        let (n, vrs, values) = pointers(vrs, values);
         unsafe { (self.api.fmi2GetReal)(self.c, vrs, n, values) }.into()
     }
     fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Status {
@@ -287,16 +299,9 @@ impl Host for Slave3 {
         }
         status.into()
     }
-    fn time(&self) -> f64 {
-        self.time
-    }
-    fn set_time(&mut self, time: f64) {
-        self.time = time;
-    }
+    clock!();
     fn get_reals(&self, vrs: Option<&[u32]>, values: Option<&mut [f64]>) -> Status {
-        let n = values.as_ref().map_or(vrs.map_or(1, <[u32]>::len), |v| v.len());
-        let vrs = vrs.map_or(std::ptr::null(), <[u32]>::as_ptr);
-        let values = values.map_or(std::ptr::null_mut(), <[f64]>::as_mut_ptr);
+        let (n, vrs, values) = pointers(vrs, values);
         unsafe { (self.api.fmi3GetFloat64)(self.c, vrs, n, values, n) }.into()
     }
     fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Status {
