@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# No leaks: NomotoShip's C API in an instantiate/step/serialize/free loop under
+# No leaks: NomotoShip's C APIs (FMI 2.0 and FMI 3.0) in an instantiate/step/serialize/free loop under
 # valgrind (definite, indirect and possible leaks, and memory errors, fail), then the
 # same loop without valgrind printing its resident memory, which must stay flat.
 #   bash tests/leaks.sh [cycles under valgrind, default 10000] [cycles for the RSS run, default 1000000]
