@@ -32,7 +32,7 @@ fn cycle<H: Host>(mut s: H, k: usize, over_existing: impl FnOnce(&mut H)) -> usi
     // Refused calls: their log lines are allocated and freed too.
     assert_eq!(s.set("nomotoGain", -1.0), Status::Error);
     assert_eq!(s.do_step(99.0, 0.1), Status::Error);
-    assert_eq!(s.deserialize(&bytes[..bytes.len() / 2]), Status::Error);
+    assert_eq!(s.deserialize(&bytes[..bytes.len() / 2]), (Status::Error, false));
     if k % 2 == 0 {
         assert_eq!(s.terminate(), Status::Ok);
     } else {

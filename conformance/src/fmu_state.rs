@@ -209,13 +209,13 @@ pub fn applicable_alterations(good: &[u8]) -> usize {
     every_alteration(&payload(good)).len()
 }
 
-/// Every alteration of every field of `good`, a serialized step-complete state of `s`:
-/// fmi2DeSerializeFMUstate either refuses it with fmi2Error and one log line, leaving
-/// the instance unchanged, or accepts it, and then the instance set to it takes a step
-/// of `step` that returns (fmi2OK, or fmi2Error in the error state); a call that does
-/// not return within 30 s aborts the test (a hang).
-pub fn alter_every_field(s: &mut crate::Slave, good: &[u8], step: f64) -> Alterations {
-    use fmi2_export::ffi::{fmi2Byte, fmi2FMUstate, fmi2Status};
+/// Every alteration of every field of `good`, a serialized step-complete state of `s`,
+/// through either C API: deserializing either refuses it with Error and one log line,
+/// leaving the instance unchanged, or accepts it, and then the instance set to it takes
+/// a step of `step` that returns (OK, or Error in the error state); a call that does not
+/// return within 30 s aborts the test (a hang).
+pub fn alter_every_field<H: crate::host::Host + ?Sized>(s: &mut H, good: &[u8], step: f64) -> Alterations {
+    use crate::host::Status;
     let watchdog = crate::watchdog::Watchdog::new(std::time::Duration::from_secs(30));
     let json = payload(good);
     let time = json["time"].as_f64().expect("the time of the state");
@@ -223,23 +223,15 @@ pub fn alter_every_field(s: &mut crate::Slave, good: &[u8], step: f64) -> Altera
     s.restore(good).expect("the good state restores");
     for (pointer, alteration, altered) in every_alteration(&json) {
         let bytes = with_payload(good, &altered);
-        let what = format!("{pointer} {alteration:?}");
-        s.log.take();
-        let mut state: fmi2FMUstate = std::ptr::null_mut();
-        watchdog.calling(format!("fmi2DeSerializeFMUstate of {what}"));
-        let status = unsafe {
-            (s.api.fmi2DeSerializeFMUstate)(
-                s.c,
-                bytes.as_ptr() as *const fmi2Byte,
-                bytes.len(),
-                &mut state,
-            )
-        };
+        let what = format!("{} {pointer} {alteration:?}", s.abi());
+        s.take_log();
+        watchdog.calling(format!("deserializing {what}"));
+        let (status, handed_out) = s.deserialize(&bytes);
         watchdog.returned();
-        let lines = s.log.take();
-        if status != fmi2Status::fmi2OK {
-            assert_eq!(status, fmi2Status::fmi2Error, "{what}");
-            assert!(state.is_null() && lines.len() == 1, "{what}: {lines:?}");
+        let lines = s.take_log();
+        if status != Status::Ok {
+            assert_eq!(status, Status::Error, "{what}");
+            assert!(!handed_out && lines.len() == 1, "{what}: {lines:?}");
             assert_eq!(
                 s.serialize().unwrap(),
                 good,
@@ -249,29 +241,18 @@ pub fn alter_every_field(s: &mut crate::Slave, good: &[u8], step: f64) -> Altera
             continue;
         }
         found.accepted += 1;
-        unsafe {
-            assert_eq!(
-                (s.api.fmi2SetFMUstate)(s.c, state),
-                fmi2Status::fmi2OK,
-                "{what}"
-            );
-            assert_eq!(
-                (s.api.fmi2FreeFMUstate)(s.c, &mut state),
-                fmi2Status::fmi2OK,
-                "{what}"
-            );
-        }
-        s.time = altered["time"].as_f64().unwrap_or(time);
-        watchdog.calling(format!("fmi2DoStep after {what}"));
+        s.restore(&bytes).unwrap_or_else(|status| panic!("{what}: deserialized, then refused to set: {status:?}"));
+        s.set_time(altered["time"].as_f64().unwrap_or(time));
+        watchdog.calling(format!("doStep after {what}"));
         let stepped = s.step(step);
         watchdog.returned();
         match stepped {
-            fmi2Status::fmi2OK => found.stepped += 1,
-            fmi2Status::fmi2Error => found.failed_steps += 1,
-            other => panic!("{what}: fmi2DoStep gave {other:?}"),
+            Status::Ok => found.stepped += 1,
+            Status::Error => found.failed_steps += 1,
+            other => panic!("{what}: doStep gave {other:?}"),
         }
         s.restore(good).expect("the good state restores");
-        s.time = time;
+        s.set_time(time);
     }
     found
 }

@@ -113,8 +113,9 @@ pub trait Host {
     fn serialize(&self) -> Result<Vec<u8>, Status>;
     /// Deserializes `bytes` and sets the state.
     fn restore(&mut self, bytes: &[u8]) -> Result<(), Status>;
-    /// Only deserializes `bytes` (the state is freed again when it is made).
-    fn deserialize(&mut self, bytes: &[u8]) -> Status;
+    /// Only deserializes `bytes`: the status, and whether a state was handed out (it
+    /// is freed again at once).
+    fn deserialize(&mut self, bytes: &[u8]) -> (Status, bool);
     /// Sets a NULL FMU state.
     fn set_null_state(&mut self) -> Status;
 
@@ -246,14 +247,15 @@ impl Host for Slave {
     fn restore(&mut self, bytes: &[u8]) -> Result<(), Status> {
         Slave::restore(self, bytes).map_err(Status::from)
     }
-    fn deserialize(&mut self, bytes: &[u8]) -> Status {
+    fn deserialize(&mut self, bytes: &[u8]) -> (Status, bool) {
         unsafe {
             let mut state: fmi2FMUstate = std::ptr::null_mut();
             let status = (self.api.fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut state);
-            if !state.is_null() {
+            let handed_out = !state.is_null();
+            if handed_out {
                 (self.api.fmi2FreeFMUstate)(self.c, &mut state);
             }
-            status.into()
+            (status.into(), handed_out)
         }
     }
     fn set_null_state(&mut self) -> Status {
@@ -358,14 +360,15 @@ impl Host for Slave3 {
             result
         }
     }
-    fn deserialize(&mut self, bytes: &[u8]) -> Status {
+    fn deserialize(&mut self, bytes: &[u8]) -> (Status, bool) {
         unsafe {
             let mut state: fmi3FMUState = std::ptr::null_mut();
             let status = (self.api.fmi3DeserializeFMUState)(self.c, bytes.as_ptr(), bytes.len(), &mut state);
-            if !state.is_null() {
+            let handed_out = !state.is_null();
+            if handed_out {
                 (self.api.fmi3FreeFMUState)(self.c, &mut state);
             }
-            status.into()
+            (status.into(), handed_out)
         }
     }
     fn set_null_state(&mut self) -> Status {

@@ -171,7 +171,7 @@ fn check_instance<H: Host>(checks: &mut Checks, s: &mut H) -> Outcome {
     bad_values(checks, s, |c, v| c == Causality::Input || (c == Causality::Parameter && v == Variability::Tunable))?;
     bad_references(checks, s)?;
     let garbage = [0x5au8; 64];
-    checks.refused(s, "deserialize bytes that are no FMU state", |s| s.deserialize(&garbage))?;
+    checks.refused(s, "deserialize bytes that are no FMU state", |s| s.deserialize(&garbage).0)?;
     checks.refused(s, "set a NULL FMU state", |s| s.set_null_state())?;
     for k in 0..10 {
         let status = s.step(0.1);

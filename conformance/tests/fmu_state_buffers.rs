@@ -1,5 +1,5 @@
-//! Serialized FMU states that must be refused by NomotoShip with fmi2Error and one log
-//! line, leaving the instance as it was: every truncation, every single-bit corruption,
+//! Serialized FMU states that must be refused by NomotoShip with Error and one log
+//! line, through FMI 2.0 and FMI 3.0 alike, leaving the instance as it was: every truncation, every single-bit corruption,
 //! an older format version, the same model from another build (other GUID), a state of
 //! another FMU (a second test model of this file, and LadrcAutopilot once it is built),
 //! and FMU-state pointers of another FMU; and states whose content was edited and
@@ -8,8 +8,9 @@
 
 use fmi2_export::ffi::*;
 use fmi2_export::{abi, Model};
-use fmu_conformance::fmu_file::{linked_ship, LoadedFmu, Packaged};
-use fmu_conformance::{Log, Slave};
+use fmu_conformance::fmu_file::{linked_ship, linked_ship3, LoadedFmu, LoadedFmu3, Packaged};
+use fmu_conformance::host::{Host, Status};
+use fmu_conformance::{Log, Slave, Slave3};
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
 
@@ -66,33 +67,47 @@ fn reseal(mut bytes: Vec<u8>) -> Vec<u8> {
     bytes
 }
 
-fn stepped_ship() -> Slave {
+/// The linked ship through FMI 2.0.
+fn ship2() -> Slave {
     let (api, description) = linked_ship();
-    let mut s = Slave::new(&api, &description, "ship");
+    Slave::new(&api, &description, "ship")
+}
+
+/// The linked ship through FMI 3.0.
+fn ship3() -> Slave3 {
+    let (api, description) = linked_ship3();
+    Slave3::new(&api, &description, "ship")
+}
+
+fn stepped<H: Host>(mut s: H) -> H {
     s.initialize(None, &[("significantWaveHeight", 7.0)]);
     for _ in 0..20 {
-        assert_eq!(s.step(0.5), fmi2Status::fmi2OK);
+        assert_eq!(s.step(0.5), Status::Ok);
     }
     s
 }
 
-/// `bytes` must be refused by fmi2DeSerializeFMUstate with one line containing `why`.
-fn refused(s: &mut Slave, bytes: &[u8], why: &str) {
+/// `bytes` must be refused by deserialization with one line containing `why`.
+fn refused<H: Host>(s: &mut H, bytes: &[u8], why: &str) {
     let before = s.serialize().unwrap();
-    s.log.take();
-    let mut state: fmi2FMUstate = std::ptr::null_mut();
-    let status = unsafe { (s.api.fmi2DeSerializeFMUstate)(s.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut state) };
-    let lines = s.log.take();
-    assert_eq!(status, fmi2Status::fmi2Error, "{why}: accepted");
-    assert!(state.is_null(), "{why}: a state was handed out");
-    assert_eq!(lines.len(), 1, "{why}: {lines:?}");
-    assert!(lines[0].message.contains(why), "expected '{why}' in {}", lines[0].message);
+    s.take_log();
+    let (status, handed_out) = s.deserialize(bytes);
+    let lines = s.take_log();
+    let abi = s.abi();
+    assert_eq!(status, Status::Error, "{abi}: {why}: accepted");
+    assert!(!handed_out, "{abi}: {why}: a state was handed out");
+    assert_eq!(lines.len(), 1, "{abi}: {why}: {lines:?}");
+    assert!(lines[0].message.contains(why), "{abi}: expected '{why}' in {}", lines[0].message);
     assert_eq!(s.serialize().unwrap(), before);
 }
 
 #[test]
 fn every_truncation_and_every_single_bit_corruption_is_refused() {
-    let mut s = stepped_ship();
+    truncations_and_corruptions(stepped(ship2()));
+    truncations_and_corruptions(stepped(ship3()));
+}
+
+fn truncations_and_corruptions<H: Host>(mut s: H) {
     let good = s.serialize().unwrap();
     for length in 0..good.len() {
         // Either too short for a field, or the payload length no longer fits.
@@ -108,7 +123,7 @@ fn every_truncation_and_every_single_bit_corruption_is_refused() {
     refused(&mut s, &longer, "trailing bytes");
     // And the good one still restores, bit for bit.
     let heading = s.get("heading");
-    assert_eq!(s.step(0.5), fmi2Status::fmi2OK);
+    assert_eq!(s.step(0.5), Status::Ok);
     s.restore(&good).unwrap();
     assert_eq!(s.get("heading"), heading);
     assert_eq!(s.serialize().unwrap(), good);
@@ -116,7 +131,11 @@ fn every_truncation_and_every_single_bit_corruption_is_refused() {
 
 #[test]
 fn an_older_format_version_and_another_build_are_refused_even_when_sealed() {
-    let mut s = stepped_ship();
+    versions_and_builds(stepped(ship2()));
+    versions_and_builds(stepped(ship3()));
+}
+
+fn versions_and_builds<H: Host>(mut s: H) {
     let good = s.serialize().unwrap();
     let mut older = good.clone();
     older[8..12].copy_from_slice(&0u32.to_le_bytes());
@@ -146,7 +165,7 @@ fn states_of_another_fmu_are_refused_as_bytes_and_as_pointers() {
     let guid = CString::new(fmi2_description::guid_of_template(XML)).unwrap();
     let tank = unsafe { abi::instantiate::<Tank>(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &f, 0, 0) };
     assert!(!tank.is_null(), "{:?}", log.lines());
-    let mut s = stepped_ship();
+    let mut s = stepped(ship2());
     unsafe {
         let mut tank_state: fmi2FMUstate = std::ptr::null_mut();
         assert_eq!(abi::get_fmu_state::<Tank>(tank, &mut tank_state), fmi2Status::fmi2OK);
@@ -186,11 +205,14 @@ fn states_of_another_fmu_are_refused_as_bytes_and_as_pointers() {
 
 #[test]
 fn states_of_the_autopilot_fmu_are_refused_by_the_ship_and_the_other_way() {
-    let Some(fmu) = LoadedFmu::fresh("LadrcAutopilot") else { return };
-    let mut autopilot = Slave::new(&fmu.api, &fmu.description, "autopilot");
+    let (Some(fmu), Some(fmu3)) = (LoadedFmu::fresh("LadrcAutopilot"), LoadedFmu3::fresh("LadrcAutopilot")) else { return };
+    autopilot_and_ship(Slave::new(&fmu.api, &fmu.description, "autopilot"), stepped(ship2()));
+    autopilot_and_ship(Slave3::new(&fmu3.api, &fmu3.description, "autopilot"), stepped(ship3()));
+}
+
+fn autopilot_and_ship<H: Host>(mut autopilot: H, mut ship: H) {
     autopilot.initialize(None, &[]);
-    assert_eq!(autopilot.step(0.1), fmi2Status::fmi2OK);
-    let mut ship = stepped_ship();
+    assert_eq!(autopilot.step(0.1), Status::Ok);
     refused(&mut ship, &autopilot.serialize().unwrap(), "it belongs to the FMU with GUID");
     refused(&mut autopilot, &ship.serialize().unwrap(), "it belongs to the FMU with GUID");
 }
@@ -200,9 +222,14 @@ fn states_of_the_autopilot_fmu_are_refused_by_the_ship_and_the_other_way() {
 /// fmi2DoStep (an endless cell loop, an endless cell, a noise generator stuck at 0).
 #[test]
 fn resealed_states_with_edited_content_are_refused_by_their_rules() {
+    edited_content(stepped(ship2()), ship2());
+    edited_content(stepped(ship3()), ship3());
+}
+
+/// `s` stepped, `fresh` just instantiated.
+fn edited_content<H: Host>(mut s: H, fresh: H) {
     use fmu_conformance::fmu_state::edited;
     use serde_json::json;
-    let mut s = stepped_ship();
     let good = s.serialize().unwrap();
     type Edit = fn(&mut serde_json::Value);
     let forged: [(Edit, &str); 15] = [
@@ -226,8 +253,6 @@ fn resealed_states_with_edited_content_are_refused_by_their_rules() {
         refused(&mut s, &edited(&good, edit), why);
     }
     // Before initialization the ship must be what its parameters give.
-    let (api, description) = linked_ship();
-    let fresh = Slave::new(&api, &description, "fresh");
     let before = fresh.serialize().unwrap();
     let moved: Edit = |j| j["model"]["state"]["low_frequency_heading"] = json!(0.5);
     let mut fresh = fresh;
@@ -236,7 +261,7 @@ fn resealed_states_with_edited_content_are_refused_by_their_rules() {
     let turned: Edit = |j| j["model"]["state"]["low_frequency_heading"] = json!(0.5);
     s.restore(&edited(&good, turned)).unwrap();
     assert!((s.get("lowFrequencyHeading") - 0.5).abs() < 1e-12);
-    assert_eq!(s.step(0.5), fmi2Status::fmi2OK);
+    assert_eq!(s.step(0.5), Status::Ok);
 }
 
 /// Every field of a stepped ship's state negated, scaled by 1e-300, 1e30 or 1e300,
@@ -245,10 +270,14 @@ fn resealed_states_with_edited_content_are_refused_by_their_rules() {
 /// hung the step).
 #[test]
 fn every_alteration_of_every_field_is_refused_or_steps() {
-    let mut s = stepped_ship();
+    every_alteration(stepped(ship2()));
+    every_alteration(stepped(ship3()));
+}
+
+fn every_alteration<H: Host>(mut s: H) {
     let good = s.serialize().unwrap();
     let found = fmu_conformance::fmu_state::alter_every_field(&mut s, &good, 0.5);
-    println!("ship: {found:?}");
+    println!("ship, {}: {found:?}", s.abi());
     assert!(found.refused > 100 && found.accepted > 10, "{found:?}");
     assert_eq!(found.refused + found.accepted, fmu_conformance::fmu_state::applicable_alterations(&good), "{found:?}");
     assert_eq!(found.stepped + found.failed_steps, found.accepted, "{found:?}");
