@@ -1,40 +1,51 @@
 //! Bad arguments to the exported functions of NomotoShip (linked, the code of its
-//! shared library) and, once it is built, of LadrcAutopilot.fmu: each is refused with
+//! shared library) and, once it is built, of LadrcAutopilot.fmu, the parameter rules
+//! through FMI 2.0 and FMI 3.0 alike, the arguments of the FMI 2.0 functions (those of
+//! FMI 3.0 are fmi3-export's tests/bad_arguments.rs): each is refused with
 //! the standard's status and exactly one log line naming the variable or argument and
 //! the rule; the instance keeps its previous values (its serialized FMU state compares
 //! equal) and keeps working.
 
 use fmi2_export::ffi::*;
-use fmu_conformance::fmu_file::{linked_ship, LoadedFmu, Packaged};
-use fmu_conformance::{Log, Slave};
+use fmu_conformance::fmu_file::{linked_ship, linked_ship3, LoadedFmu, LoadedFmu3, Packaged};
+use fmu_conformance::host::{Host, Status};
+use fmu_conformance::{Log, Slave, Slave3};
 use std::ffi::CString;
-
-const ERROR: fmi2Status = fmi2Status::fmi2Error;
 
 fn ship() -> Slave {
     let (api, description) = linked_ship();
     Slave::new(&api, &description, "ship")
 }
 
+fn ship3() -> Slave3 {
+    let (api, description) = linked_ship3();
+    Slave3::new(&api, &description, "ship")
+}
+
 /// `call` must be refused with one error line containing every one of `words`, and
 /// change nothing.
-fn refused(slave: &mut Slave, words: &[&str], call: impl FnOnce(&mut Slave) -> fmi2Status) {
+fn refused<H: Host, S: Into<Status>>(slave: &mut H, words: &[&str], call: impl FnOnce(&mut H) -> S) {
     let before = slave.serialize().expect("serialize before");
-    slave.log.take();
-    let status = call(slave);
-    let lines = slave.log.take();
-    assert_eq!(status, ERROR, "{words:?}: {lines:?}");
-    assert_eq!(lines.len(), 1, "{words:?}: exactly one line, got {lines:?}");
-    assert_eq!(lines[0].status, ERROR);
+    slave.take_log();
+    let status = call(slave).into();
+    let lines = slave.take_log();
+    let abi = slave.abi();
+    assert_eq!(status, Status::Error, "{abi}: {words:?}: {lines:?}");
+    assert_eq!(lines.len(), 1, "{abi}: {words:?}: exactly one line, got {lines:?}");
+    assert_eq!(lines[0].status, Status::Error);
     for w in words {
-        assert!(lines[0].message.contains(w), "'{w}' missing in: {}", lines[0].message);
+        assert!(lines[0].message.contains(w), "{abi}: '{w}' missing in: {}", lines[0].message);
     }
-    assert_eq!(slave.serialize().expect("serialize after"), before, "{words:?}: the instance changed");
+    assert_eq!(slave.serialize().expect("serialize after"), before, "{abi}: {words:?}: the instance changed");
 }
 
 #[test]
 fn physically_impossible_ship_parameters_are_refused_before_and_during_initialization() {
-    let mut s = ship();
+    impossible_ship_parameters(ship());
+    impossible_ship_parameters(ship3());
+}
+
+fn impossible_ship_parameters<H: Host>(mut s: H) {
     let cases: [(&str, f64, &str); 19] = [
         // Found by the fuzz test: a positive Hs too small for f64 gave wp = inf, Kw = NaN.
         ("significantWaveHeight", 1e-200, "no finite wave model"),
@@ -63,33 +74,40 @@ fn physically_impossible_ship_parameters_are_refused_before_and_during_initializ
         }
         assert_eq!(s.get("significantWaveHeight").is_nan(), phase == "instantiated");
         if phase == "instantiated" {
-            unsafe { assert_eq!((s.api.fmi2EnterInitializationMode)(s.c), fmi2Status::fmi2OK) };
+            assert_eq!(s.enter_initialization_mode(0.0, None), Status::Ok);
         }
     }
     // Start values kept: the ship still initializes and steps.
-    unsafe { assert_eq!((s.api.fmi2ExitInitializationMode)(s.c), fmi2Status::fmi2OK) };
+    assert_eq!(s.exit_initialization_mode(), Status::Ok);
     assert_eq!(s.get("nomotoTimeConstant"), 141.6738);
-    assert_eq!(s.step(0.1), fmi2Status::fmi2OK);
+    assert_eq!(s.step(0.1), Status::Ok);
 }
 
 #[test]
 fn a_rule_between_parameters_refuses_exit_and_the_instance_can_be_fixed() {
-    let mut s = ship();
-    unsafe { assert_eq!((s.api.fmi2EnterInitializationMode)(s.c), fmi2Status::fmi2OK) };
-    assert_eq!(s.set("steeringTimeConstant", 0.005), fmi2Status::fmi2OK);
-    refused(&mut s, &["fmi2ExitInitializationMode", "internalStepSize"], |s| unsafe {
-        (s.api.fmi2ExitInitializationMode)(s.c)
-    });
-    assert_eq!(s.set("internalStepSize", 0.001), fmi2Status::fmi2OK);
-    unsafe { assert_eq!((s.api.fmi2ExitInitializationMode)(s.c), fmi2Status::fmi2OK) };
-    assert_eq!(s.step(0.1), fmi2Status::fmi2OK);
+    a_rule_between_parameters(ship());
+    a_rule_between_parameters(ship3());
+}
+
+fn a_rule_between_parameters<H: Host>(mut s: H) {
+    assert_eq!(s.enter_initialization_mode(0.0, None), Status::Ok);
+    assert_eq!(s.set("steeringTimeConstant", 0.005), Status::Ok);
+    let exit = format!("{}ExitInitializationMode", s.abi());
+    refused(&mut s, &[&exit, "internalStepSize"], |s| s.exit_initialization_mode());
+    assert_eq!(s.set("internalStepSize", 0.001), Status::Ok);
+    assert_eq!(s.exit_initialization_mode(), Status::Ok);
+    assert_eq!(s.step(0.1), Status::Ok);
 }
 
 #[test]
 fn fixed_parameters_after_initialization_outputs_and_calculated_parameters_cannot_be_set() {
-    let mut s = ship();
+    settable_after_initialization(ship());
+    settable_after_initialization(ship3());
+}
+
+fn settable_after_initialization<H: Host>(mut s: H) {
     s.initialize(None, &[("significantWaveHeight", 7.0)]);
-    assert_eq!(s.step(1.0), fmi2Status::fmi2OK);
+    assert_eq!(s.step(1.0), Status::Ok);
     for name in ["significantWaveHeight", "nomotoGain", "internalStepSize", "loadingCondition", "waveSeed"] {
         refused(&mut s, &[&format!("'{name}'"), "fixed"], |s| s.set(name, 1.0));
     }
@@ -97,12 +115,12 @@ fn fixed_parameters_after_initialization_outputs_and_calculated_parameters_canno
     refused(&mut s, &["'wavePeakFrequency'", "calculated parameter"], |s| s.set("wavePeakFrequency", 1.0));
     refused(&mut s, &["'rudderCommand'", "finite"], |s| s.set("rudderCommand", f64::NEG_INFINITY));
     // All or nothing: a good input next to a bad parameter is not applied either.
-    let rudder = s.vr("rudderCommand").0;
-    let hs = s.vr("significantWaveHeight").0;
-    refused(&mut s, &["'significantWaveHeight'"], |s| unsafe { (s.api.fmi2SetReal)(s.c, [rudder, hs].as_ptr(), 2, [0.2, 1.0].as_ptr()) });
+    let rudder = s.vr("rudderCommand");
+    let hs = s.vr("significantWaveHeight");
+    refused(&mut s, &["'significantWaveHeight'"], |s| s.set_reals(&[rudder, hs], &[0.2, 1.0]));
     assert_eq!(s.get("rudderCommand"), 0.0);
-    assert_eq!(s.set("rudderCommand", 0.2), fmi2Status::fmi2OK);
-    assert_eq!(s.step(1.0), fmi2Status::fmi2OK);
+    assert_eq!(s.set("rudderCommand", 0.2), Status::Ok);
+    assert_eq!(s.step(1.0), Status::Ok);
 }
 
 #[test]
@@ -221,8 +239,12 @@ fn instantiate_refuses_bad_arguments_with_a_line_and_returns_null() {
 /// The autopilot's own ranges (wo, samplePeriod, ...), once LadrcAutopilot.fmu exists.
 #[test]
 fn impossible_autopilot_parameters_are_refused() {
-    let Some(fmu) = LoadedFmu::fresh("LadrcAutopilot") else { return };
-    let mut s = Slave::new(&fmu.api, &fmu.description, "autopilot");
+    let (Some(fmu), Some(fmu3)) = (LoadedFmu::fresh("LadrcAutopilot"), LoadedFmu3::fresh("LadrcAutopilot")) else { return };
+    impossible_autopilot_parameters(Slave::new(&fmu.api, &fmu.description, "autopilot"));
+    impossible_autopilot_parameters(Slave3::new(&fmu3.api, &fmu3.description, "autopilot"));
+}
+
+fn impossible_autopilot_parameters<H: Host>(mut s: H) {
     for (name, value) in [
         ("observerBandwidth", 0.0),
         ("observerBandwidth", -1.0),
@@ -237,22 +259,26 @@ fn impossible_autopilot_parameters_are_refused() {
     }
     s.initialize(None, &[]);
     refused(&mut s, &["'samplePeriod'"], |s| s.set("samplePeriod", 0.2));
-    assert_eq!(s.step(0.1), fmi2Status::fmi2OK);
+    assert_eq!(s.step(0.1), Status::Ok);
 }
 
 /// Found by the fuzz test: fmi2DoStep(h = 1e300) never returned (the remaining time of
 /// the step stopped decreasing below 2^53 internal steps). Now the ship gives up with
-/// fmi2Error (the error state) at once, and the instance can be reset.
+/// Error at once, through either API.
 #[test]
 fn an_absurdly_long_step_is_refused_at_once_instead_of_hanging() {
-    let mut s = ship();
+    absurdly_long_step(ship());
+    absurdly_long_step(ship3());
+}
+
+fn absurdly_long_step<H: Host>(mut s: H) {
     s.initialize(None, &[]);
     let started = std::time::Instant::now();
-    assert_eq!(s.step(1e300), ERROR);
+    assert_eq!(s.step(1e300), Status::Error);
     assert!(started.elapsed().as_secs() < 5, "it returned");
-    let lines = s.log.take();
+    let lines = s.take_log();
     assert_eq!(lines.len(), 1);
     assert!(lines[0].message.contains("internal steps"), "{lines:?}");
     // A refused argument: the instance is as it was and keeps working.
-    assert_eq!(s.step(0.1), fmi2Status::fmi2OK);
+    assert_eq!(s.step(0.1), Status::Ok);
 }
