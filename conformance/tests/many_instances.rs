@@ -1,18 +1,37 @@
 //! 100 NomotoShip instances in one process, stepped interleaved and from several
-//! threads at once, give bit for bit the trajectories that each gives alone.
+//! threads at once, give bit for bit the trajectories that each gives alone, through
+//! FMI 2.0 and FMI 3.0 alike.
 
-use fmi2_export::ffi::fmi2Status;
-use fmu_conformance::fmu_file::linked_ship;
-use fmu_conformance::Slave;
+use fmu_conformance::fmu_file::{linked_ship, linked_ship3};
+use fmu_conformance::host::{Host, Status};
+use fmu_conformance::{Slave, Slave3};
+
+/// A linked NomotoShip instance through one API.
+trait Ship: Host + Send + Sized + 'static {
+    fn named(name: &str) -> Self;
+}
+
+impl Ship for Slave {
+    fn named(name: &str) -> Self {
+        let (api, description) = linked_ship();
+        Slave::new(&api, &description, name)
+    }
+}
+
+impl Ship for Slave3 {
+    fn named(name: &str) -> Self {
+        let (api, description) = linked_ship3();
+        Slave3::new(&api, &description, name)
+    }
+}
 
 const INSTANCES: usize = 100;
 const STEPS: usize = 1000;
 const STEP: f64 = 0.1;
 
 /// Instance k: its own sea, loading condition and a rudder command that varies.
-fn setup(k: usize) -> Slave {
-    let (api, description) = linked_ship();
-    let mut s = Slave::new(&api, &description, &format!("ship{k}"));
+fn setup<S: Ship>(k: usize) -> S {
+    let mut s = S::named(&format!("ship{k}"));
     s.initialize(None, &[
         ("significantWaveHeight", (k % 8) as f64),
         ("waveSeed", k as f64),
@@ -21,17 +40,17 @@ fn setup(k: usize) -> Slave {
     s
 }
 
-fn advance(s: &mut Slave, k: usize, n: usize, trace: &mut Vec<u64>) {
+fn advance<S: Ship>(s: &mut S, k: usize, n: usize, trace: &mut Vec<u64>) {
     let rudder = ((k as f64 * 0.37 + n as f64 * 0.01).sin() * 0.3).to_radians() * 30.0;
-    assert_eq!(s.set("rudderCommand", rudder), fmi2Status::fmi2OK);
-    assert_eq!(s.step(STEP), fmi2Status::fmi2OK, "{:?}", s.log.lines());
+    assert_eq!(s.set("rudderCommand", rudder), Status::Ok);
+    assert_eq!(s.step(STEP), Status::Ok, "{:?}", s.take_log());
     for name in ["heading", "yawRate", "rudderAngle", "waveHeading"] {
         trace.push(s.get(name).to_bits());
     }
 }
 
-fn alone(k: usize) -> Vec<u64> {
-    let mut s = setup(k);
+fn alone<S: Ship>(k: usize) -> Vec<u64> {
+    let mut s = setup::<S>(k);
     let mut trace = Vec::with_capacity(4 * STEPS);
     for n in 0..STEPS {
         advance(&mut s, k, n, &mut trace);
@@ -41,8 +60,13 @@ fn alone(k: usize) -> Vec<u64> {
 
 #[test]
 fn one_hundred_interleaved_instances_match_each_alone() {
-    let reference: Vec<Vec<u64>> = (0..INSTANCES).map(alone).collect();
-    let mut ships: Vec<Slave> = (0..INSTANCES).map(setup).collect();
+    interleaved::<Slave>();
+    interleaved::<Slave3>();
+}
+
+fn interleaved<S: Ship>() {
+    let reference: Vec<Vec<u64>> = (0..INSTANCES).map(alone::<S>).collect();
+    let mut ships: Vec<S> = (0..INSTANCES).map(setup::<S>).collect();
     let mut traces = vec![Vec::with_capacity(4 * STEPS); INSTANCES];
     for n in 0..STEPS {
         for (k, s) in ships.iter_mut().enumerate() {
@@ -58,14 +82,19 @@ fn one_hundred_interleaved_instances_match_each_alone() {
 
 #[test]
 fn instances_stepped_concurrently_from_four_threads_match_each_alone() {
-    let reference: Vec<Vec<u64>> = (0..INSTANCES).map(alone).collect();
+    concurrent::<Slave>();
+    concurrent::<Slave3>();
+}
+
+fn concurrent<S: Ship>() {
+    let reference: Vec<Vec<u64>> = (0..INSTANCES).map(alone::<S>).collect();
     let threads = 4;
     let traces: Vec<(usize, Vec<u64>)> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..threads)
             .map(|t| {
                 scope.spawn(move || {
                     let ks: Vec<usize> = (t..INSTANCES).step_by(threads).collect();
-                    let mut ships: Vec<Slave> = ks.iter().map(|&k| setup(k)).collect();
+                    let mut ships: Vec<S> = ks.iter().map(|&k| setup::<S>(k)).collect();
                     let mut traces = vec![Vec::new(); ks.len()];
                     for n in 0..STEPS {
                         for (i, s) in ships.iter_mut().enumerate() {
@@ -86,8 +115,13 @@ fn instances_stepped_concurrently_from_four_threads_match_each_alone() {
 
 #[test]
 fn an_instance_moved_between_threads_continues_the_same_trajectory() {
-    let reference = alone(7);
-    let mut s = setup(7);
+    moved_between_threads::<Slave>();
+    moved_between_threads::<Slave3>();
+}
+
+fn moved_between_threads<S: Ship>() {
+    let reference = alone::<S>(7);
+    let mut s = setup::<S>(7);
     let mut trace = Vec::new();
     for chunk in 0..4 {
         let (moved, part) = std::thread::spawn(move || {
