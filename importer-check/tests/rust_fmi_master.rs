@@ -267,13 +267,15 @@ fn rust_fmi_runs_the_heading_control_system_cleanly_through_fmi_2_and_3_with_bot
     let (vr, _) = probe.variable("observerBandwidth");
     probe.enter_initialization_mode(scenario.stop);
     assert!(probe.instance().set_float64(&[vr], &[-1.0]).is_err());
-    let log3 = logged(3);
-    assert!(
-        log3.iter().any(|(level, category, message)| *level == log::Level::Error
-            && category == "logStatusError"
-            && message.contains("observerBandwidth")),
-        "{log3:?}"
-    );
+    assert_error_logged(3, "logStatusError", "observerBandwidth");
+}
+
+/// Through FMI `version`, an error line from `source` (instance or category) naming
+/// `word` was logged.
+fn assert_error_logged(version: u8, source: &str, word: &str) {
+    let log = logged(version);
+    let found = log.iter().any(|(level, from, message)| *level == log::Level::Error && from == source && message.contains(word));
+    assert!(found, "no error from {source} naming {word} in {log:?}");
 }
 
 #[test]
@@ -285,11 +287,5 @@ fn the_log_capture_sees_an_fmu_error() {
     let vr = probe.vr("observerBandwidth");
     probe.enter_initialization_mode(600.0);
     assert!(probe.instance().set_real(&[vr], &[-1.0]).is_err());
-    let log = logged(2);
-    assert!(
-        log.iter().any(|(level, instance, message)| *level == log::Level::Error
-            && instance == "probe"
-            && message.contains("observerBandwidth")),
-        "{log:?}"
-    );
+    assert_error_logged(2, "probe", "observerBandwidth");
 }
