@@ -39,14 +39,15 @@ fn is_ci(value: Option<std::ffi::OsString>) -> bool {
     value.is_some_and(|v| !v.is_empty())
 }
 
-/// What [`Packaged::fresh`] does with the FMU of `model_identifier` found at `path`
-/// (`None`: not built), `stale` why it is older than its sources (if it is): the path
+/// What [`Packaged::fresh`] does with the FMU archive `archive` (its path below
+/// `target/fmu`) found at `path` (`None`: not built), `stale` why it is older than its
+/// sources (if it is): the path
 /// to load; or, when it is missing or stale, `Ok(None)` (a skip, with the line saying
 /// why) or, under CI, the failure's message.
-fn choice(model_identifier: &str, path: Option<PathBuf>, stale: Option<String>, ci: bool) -> Result<Option<PathBuf>, String> {
+fn choice(archive: &str, path: Option<PathBuf>, stale: Option<String>, ci: bool) -> Result<Option<PathBuf>, String> {
     let reason = match (path, stale) {
         (Some(path), None) => return Ok(Some(path)),
-        (None, _) => format!("target/fmu/{model_identifier}.fmu is not built"),
+        (None, _) => format!("target/fmu/{archive} is not built"),
         (Some(_), Some(reason)) => reason,
     };
     let fix = "run `cargo run --release -p build-fmu` first";
@@ -77,7 +78,7 @@ impl Packaged for LoadedFmu {
     fn fresh(model_identifier: &str) -> Option<LoadedFmu> {
         let path = packaged_fmu(model_identifier);
         let stale = path.as_deref().and_then(|path| stale_reason(model_identifier, path));
-        match choice(model_identifier, path, stale, under_ci()) {
+        match choice(&format!("{model_identifier}.fmu"), path, stale, under_ci()) {
             Ok(Some(path)) => Some(LoadedFmu::open(&path).unwrap_or_else(|e| panic!("load {}: {e}", path.display()))),
             Ok(None) => None,
             Err(failure) => panic!("{failure}"),
@@ -98,7 +99,7 @@ impl Packaged for LoadedFmu3 {
         let fmi2 = packaged_fmu(model_identifier);
         let path = fmi2.as_deref().map(fmi3_archive_of).filter(|p| p.is_file());
         let stale = path.as_deref().and_then(|path| stale_reason(model_identifier, path));
-        match choice(model_identifier, path, stale, under_ci()) {
+        match choice(&format!("fmi3/{model_identifier}.fmu"), path, stale, under_ci()) {
             Ok(Some(path)) => Some(
                 LoadedFmu3::open(&path, fmi2.as_deref().expect("beside the FMI 2.0 archive"))
                     .unwrap_or_else(|e| panic!("load {}: {e}", path.display())),
@@ -331,13 +332,13 @@ mod tests {
         let path = PathBuf::from("/t/fmu/Alpha.fmu");
         let stale = || Some("it is older than x".to_string());
         for ci in [false, true] {
-            assert_eq!(choice("Alpha", Some(path.clone()), None, ci), Ok(Some(path.clone())));
+            assert_eq!(choice("Alpha.fmu", Some(path.clone()), None, ci), Ok(Some(path.clone())));
         }
-        assert_eq!(choice("Alpha", None, None, false), Ok(None));
-        assert_eq!(choice("Alpha", Some(path.clone()), stale(), false), Ok(None));
-        let missing = choice("Alpha", None, None, true).unwrap_err();
+        assert_eq!(choice("Alpha.fmu", None, None, false), Ok(None));
+        assert_eq!(choice("Alpha.fmu", Some(path.clone()), stale(), false), Ok(None));
+        let missing = choice("Alpha.fmu", None, None, true).unwrap_err();
         assert!(missing.starts_with("target/fmu/Alpha.fmu is not built: run `cargo run") && missing.contains("CI is set"), "{missing}");
-        let old = choice("Alpha", Some(path), stale(), true).unwrap_err();
+        let old = choice("Alpha.fmu", Some(path), stale(), true).unwrap_err();
         assert!(old.starts_with("it is older than x: run") && old.contains("CI is set"), "{old}");
         assert!(is_ci(Some("true".into())) && is_ci(Some("1".into())));
         assert!(!is_ci(Some("".into())) && !is_ci(None));
