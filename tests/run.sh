@@ -39,7 +39,8 @@ if ! command -v valgrind >/dev/null; then
     apt-get update -qq
     DEBIAN_FRONTEND=noninteractive apt-get install -y -qq valgrind
 fi
-# Also writes target/importer-check/rust-fmi-*.csv, read by tests/test_importers.py.
+# Also writes target/importer-check/rust-fmi-*.csv and rust-fmi3-*.csv, read by
+# tests/test_importers.py.
 cargo test --workspace --release
 
 if [ "$win64_status" = 0 ]; then

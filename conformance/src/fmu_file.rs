@@ -41,9 +41,8 @@ fn is_ci(value: Option<std::ffi::OsString>) -> bool {
 
 /// What [`Packaged::fresh`] does with the FMU archive `archive` (its path below
 /// `target/fmu`) found at `path` (`None`: not built), `stale` why it is older than its
-/// sources (if it is): the path
-/// to load; or, when it is missing or stale, `Ok(None)` (a skip, with the line saying
-/// why) or, under CI, the failure's message.
+/// sources (if it is): the path to load; or, when it is missing or stale, `Ok(None)` (a
+/// skip, with the line saying why) or, under CI, the failure's message.
 fn choice(archive: &str, path: Option<PathBuf>, stale: Option<String>, ci: bool) -> Result<Option<PathBuf>, String> {
     let reason = match (path, stale) {
         (Some(path), None) => return Ok(Some(path)),
