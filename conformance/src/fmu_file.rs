@@ -1,6 +1,9 @@
-//! The FMUs of this workspace for the tests: the packaged ones of `target/fmu`, loaded
-//! by `fmi2-host` and refused when older than their sources, and NomotoShip linked in.
+//! The FMUs of this workspace for the tests: the packaged ones of `target/fmu` (FMI 2.0,
+//! loaded by `fmi2-host`) and `target/fmu/fmi3` (FMI 3.0, [`LoadedFmu3`]), refused when
+//! older than their sources, and NomotoShip linked in.
 
+use crate::fmi3_host::fmi3_archive_of;
+pub use crate::fmi3_host::LoadedFmu3;
 use fmi2_description::ModelDescription;
 pub use fmi2_host::LoadedFmu;
 use fmi2_host::Fmi2Api;
@@ -36,14 +39,14 @@ fn is_ci(value: Option<std::ffi::OsString>) -> bool {
     value.is_some_and(|v| !v.is_empty())
 }
 
-/// What [`Packaged::fresh`] does with the FMU of `model_identifier` found at `path`
-/// (`None`: not built), `stale` why it is older than its sources (if it is): the path
-/// to load; or, when it is missing or stale, `Ok(None)` (a skip, with the line saying
-/// why) or, under CI, the failure's message.
-fn choice(model_identifier: &str, path: Option<PathBuf>, stale: Option<String>, ci: bool) -> Result<Option<PathBuf>, String> {
+/// What [`Packaged::fresh`] does with the FMU archive `archive` (its path below
+/// `target/fmu`) found at `path` (`None`: not built), `stale` why it is older than its
+/// sources (if it is): the path to load; or, when it is missing or stale, `Ok(None)` (a
+/// skip, with the line saying why) or, under CI, the failure's message.
+fn choice(archive: &str, path: Option<PathBuf>, stale: Option<String>, ci: bool) -> Result<Option<PathBuf>, String> {
     let reason = match (path, stale) {
         (Some(path), None) => return Ok(Some(path)),
-        (None, _) => format!("target/fmu/{model_identifier}.fmu is not built"),
+        (None, _) => format!("target/fmu/{archive} is not built"),
         (Some(_), Some(reason)) => reason,
     };
     let fix = "run `cargo run --release -p build-fmu` first";
@@ -74,8 +77,32 @@ impl Packaged for LoadedFmu {
     fn fresh(model_identifier: &str) -> Option<LoadedFmu> {
         let path = packaged_fmu(model_identifier);
         let stale = path.as_deref().and_then(|path| stale_reason(model_identifier, path));
-        match choice(model_identifier, path, stale, under_ci()) {
+        match choice(&format!("{model_identifier}.fmu"), path, stale, under_ci()) {
             Ok(Some(path)) => Some(LoadedFmu::open(&path).unwrap_or_else(|e| panic!("load {}: {e}", path.display()))),
+            Ok(None) => None,
+            Err(failure) => panic!("{failure}"),
+        }
+    }
+}
+
+impl Packaged for LoadedFmu3 {
+    /// `target/fmu/fmi3/<model_identifier>.fmu` with the variables of
+    /// `target/fmu/<model_identifier>.fmu` (build-fmu writes both).
+    fn packaged(model_identifier: &str) -> Option<Result<LoadedFmu3, String>> {
+        let fmi2 = packaged_fmu(model_identifier)?;
+        let fmi3 = fmi3_archive_of(&fmi2);
+        fmi3.is_file().then(|| LoadedFmu3::open(&fmi3, &fmi2))
+    }
+
+    fn fresh(model_identifier: &str) -> Option<LoadedFmu3> {
+        let fmi2 = packaged_fmu(model_identifier);
+        let path = fmi2.as_deref().map(fmi3_archive_of).filter(|p| p.is_file());
+        let stale = path.as_deref().and_then(|path| stale_reason(model_identifier, path));
+        match choice(&format!("fmi3/{model_identifier}.fmu"), path, stale, under_ci()) {
+            Ok(Some(path)) => Some(
+                LoadedFmu3::open(&path, fmi2.as_deref().expect("beside the FMI 2.0 archive"))
+                    .unwrap_or_else(|e| panic!("load {}: {e}", path.display())),
+            ),
             Ok(None) => None,
             Err(failure) => panic!("{failure}"),
         }
@@ -202,6 +229,13 @@ pub fn stale_reason(model_identifier: &str, fmu: &Path) -> Option<String> {
     })
 }
 
+/// NomotoShip linked into this process through FMI 3.0: its `fmi3*` functions and its
+/// variables (FMI 2.0 value references, see [`crate::fmi3_host`]).
+pub fn linked_ship3() -> (crate::fmi3_host::Fmi3Api, Arc<ModelDescription>) {
+    let description = fmi2_export::description_of::<fmu_ship::Ship>().expect("NomotoShip model description");
+    (crate::linked_fmi3_api!(fmu_ship::fmi3_functions), Arc::new(description))
+}
+
 /// NomotoShip linked into this process (its exported functions, the same code as the
 /// shared library inside NomotoShip.fmu) and its model description (GUID as packaged).
 pub fn linked_ship() -> (Fmi2Api, Arc<ModelDescription>) {
@@ -297,13 +331,13 @@ mod tests {
         let path = PathBuf::from("/t/fmu/Alpha.fmu");
         let stale = || Some("it is older than x".to_string());
         for ci in [false, true] {
-            assert_eq!(choice("Alpha", Some(path.clone()), None, ci), Ok(Some(path.clone())));
+            assert_eq!(choice("Alpha.fmu", Some(path.clone()), None, ci), Ok(Some(path.clone())));
         }
-        assert_eq!(choice("Alpha", None, None, false), Ok(None));
-        assert_eq!(choice("Alpha", Some(path.clone()), stale(), false), Ok(None));
-        let missing = choice("Alpha", None, None, true).unwrap_err();
+        assert_eq!(choice("Alpha.fmu", None, None, false), Ok(None));
+        assert_eq!(choice("Alpha.fmu", Some(path.clone()), stale(), false), Ok(None));
+        let missing = choice("Alpha.fmu", None, None, true).unwrap_err();
         assert!(missing.starts_with("target/fmu/Alpha.fmu is not built: run `cargo run") && missing.contains("CI is set"), "{missing}");
-        let old = choice("Alpha", Some(path), stale(), true).unwrap_err();
+        let old = choice("Alpha.fmu", Some(path), stale(), true).unwrap_err();
         assert!(old.starts_with("it is older than x: run") && old.contains("CI is set"), "{old}");
         assert!(is_ci(Some("true".into())) && is_ci(Some("1".into())));
         assert!(!is_ci(Some("".into())) && !is_ci(None));
