@@ -69,6 +69,8 @@ LIBCOSIM_LIMITATIONS = {
         "libcosim ignores LadrcAutopilot.steeringMode; the system files leave it at its default, normal",
     "FMI 2.0 Enumeration variable type not supported, variable with name headingSource will be ignored":
         "libcosim ignores the autopilots' headingSource output; the alarms, Booleans, are there",
+    "FMI 2.0 Enumeration variable type not supported, variable with name turnMode will be ignored":
+        "libcosim ignores the autopilots' turnMode; the system files leave it at its default, heading",
     "FMI 2.0 Enumeration variable type not supported, variable with name fault will be ignored":
         "libcosim ignores GyroCompass.fault; the system files leave it at its default, none",
 }
