@@ -224,7 +224,7 @@ def speed_case(case):
 # ---------------------------------------------------------------- seas (NomotoShip)
 
 def sea_case(case):
-    autopilot, setting, condition, direction, hs, seed = case
+    autopilot, setting, condition, direction, hs, seed, *speed = case
     settle, hold = 600.0, 1800.0
     parameters = {}
     if autopilot == "Pid":
@@ -232,6 +232,8 @@ def sea_case(case):
     else:
         parameters["steeringMode"] = int(setting)
     ship = _nomoto(condition, hs, seed, waveDirection=_wrap(COURSE + direction * DEG))
+    if speed:
+        ship["shipSpeed"] = speed[0]
     outputs = ("rudderCommand", "estimatedWaveFrequency") if autopilot == "Ladrc" else ("rudderCommand",)
     run = closed_loop(FMU / "NomotoShip.fmu", FMU / AUTOPILOTS[autopilot], stop_time=settle + hold, step=STEP,
                       setpoint=COURSE, ship_parameters=ship, autopilot_parameters=parameters,
@@ -243,7 +245,7 @@ def sea_case(case):
     rudder = run["rudderAngle"]
     rates = np.abs(np.diff(rudder)) / STEP
     limit = min(SERVO_RATE_LIMIT, SHIP_RATE_LIMIT) if autopilot == "Ladrc" else SHIP_RATE_LIMIT
-    row = dict(part="sea", autopilot=autopilot, setting=setting, condition=condition, direction=direction, hs=hs, seed=seed,
+    row = dict(part="slow sea" if speed else "sea", ship_speed=ship["shipSpeed"], autopilot=autopilot, setting=setting, condition=condition, direction=direction, hs=hs, seed=seed,
                lf_error_deg=float(np.sqrt(np.mean((lf[keep] - COURSE) ** 2))) / DEG,
                travel_deg_h=float(np.sum(np.abs(np.diff(rudder[keep])))) / DEG / (hold / 3600),
                rate_limited_pct=100 * float(np.mean(rates[keep[1:]] >= 0.95 * limit)),
@@ -348,9 +350,13 @@ def summary(rows):
                             beaten += any(m["lf_error_deg"] <= theirs[0]["lf_error_deg"] and m["travel_deg_h"] <= theirs[0]["travel_deg_h"]
                                           for m in mine)
                 out.append(f"- trade-off {d} deg: a LADRC mode matches or beats the PID setting on both counts at {beaten} of {total}")
-        worst = max(sea, key=lambda r: r["rate_limited_pct"])
-        out.append(f"- at the rudder rate limit: worst {worst['rate_limited_pct']:.2f} % of the time ({worst['autopilot']}, "
-                   f"{worst['direction']} deg, Hs {worst['hs']:g}; target 1 %)")
+        for a, default in (("Ladrc", 2), ("Pid", 1.0)):
+            mine = [r for r in sea if r["autopilot"] == a]
+            worst = max(mine, key=lambda r: r["rate_limited_pct"])
+            worst_default = max((r for r in mine if r["setting"] == default), key=lambda r: r["rate_limited_pct"])
+            out.append(f"- at the rudder rate limit, {a}: at most {worst_default['rate_limited_pct']:.2f} % of the time with its "
+                       f"defaults, {worst['rate_limited_pct']:.2f} % over all its settings (setting {worst['setting']}, "
+                       f"{worst['direction']} deg, Hs {worst['hs']:g}; target 1 %)")
         for d in sorted({r["direction"] for r in sea}, reverse=True):
             sel = [r for r in sea if r["autopilot"] == "Ladrc" and r["direction"] == d and "estimated" in r]
             if sel:
@@ -358,12 +364,23 @@ def summary(rows):
                 out.append(f"- wave frequency {d} deg: encounter {min(r['encounter'] for r in sel):.3f}-{max(r['encounter'] for r in sel):.3f} "
                            f"rad/s, estimate {min(r['estimated'] for r in sel):.3f}-{max(r['estimated'] for r in sel):.3f}, "
                            f"error {min(errors):+.0f} to {max(errors):+.0f} %")
+    slow = by(part="slow sea")
+    for hs in sorted({r["hs"] for r in slow}):
+        sel = [r for r in slow if r["hs"] == hs]
+        ladrc = [r for r in sel if r["autopilot"] == "Ladrc"]
+        pid = [r for r in sel if r["autopilot"] == "Pid"]
+        out.append(f"- following seas met at {min(r['encounter'] for r in sel):.3f}-{max(r['encounter'] for r in sel):.3f} rad/s "
+                   f"(U {sel[0]['ship_speed']:.1f} m/s, Hs {hs:g}): LADRC's estimate {min(r['estimated'] for r in ladrc):.3f}-"
+                   f"{max(r['estimated'] for r in ladrc):.3f} rad/s; LF error {np.mean([r['lf_error_deg'] for r in ladrc]):.3f} / "
+                   f"{np.mean([r['lf_error_deg'] for r in pid]):.3f} deg, travel {np.mean([r['travel_deg_h'] for r in ladrc]):.0f} / "
+                   f"{np.mean([r['travel_deg_h'] for r in pid]):.0f} deg/h (LADRC / PID), at the rate limit at most "
+                   f"{max(r['rate_limited_pct'] for r in ladrc):.2f} / {max(r['rate_limited_pct'] for r in pid):.2f} %")
     return "\n".join(out)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--parts", nargs="*", default=["turns", "radius", "speed", "seas"])
+    parser.add_argument("--parts", nargs="*", default=["turns", "radius", "speed", "seas", "slow"])
     parser.add_argument("--seeds", type=int, default=10)
     parser.add_argument("--workers", type=int, default=os.cpu_count())
     parser.add_argument("--csv", default=str(ROOT / "target" / "turns_and_seas.csv"))
@@ -403,6 +420,19 @@ def main():
         print(_table(sorted(part, key=lambda r: (r["condition"], -r["direction"], r["hs"], r["seed"], r["autopilot"], r["setting"])),
                      ["autopilot", "setting", "condition", "direction", "hs", "seed", "lf_error_deg", "travel_deg_h",
                       "rate_limited_pct", "encounter", "estimated"]), "\n")
+        rows += part
+    if "slow" in args.parts:
+        # Following seas met at about 0.1 rad/s: the ship as fast as the waves' group
+        # (U = g (wp - 0.1) / wp^2 at the Pierson-Moskowitz peak wp = 0.4 sqrt(g / Hs)).
+        def speed_for(hs):
+            wp = 0.4 * math.sqrt(9.81 / hs)
+            return 9.81 * (wp - 0.1) / wp**2
+        cases = [(a, d_set, 9, 0, hs, s, speed_for(hs)) for hs in (5.0, 7.0) for s in seeds
+                 for a, d_set in (("Ladrc", 2), ("Pid", 1.0))]
+        part = _run_all(sea_case, cases, args.workers)
+        print(_table(sorted(part, key=lambda r: (r["hs"], r["seed"], r["autopilot"])),
+                     ["autopilot", "ship_speed", "hs", "seed", "lf_error_deg", "travel_deg_h", "rate_limited_pct",
+                      "encounter", "estimated"]), "\n")
         rows += part
     print("## Summary\n")
     print(summary(rows))
