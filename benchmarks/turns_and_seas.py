@@ -44,7 +44,8 @@ sys.path.insert(0, str(ROOT / "python"))
 
 from shipcosim import closed_loop  # noqa: E402
 from shipcosim.fmu import Fmu  # noqa: E402
-from shipcosim.identify import autopilot_parameters, fit_nomoto, fit_steering_gear, rudder_step, zigzag  # noqa: E402
+from shipcosim.identify import (autopilot_parameters, fit_nomoto, fit_steering_gear, pid_autopilot_parameters,  # noqa: E402
+                                rudder_step, zigzag)
 from shipcosim.turns import circle_radius, led_setpoint, steady_rate  # noqa: E402
 
 DEG = math.pi / 180
@@ -158,8 +159,7 @@ def kvlcc2_tuning():
     finally:
         fmu.close()
     ladrc = dict(autopilot_parameters(fit, gear=gear), rudderLimit=30 * DEG, nominalSpeed=service)
-    pid = dict(shipGain=abs(fit.gain), shipTimeConstant=fit.time_constant, rudderDirection=fit.rudder_direction,
-               rudderLimit=30 * DEG, nominalSpeed=service, referenceNaturalFrequency=ladrc["referenceNaturalFrequency"])
+    pid = dict(pid_autopilot_parameters(fit, ladrc["referenceNaturalFrequency"]), rudderLimit=30 * DEG, nominalSpeed=service)
     return dict(Ladrc=ladrc, Pid=pid, service_speed=service, self_propulsion=n_sp)
 
 

@@ -9,7 +9,8 @@ import pytest
 from fmpy import read_model_description
 
 from shipcosim import closed_loop
-from shipcosim.identify import autopilot_parameters, fit_nomoto, zigzag
+from shipcosim.fmu import Fmu
+from shipcosim.identify import autopilot_parameters, fit_nomoto, pid_autopilot_parameters, zigzag
 from shipcosim.turns import circle_radius, led_setpoint, steady_rate
 
 DEG = math.pi / 180
@@ -64,21 +65,31 @@ def test_a_turn_at_a_set_rate_holds_it_and_lands_on_the_setpoint(ship_fmu, any_a
 
 @pytest.fixture(scope="module")
 def kvlcc2_tuned(kvlcc2_fmu):
+    """The Nomoto fit of the full-scale tanker's 10/10 zig-zag at its service speed, the
+    service speed and the propeller speed of its self-propulsion point."""
     zz = zigzag(kvlcc2_fmu, rudder=10 * DEG, heading_change=10 * DEG, stop_time=300, parameters={"scale": 2})
     fit = fit_nomoto(zz["time"], zz["heading"], zz["rudderAngle"])
-    md = read_model_description(str(kvlcc2_fmu))
-    return fit, md
+    hull = Fmu(str(kvlcc2_fmu), instance_name="probe")
+    try:
+        hull.initialize(0.0, scale=2)
+        return fit, hull.get("serviceSpeed"), hull.get("effectivePropellerSpeed")
+    finally:
+        hull.close()
+
+
+def kvlcc2_parameters(autopilot_fmu, fit, service):
+    """Either autopilot tuned once at the tanker's service speed (PidAutopilot with
+    LadrcAutopilot's reference model for the identified hull, so both turn alike)."""
+    parameters = autopilot_parameters(fit)
+    if "Pid" in str(autopilot_fmu):
+        parameters = pid_autopilot_parameters(fit, parameters["referenceNaturalFrequency"])
+    return dict(parameters, rudderLimit=30 * DEG, nominalSpeed=service)
 
 
 @pytest.mark.parametrize("radius_nm", [1, 3])
 def test_the_radius_mode_keeps_the_radius_as_the_tanker_slows_down(kvlcc2_fmu, any_autopilot, kvlcc2_tuned, radius_nm):
-    fit, _ = kvlcc2_tuned
-    service = 15.5 * 1852 / 3600
-    if "Pid" in str(any_autopilot):
-        parameters = dict(shipGain=abs(fit.gain), shipTimeConstant=fit.time_constant, rudderDirection=fit.rudder_direction)
-    else:
-        parameters = autopilot_parameters(fit)
-    parameters.update(rudderLimit=30 * DEG, nominalSpeed=service, turnMode=MODES["radius"], turnRadius=radius_nm * NM)
+    fit, service, _ = kvlcc2_tuned
+    parameters = dict(kvlcc2_parameters(any_autopilot, fit, service), turnMode=MODES["radius"], turnRadius=radius_nm * NM)
     rate = service / (radius_nm * NM)
     total = 300 * DEG
     run = closed_loop(kvlcc2_fmu, any_autopilot, stop_time=60 + 2.5 * total / rate, step=0.1,
@@ -93,3 +104,32 @@ def test_the_radius_mode_keeps_the_radius_as_the_tanker_slows_down(kvlcc2_fmu, a
     assert run["speed"][window].min() < 0.97 * service
     radius = circle_radius(run["northPosition"][window], run["eastPosition"][window])
     assert radius == pytest.approx(radius_nm * NM, rel=0.05)
+
+
+def test_at_half_power_the_speed_input_steers_better_with_less_rudder(kvlcc2_fmu, any_autopilot, kvlcc2_tuned):
+    """The tanker at half its self-propulsion propeller speed (about 4.2 m/s), each
+    autopilot tuned once at the service speed: course keeping at Hs 5 m, then a 20 deg
+    turn, with the speed input connected and without it."""
+    fit, service, n_sp = kvlcc2_tuned
+    settle, turn_at, stop = 1200.0, 2400.0, 4200.0
+    figures = {}
+    for connected in (True, False):
+        run = closed_loop(kvlcc2_fmu, any_autopilot, stop_time=stop, step=0.1,
+                          setpoint=lambda t: (COURSE + (20 * DEG if t >= turn_at else 0.0)),
+                          ship_parameters=dict(scale=2, propellerSpeed=0.5 * n_sp, initialHeading=COURSE,
+                                               significantWaveHeight=5.0, waveSeed=3, waveSpectrum=2),
+                          autopilot_parameters=kvlcc2_parameters(any_autopilot, fit, service),
+                          connections={"speed": "shipSpeed"} if connected else None,
+                          ship_outputs=("lowFrequencyHeading", "rudderAngle", "speed"), autopilot_outputs=("rudderCommand",))
+        t = run["time"]
+        lf = COURSE + np.unwrap(run["lowFrequencyHeading"] - COURSE)
+        keep = (t >= settle) & (t < turn_at)
+        assert run["speed"][keep].mean() < 0.6 * service
+        figures[connected] = dict(lf_error=np.sqrt(np.mean((lf[keep] - COURSE) ** 2)),
+                                  travel=np.sum(np.abs(np.diff(run["rudderAngle"][keep]))),
+                                  overshoot=np.max(lf[t >= turn_at]) - (COURSE + 20 * DEG),
+                                  settled=abs(lf[-1] - (COURSE + 20 * DEG)))
+    with_input, without = figures[True], figures[False]
+    assert with_input["lf_error"] <= without["lf_error"] + 1e-3 * DEG, figures
+    assert with_input["travel"] <= without["travel"], figures
+    assert with_input["overshoot"] < 1.0 * DEG and with_input["settled"] < 0.5 * DEG, figures

@@ -89,6 +89,9 @@ mod tests {
         assert_eq!(schedule.update(7.0 * 0.996, 7.0), 1.0);
         assert_eq!(schedule.update(7.0 * 1.006, 7.0), 7.0 * 1.006 / 7.0);
         assert_eq!(schedule.update(3.5, 7.0), 0.5);
+        // The fraction is of the ratio in use, not of the nominal speed.
+        assert_eq!(schedule.update(3.5 * 1.004, 7.0), 0.5);
+        assert_eq!(schedule.update(3.5 * 0.996, 7.0), 0.5);
         assert!(schedule.is_consistent());
         assert!(!SpeedSchedule { ratio: 0.2 }.is_consistent());
         assert!(!SpeedSchedule { ratio: f64::NAN }.is_consistent());

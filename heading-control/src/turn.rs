@@ -99,20 +99,23 @@ impl TurnDesign {
 
 /// One sample of the trapezoid: the desired heading and rate one sample period `h`
 /// later, from `state`, for the setpoint `target` (continuous), at most `rate`, ramps
-/// of `acceleration` (steeper where the present rate could not brake in time). The heading moves by the mean of the two rates times h (exact for
-/// a rate that ramps linearly), and the next rate is the largest that keeps the
+/// of `acceleration` (steeper where the present rate could not brake in time). The
+/// heading moves by the mean of the two rates times h (exact for a rate that ramps
+/// linearly), and the next rate is the largest that keeps the
 /// setpoint within the braking distance v^2 / (2 a) of a ramp out, so the heading lands
 /// on the setpoint without passing it.
 pub fn profile_step(state: &ReferenceState, target: f64, rate: f64, acceleration: f64, h: f64) -> ReferenceState {
     let remaining = target - state.heading;
-    let direction = if remaining < 0.0 { -1.0 } else { 1.0 };
+    // Towards the setpoint; on it, the way the turn goes.
+    let direction = if remaining < 0.0 || (remaining == 0.0 && state.rate < 0.0) { -1.0 } else { 1.0 };
     let distance = remaining.abs();
     // The rate towards the setpoint.
     let speed = direction * state.rate;
     // A turn that already goes faster than its ramp can brake from (a setpoint moved
     // nearer, a mode changed in the turn) brakes harder, as hard as it must to stop on
-    // the setpoint, rather than pass it; at most to rest in one sample.
-    let acceleration = if speed > 0.0 && distance > 0.0 {
+    // the setpoint, rather than pass it; at most to rest in one sample (on the
+    // setpoint already: at once).
+    let acceleration = if speed > 0.0 {
         acceleration.max((speed * speed / (2.0 * distance)).min(speed / h))
     } else {
         acceleration

@@ -199,3 +199,16 @@ def autopilot_parameters(fit, convergence_time=None, turn_rudder_limit=20 * DEG,
         parameters.update(controlGain=fit.control_gain, controlBandwidth=wc, observerBandwidth=5 * wc,
                           servoRateLimit=rudder_rate, servoGain=1.0 / rudder_rate)
     return parameters
+
+
+def pid_autopilot_parameters(fit, reference_natural_frequency=None):
+    """PidAutopilot parameters for an identified hull: its design ship (shipGain = |K|,
+    shipTimeConstant = T, rudderDirection from the sign of K), the pole placement at
+    PidAutopilot's default natural frequency, and optionally the reference model's
+    natural frequency (LadrcAutopilot's from ``autopilot_parameters``, so both turn
+    alike)."""
+    parameters = {"shipGain": abs(fit.gain), "shipTimeConstant": fit.time_constant,
+                  "rudderDirection": fit.rudder_direction}
+    if reference_natural_frequency is not None:
+        parameters["referenceNaturalFrequency"] = reference_natural_frequency
+    return parameters

@@ -43,6 +43,9 @@ fn a_turn_ramps_in_holds_the_rate_ramps_out_and_lands_on_the_setpoint() {
             assert!((pair[1].rate - pair[0].rate).abs() <= a * h * (1.0 + 1e-9), "no jump in rate");
             assert!(s * pair[1].rate >= 0.0 && s * pair[1].rate <= rate * (1.0 + 1e-12), "{:?}", pair[1]);
             assert!(s * (pair[1].heading - pair[0].heading) >= 0.0 && s * (target - pair[1].heading) >= -1e-15, "never past the setpoint");
+            // The heading moves by the mean rate, the landing included (no jump).
+            let mean = (pair[0].rate + pair[1].rate) / 2.0 * h;
+            assert!((pair[1].heading - pair[0].heading - mean).abs() <= a * h * h, "{pair:?}");
         }
         // The duration: of the trapezoid, the angle at the rate plus one ramp time; of
         // a turn too short to reach the rate, the triangle of two ramps.
@@ -184,4 +187,14 @@ fn a_turn_faster_than_its_ramp_can_brake_brakes_harder_and_does_not_pass_the_set
         previous = state;
     }
     assert_eq!((state.heading, state.rate), (10.0 * DEG, 0.0));
+}
+
+#[test]
+fn a_setpoint_put_on_the_desired_heading_in_a_turn_stops_it_there() {
+    let turn = design(TurnMode::RateOfTurn, 10.0 * DEG / 60.0);
+    let shaper = SetpointShaper::new(1.0, 0.03, 0.1, Some(turn));
+    for rate in [10.0 * DEG / 60.0, -10.0 * DEG / 60.0] {
+        let state = ReferenceState { heading: 0.4, rate };
+        assert_eq!(shaper.advance(&state, 0.4, 0.0), ReferenceState::at_rest(0.4), "{rate}");
+    }
 }
