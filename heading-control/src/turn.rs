@@ -126,11 +126,10 @@ pub fn profile_step(state: &ReferenceState, target: f64, rate: f64, acceleration
     let radicand = half * half + 2.0 * acceleration * (distance - speed * h / 2.0);
     let braking = if radicand >= 0.0 { -half + radicand.sqrt() } else { f64::NEG_INFINITY };
     let next = rate.min(braking).clamp(speed - step, speed + step);
-    let moved = (speed + next.max(0.0)) / 2.0 * h;
     // The last step: the rate is down to one ramp step (so stopping is no jump beyond
-    // a ramp step) and this step reaches the setpoint; land on it at rest (what is
-    // left is below a h^2 / 2).
-    if speed.abs() <= step && moved >= distance - step * h {
+    // a ramp step) and the setpoint is within a h^2 (on the braking curve it is then
+    // within a h^2 / 2, what this step would move); land on it at rest.
+    if speed.abs() <= step && distance <= step * h {
         return ReferenceState { heading: target, rate: 0.0 };
     }
     ReferenceState { heading: state.heading + direction * (speed + next) / 2.0 * h, rate: direction * next }

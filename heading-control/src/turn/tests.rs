@@ -198,3 +198,17 @@ fn a_setpoint_put_on_the_desired_heading_in_a_turn_stops_it_there() {
         assert_eq!(shaper.advance(&state, 0.4, 0.0), ReferenceState::at_rest(0.4), "{rate}");
     }
 }
+
+#[test]
+fn a_small_setpoint_change_is_a_small_triangle_and_a_tiny_one_is_taken_at_once() {
+    let turn = design(TurnMode::RateOfTurn, 10.0 * DEG / 60.0);
+    let (h, a) = (0.1, turn.acceleration(turn.turn_rate));
+    let shaper = SetpointShaper::new(1.0, 0.03, h, Some(turn));
+    // Ten times a h^2: ramps in and out over a few samples, no jump.
+    let states = profile(&turn, 10.0 * a * h * h, 0.0, h, 1000);
+    assert!(states.len() > 5, "{}", states.len());
+    assert!(states[1].heading < a * h * h && states[1].rate > 0.0);
+    // Within a h^2: on it at once.
+    let tiny = shaper.advance(&ReferenceState::at_rest(0.0), 0.9 * a * h * h, 0.0);
+    assert_eq!(tiny, ReferenceState::at_rest(0.9 * a * h * h));
+}
