@@ -1,8 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- GyroCompass: the interface of the gyrocompass FMU. This file is the one source of
-     truth: the FMU's build script derives value references from it, the export layer
-     reads the variable table and start values from it, and build-fmu fills in the three
-     @...@ placeholders when it packages the FMU. Keep min/max on the variables (not on
+<!-- GyroCompass: the one declaration of the gyrocompass FMU's interface (see
+     model-descriptions/README.md). The build expands it, with the shared parts it
+     includes and the ModelStructure derived, into the FMI 2.0 template and from that the
+     FMI 3.0 description; the export layer reads the variable table and start values
+     from the template, and build-fmu fills in the three @...@ placeholders. Keep min/max
+     on the variables (not on
      types): the export layer enforces them. -->
 <fmiModelDescription
   fmiVersion="2.0"
@@ -73,121 +75,74 @@
        parameter; Booleans 0-1 outputs, 2 parameter; Integer 0 and Enumeration 1
        parameters (each type is a separate namespace). -->
   <ModelVariables>
-    <!-- 1 -->
     <ScalarVariable name="trueHeading" valueReference="0" causality="input" variability="continuous" description="True heading of the hull (connect a hull's heading); any turn, within a million rad">
       <Real unit="rad" displayUnit="deg" start="0" min="-1000000" max="1000000"/>
     </ScalarVariable>
-    <!-- 2 -->
     <ScalarVariable name="yawRate" valueReference="1" causality="input" variability="continuous" description="True rate of turn of the hull (connect a hull's yawRate)">
       <Real unit="rad/s" displayUnit="deg/s" start="0" min="-10" max="10"/>
     </ScalarVariable>
-    <!-- 3 -->
     <ScalarVariable name="speed" valueReference="2" causality="input" variability="continuous" description="Speed over ground along the heading, for the speed error (default 15 kn; connect Kvlcc2Ship's speed, NomotoShip has none)">
       <Real unit="m/s" displayUnit="kn" start="7.7" min="-10" max="30"/>
     </ScalarVariable>
-    <!-- 4 -->
     <ScalarVariable name="heading" valueReference="3" causality="output" variability="discrete" initial="calculated" description="Gyro heading, wrapped to [0, 2 pi) and quantized to resolution, at the last update instant">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 5 -->
     <ScalarVariable name="headingValid" valueReference="0" causality="output" variability="discrete" initial="calculated" description="False while the invalid fault is active (NMEA THS mode V), else true">
       <Boolean/>
     </ScalarVariable>
-    <!-- 6 -->
     <ScalarVariable name="rateOfTurn" valueReference="4" causality="output" variability="discrete" initial="calculated" description="Gyro rate of turn (yawRate delayed by latency, with rateNoise) at the last update instant">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- 7 -->
     <ScalarVariable name="rateOfTurnValid" valueReference="1" causality="output" variability="discrete" initial="calculated" description="False while the invalid fault is active (NMEA ROT status V), else true">
       <Boolean/>
     </ScalarVariable>
-    <!-- 8 -->
     <ScalarVariable name="headingError" valueReference="5" causality="output" variability="discrete" initial="calculated" description="heading less the trueHeading of the same update instant, as the smallest signed angle: every error and fault together">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 9 -->
     <ScalarVariable name="speedError" valueReference="6" causality="output" variability="discrete" initial="calculated" description="Uncorrected speed error delta added to the heading at the last update instant, tan(delta) = V cos C / (R Omega cos(latitude) + V sin C), R Omega = 900 kn; 0 when speedErrorCorrected">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 10 -->
     <ScalarVariable name="latitude" valueReference="10" causality="parameter" variability="fixed" description="Latitude of the ship, for the speed error (north positive; the speed error does not depend on the sign)">
       <Real unit="rad" displayUnit="deg" start="0.8726646259971648" min="-1.4835298641951802" max="1.4835298641951802"/>
     </ScalarVariable>
-    <!-- 11 -->
     <ScalarVariable name="speedErrorCorrected" valueReference="2" causality="parameter" variability="fixed" description="True: the gyro corrects its speed error (speed and latitude set in, as most do); false: the uncorrected speed error is added to the heading">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 12 -->
     <ScalarVariable name="followUpTimeConstant" valueReference="11" causality="parameter" variability="fixed" description="Time constant of the first-order follow-up lag of the heading (0 = none). Default 0.05 s: a lag of 0.5 deg at 10 deg/s, the follow-up limit of ISO 22090-1">
       <Real unit="s" start="0.05" min="0" max="10"/>
     </ScalarVariable>
-    <!-- 13 -->
     <ScalarVariable name="samplePeriod" valueReference="12" causality="parameter" variability="fixed" description="Update period of the outputs (1/updateRate; 1 to 50 Hz, default 10 Hz): updates at startTime + k samplePeriod, outputs held between them">
       <Real unit="s" start="0.1" min="0.02" max="1"/>
     </ScalarVariable>
-    <!-- 14 -->
     <ScalarVariable name="resolution" valueReference="13" causality="parameter" variability="fixed" description="Quantum of the heading output (0 = none); default 0.1 deg, the resolution of a gyro's heading sentence">
       <Real unit="rad" displayUnit="deg" start="0.0017453292519943296" min="0" max="0.017453292519943295"/>
     </ScalarVariable>
-    <!-- 15 -->
     <ScalarVariable name="latency" valueReference="14" causality="parameter" variability="fixed" description="Transmission delay: the outputs show the heading and rate of latency seconds ago (interpolated between updates; the first update's before startTime + latency)">
       <Real unit="s" start="0" min="0" max="5"/>
     </ScalarVariable>
-    <!-- 16 -->
     <ScalarVariable name="headingNoise" valueReference="15" causality="parameter" variability="fixed" description="Standard deviation of the Gaussian white noise on the heading, a new sample at every update (0 = none)">
       <Real unit="rad" displayUnit="deg" start="0" min="0" max="0.08726646259971647"/>
     </ScalarVariable>
-    <!-- 17 -->
     <ScalarVariable name="rateNoise" valueReference="16" causality="parameter" variability="fixed" description="Standard deviation of the Gaussian white noise on the rate of turn, a new sample at every update (0 = none)">
       <Real unit="rad/s" displayUnit="deg/s" start="0" min="0" max="0.017453292519943295"/>
     </ScalarVariable>
-    <!-- 18 -->
     <ScalarVariable name="seed" valueReference="0" causality="parameter" variability="fixed" description="Seed of the heading and rate noise (the noise of update k depends on the seed and k only)">
       <Integer start="1"/>
     </ScalarVariable>
-    <!-- 19 -->
     <ScalarVariable name="fault" valueReference="1" causality="parameter" variability="fixed" description="The scripted fault: none, freeze, invalid, jump or drift">
       <Enumeration declaredType="GyroFault" start="0"/>
     </ScalarVariable>
-    <!-- 20 -->
     <ScalarVariable name="faultTime" valueReference="17" causality="parameter" variability="fixed" description="Simulation time at which the fault starts: it acts from the first update at or after faultTime">
       <Real unit="s" start="100" min="-1e13" max="1e13"/>
     </ScalarVariable>
-    <!-- 21 -->
     <ScalarVariable name="faultDuration" valueReference="18" causality="parameter" variability="fixed" description="How long the fault lasts: it acts at the updates before faultTime + faultDuration; 0 = until the end of the simulation">
       <Real unit="s" start="0" min="0" max="1e13"/>
     </ScalarVariable>
-    <!-- 22 -->
     <ScalarVariable name="faultSize" valueReference="19" causality="parameter" variability="fixed" description="jump: the step added to the heading [rad]; drift: the rate at which the heading error grows [rad/s]; not used by the other faults">
       <Real start="0" min="-10" max="10"/>
     </ScalarVariable>
-    <!-- 23 -->
     <ScalarVariable name="updateRate" valueReference="20" causality="calculatedParameter" variability="fixed" initial="calculated" description="Update rate of the outputs, 1 / samplePeriod">
       <Real unit="Hz"/>
     </ScalarVariable>
   </ModelVariables>
-
-  <!-- Outputs are computed only at the update instants, inside fmi2DoStep, and held
-       between them: no output depends directly on an input (dependencies=""). The
-       initial values are computed in fmi2ExitInitializationMode from all inputs and
-       parameters, as the first update would compute them. -->
-  <ModelStructure>
-    <Outputs>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-    </Outputs>
-    <InitialUnknowns>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="23"/>
-    </InitialUnknowns>
-  </ModelStructure>
 </fmiModelDescription>

@@ -1,8 +1,11 @@
-"""The interface table in each FMU crate's README.md, generated from
-model-descriptions/<modelIdentifier>.xml, so no README can drift from the interface
-(tests/test_docs.py checks that they are current). The FMU crates are found as build-fmu
-finds them: the workspace members whose Cargo.toml has a [package.metadata.fmu] table.
+"""The interface table in each FMU crate's README.md, generated from the model
+description packaged in target/fmu/<modelIdentifier>.fmu (the declaration
+model-descriptions/<modelIdentifier>.xml expanded with the parts it includes), so no
+README can drift from the interface (tests/test_docs.py checks that they are current).
+The FMU crates are found as build-fmu finds them: the workspace members whose Cargo.toml
+has a [package.metadata.fmu] table.
 
+    cargo run --release -p build-fmu             # first, after a change of model-descriptions/
     python3 tools/interface_tables.py            # print the tables
     python3 tools/interface_tables.py --write    # rewrite them in the crates' READMEs
 """
@@ -13,6 +16,7 @@ import re
 import sys
 import tomllib
 import xml.etree.ElementTree as ET
+import zipfile
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
@@ -61,8 +65,17 @@ def _range(typed, rule):
     return text
 
 
+def model_description(model):
+    """The root element of the FMI 2.0 model description packaged in the model's FMU."""
+    fmu = ROOT / "target" / "fmu" / f"{model}.fmu"
+    if not fmu.is_file():
+        sys.exit(f"{fmu} is missing: build the FMUs first (cargo run --release -p build-fmu)")
+    with zipfile.ZipFile(fmu) as archive:
+        return ET.fromstring(archive.read("modelDescription.xml"))
+
+
 def table(model):
-    root = ET.parse(ROOT / "model-descriptions" / f"{model}.xml").getroot()
+    root = model_description(model)
     rules = _rules(root)
     rows = []
     for variable in root.iter("ScalarVariable"):

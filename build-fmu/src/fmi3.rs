@@ -110,7 +110,8 @@ mod tests {
     /// the binary compare with; no placeholder is left.
     #[test]
     fn the_token_is_the_fmi2_guid() {
-        let template = include_str!("../../model-descriptions/NomotoShip.xml");
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+        let template = &fmi2_description::declaration::template(root, "NomotoShip").unwrap();
         let xml = model_description(template).unwrap();
         let guid = fmi2_description::guid_of_template(template);
         assert!(xml.contains(&format!("instantiationToken=\"{guid}\"")));

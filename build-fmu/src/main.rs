@@ -73,9 +73,7 @@ fn run() -> Result<(), String> {
             .iter()
             .map(|platform| Ok((*platform, compile::build_shared_library(&root, crate_name, platform)?)))
             .collect::<Result<Vec<_>, String>>()?;
-        let template_path = fmi2_description::build::template_path(&root, model_identifier);
-        let template = std::fs::read_to_string(&template_path)
-            .map_err(|e| format!("cannot read {}: {e}", template_path.display()))?;
+        let template = fmi2_description::declaration::template(&root, model_identifier)?;
         let fmu_path = out_dir.join(format!("{model_identifier}.fmu"));
         let notes_path = fmu_crate.documentation_path();
         let notes = std::fs::read_to_string(&notes_path)

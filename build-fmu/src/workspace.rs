@@ -114,7 +114,7 @@ mod tests {
         assert!(!found.iter().any(|(name, _)| *name == "build-fmu" || *name == "fmi2-export"), "{found:?}");
         for c in &crates {
             assert!(c.documentation_path().is_file(), "{} has no documentation.html", c.crate_name);
-            assert!(fmi2_description::build::template_path(&root(), &c.model_identifier).is_file());
+            assert!(fmi2_description::declaration::template(&root(), &c.model_identifier).is_ok());
         }
     }
 

@@ -198,14 +198,15 @@ fn newest(path: &Path) -> Option<std::time::SystemTime> {
 }
 
 /// What the FMU of `model_identifier`, whose crate is `crate_folder`, is built from:
-/// its model description, the documentation fragment build-fmu packs, and the sources,
+/// its declaration and the shared parts, the documentation fragment build-fmu packs, and the sources,
 /// build script and manifest of its crate and of every workspace crate that crate is
 /// built from (`crates_built_from`). (Not the release library in target/: `cargo test
 /// --workspace` may relink it after build-fmu with other unified features, which would
 /// make a fresh FMU look stale.)
 fn sources(root: &Path, crate_folder: &Path, model_identifier: &str) -> Vec<PathBuf> {
     let mut sources = vec![
-        root.join("model-descriptions").join(format!("{model_identifier}.xml")),
+        fmi2_description::build::template_path(root, model_identifier),
+        fmi2_description::declaration::parts_path(root),
         crate_folder.join("documentation.html"),
     ];
     for folder in crates_built_from(root, crate_folder) {
@@ -299,7 +300,7 @@ mod tests {
         assert!(built_from("conformance").contains(&"fmu-ship".to_string()));
         // An FMU's sources: its description and documentation, and each crate's.
         let kvlcc2 = sources(&root(), &root().join("fmu-kvlcc2"), "Kvlcc2Ship");
-        for source in ["model-descriptions/Kvlcc2Ship.xml", "fmu-kvlcc2/documentation.html", "ship-waves/src", "fmi2-sys/Cargo.toml"] {
+        for source in ["model-descriptions/Kvlcc2Ship.xml", "model-descriptions/parts", "fmu-kvlcc2/documentation.html", "ship-waves/src", "fmi2-sys/Cargo.toml"] {
             assert!(kvlcc2.contains(&root().join(source)), "{source} not among {kvlcc2:?}");
         }
     }

@@ -7,10 +7,12 @@
 //! ```
 //!
 //! and its `build.rs` is `fn main() { fmi2_description::build::write_interface(); }`.
-//! That reads `model-descriptions/<model-identifier>.xml` at the workspace root, checks
-//! that its `modelIdentifier` is the declared one, and writes `$OUT_DIR/interface.rs`:
-//! `GUID`, `MODEL_IDENTIFIER`, `MODEL_DESCRIPTION` (the template text) and `pub mod vr`
-//! (one value-reference constant per variable). `build-fmu` finds the FMU crates by the
+//! That expands the declaration `model-descriptions/<model-identifier>.xml` at the
+//! workspace root with the parts it includes (see [`crate::declaration`]) into
+//! `$OUT_DIR/modelDescription.xml`, the template, checks that its `modelIdentifier` is
+//! the declared one, and writes `$OUT_DIR/interface.rs`: `GUID`, `MODEL_IDENTIFIER`,
+//! `MODEL_DESCRIPTION` (the template text) and `pub mod vr` (one value-reference
+//! constant per variable). `build-fmu` finds the FMU crates by the
 //! same table, so adding an FMU edits nothing outside its crate but the workspace members.
 
 use std::path::{Path, PathBuf};
@@ -54,12 +56,12 @@ pub fn declared_model_identifier(manifest: &str) -> Result<Option<String>, Strin
     }
 }
 
-/// `model-descriptions/<identifier>.xml` under the workspace root `root`.
+/// The declaration `model-descriptions/<identifier>.xml` under the workspace root `root`.
 pub fn template_path(root: &Path, model_identifier: &str) -> PathBuf {
     root.join("model-descriptions").join(format!("{model_identifier}.xml"))
 }
 
-/// The Rust text of `interface.rs` for the template at `path`, whose declared
+/// The Rust text of `interface.rs` for the template written at `path`, whose declared
 /// identifier is `model_identifier`.
 pub fn interface_code(path: &Path, template: &str, model_identifier: &str) -> Result<String, String> {
     let description = crate::parse(template).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -94,13 +96,15 @@ pub fn write_interface() {
         .unwrap_or_else(|e| panic!("{}: {e}", manifest_path.display()))
         .unwrap_or_else(|| panic!("{}: an FMU crate needs a {METADATA_TABLE} table", manifest_path.display()));
     let root = crate_dir.parent().expect("an FMU crate sits in the workspace root");
-    let path = template_path(root, &model_identifier);
-    println!("cargo:rerun-if-changed={}", path.display());
+    println!("cargo:rerun-if-changed={}", template_path(root, &model_identifier).display());
+    println!("cargo:rerun-if-changed={}", crate::declaration::parts_path(root).display());
     println!("cargo:rerun-if-changed={}", manifest_path.display());
-    let template =
-        std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
+    let template = crate::declaration::template(root, &model_identifier).unwrap_or_else(|e| panic!("{e}"));
+    let out_dir = PathBuf::from(std::env::var("OUT_DIR").expect("OUT_DIR"));
+    let path = out_dir.join("modelDescription.xml");
+    std::fs::write(&path, &template).unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display()));
     let code = interface_code(&path, &template, &model_identifier).unwrap_or_else(|e| panic!("{e}"));
-    let out = PathBuf::from(std::env::var("OUT_DIR").expect("OUT_DIR")).join("interface.rs");
+    let out = out_dir.join("interface.rs");
     std::fs::write(&out, code).unwrap_or_else(|e| panic!("cannot write {}: {e}", out.display()));
 }
 
@@ -162,6 +166,10 @@ mod tests {
         let code = std::fs::read_to_string(out_dir.join("interface.rs")).unwrap();
         assert!(code.contains("pub const X: u32 = 3;") && code.contains("pub struct Parameters"), "{code}");
         assert!(code.contains("pub const MODEL_IDENTIFIER: &str = \"M\";"), "{code}");
+        // The template is the declaration expanded: here its derived ModelStructure.
+        let written = std::fs::read_to_string(out_dir.join("modelDescription.xml")).unwrap();
+        assert!(written.starts_with(template.trim_end_matches("</fmiModelDescription>")), "{written}");
+        assert!(written.contains("<ModelStructure>") && code.contains("modelDescription.xml"), "{written}");
         std::fs::remove_dir_all(&root).unwrap();
     }
 }

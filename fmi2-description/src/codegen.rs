@@ -43,6 +43,21 @@ pub fn rust_constants(description: &ModelDescription, guid: &str) -> String {
         ));
     }
     out.push_str("}\n");
+    out.push_str("/// The value references of the calculated parameters, per type family.\n#[allow(dead_code)]\npub mod calculated_parameters {\n");
+    for (family, bases) in [
+        ("REAL", &[BaseType::Real][..]),
+        ("INTEGER", &[BaseType::Integer, BaseType::Enumeration][..]),
+        ("BOOLEAN", &[BaseType::Boolean][..]),
+    ] {
+        let references: Vec<String> = description
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::CalculatedParameter && bases.contains(&v.base_type))
+            .map(|v| v.value_reference.to_string())
+            .collect();
+        out.push_str(&format!("    pub const {family}: &[u32] = &[{}];\n", references.join(", ")));
+    }
+    out.push_str("}\n");
     out
 }
 

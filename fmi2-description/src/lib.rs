@@ -1,7 +1,8 @@
-//! The FMI 2.0 interface of an FMU, read from its `modelDescription.xml` template in
-//! `model-descriptions/`. That file is the one source of truth: the export layer reads
-//! the variable table from it at instantiation, each FMU crate's build script turns it
-//! into value-reference constants, and `build-fmu` fills in its placeholders.
+//! The FMI 2.0 interface of an FMU, read from its `modelDescription.xml` template, which
+//! the FMU's one declaration in `model-descriptions/` expands to ([`declaration`]: the
+//! shared parts pasted in, ModelStructure derived). The export layer reads the variable
+//! table from the template at instantiation, each FMU crate's build script writes it and
+//! turns it into value-reference constants, and `build-fmu` fills in its placeholders.
 //!
 //! The template carries three placeholders that `build-fmu` replaces when it packages
 //! the FMU: `@GUID@`, `@GENERATION_TOOL@` and `@GENERATION_DATE@`. The GUID is a hash of
@@ -10,6 +11,7 @@
 
 pub mod build;
 mod codegen;
+pub mod declaration;
 mod guid;
 mod parse;
 
@@ -378,9 +380,13 @@ mod tests {
     <ScalarVariable name="rudderCommand" valueReference="3" causality="input" variability="continuous" description="two
 lines"><Real start="0"/></ScalarVariable>
     <ScalarVariable name="waveSeed" valueReference="0" causality="parameter" variability="fixed"><Integer start="1"/></ScalarVariable>
+    <ScalarVariable name="gain" valueReference="7" causality="calculatedParameter" variability="fixed" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="stable" valueReference="2" causality="calculatedParameter" variability="fixed" initial="calculated"><Boolean/></ScalarVariable>
+    <ScalarVariable name="margin" valueReference="4" causality="calculatedParameter" variability="fixed" initial="calculated"><Real/></ScalarVariable>
   </ModelVariables>
 </fmiModelDescription>"#;
         let code = rust_constants(&parse(xml).unwrap(), "{g}");
+        assert!(code.contains("pub mod calculated_parameters {\n    pub const REAL: &[u32] = &[7, 4];\n    pub const INTEGER: &[u32] = &[];\n    pub const BOOLEAN: &[u32] = &[2];\n}\n"), "{code}");
         assert!(code.contains("pub const GUID: &str = \"{g}\";\n"), "{code}");
         assert!(code.contains("pub const MODEL_IDENTIFIER: &str = \"Ship\";\n"), "{code}");
         assert!(code.contains("pub mod vr {\n"), "{code}");

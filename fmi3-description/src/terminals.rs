@@ -73,8 +73,8 @@ mod tests {
     use super::*;
 
     fn description(name: &str) -> ModelDescription {
-        let path = format!("{}/../model-descriptions/{name}.xml", env!("CARGO_MANIFEST_DIR"));
-        fmi2_description::parse(&std::fs::read_to_string(path).unwrap()).unwrap()
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+        fmi2_description::parse(&fmi2_description::declaration::template(root, name).unwrap()).unwrap()
     }
 
     #[test]

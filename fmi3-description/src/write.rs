@@ -46,7 +46,7 @@ pub fn model_description(template_text: &str) -> Result<String, String> {
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     out.push_str(&format!(
         "<!-- {id}: the FMI 3.0 interface, written by fmi3-description from the FMI 2.0 template\n     \
-         model-descriptions/{id}.xml, the one declaration. Value references: FMI 2.0 Real vr -> vr,\n     \
+         expanded from model-descriptions/{id}.xml, the one declaration. Value references: FMI 2.0 Real vr -> vr,\n     \
          Integer and Enumeration vr -> {} + vr, Boolean vr -> {} + vr, time -> {}. -->\n",
         vr::INTEGER_BASE,
         vr::BOOLEAN_BASE,

@@ -20,10 +20,7 @@ const CONTRACT: Contract = heading_control::contract_of!(vr);
 /// with the wave filter (`CalculatedParameters::wave_loop`; all 0 with the filter off).
 fn calculated_real(c: Option<&CalculatedParameters>, value_reference: u32) -> Option<f64> {
     let Some(c) = c else {
-        let calculated = (vr::CLOSED_LOOP_BANDWIDTH..=vr::IMPLEMENTED_LARGEST_CLOSED_LOOP_POLE_REAL_PART)
-            .contains(&value_reference)
-            || (vr::WAVE_FILTER_PHASE_MARGIN..=vr::WAVE_FILTER_ANALYSIS_FREQUENCY).contains(&value_reference);
-        return calculated.then_some(0.0);
+        return crate::calculated_parameters::REAL.contains(&value_reference).then_some(0.0);
     };
     let w = &c.wave_loop.margins;
     let a = &c.analysis;

@@ -217,11 +217,11 @@ pub mod tests {
 
     /// The packaged model descriptions (one per FMU), from the templates.
     pub fn descriptions() -> Vec<ModelDescription> {
-        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().join("model-descriptions");
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
         System::model_identifiers()
             .iter()
             .map(|id| {
-                let template = std::fs::read_to_string(root.join(format!("{id}.xml"))).unwrap();
+                let template = fmi2_description::declaration::template(root, id).unwrap();
                 let mut description = fmi2_description::parse(&template).unwrap();
                 description.guid = fmi2_description::guid_of_template(&template);
                 description

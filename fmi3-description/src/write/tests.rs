@@ -1,23 +1,30 @@
 use super::*;
 
-const NOMOTO: &str = include_str!("../../../model-descriptions/NomotoShip.xml");
+fn root() -> &'static std::path::Path {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap()
+}
 
+fn template(id: &str) -> String {
+    fmi2_description::declaration::template(root(), id).unwrap()
+}
+
+/// Every FMU's FMI 2.0 template, expanded from its declaration in model-descriptions/.
 fn every_template() -> Vec<(String, String)> {
-    let folder = concat!(env!("CARGO_MANIFEST_DIR"), "/../model-descriptions");
-    let mut templates: Vec<(String, String)> = std::fs::read_dir(folder)
+    let folder = root().join("model-descriptions");
+    let mut ids: Vec<String> = std::fs::read_dir(folder)
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|x| x == "xml"))
-        .map(|p| (p.display().to_string(), std::fs::read_to_string(&p).unwrap()))
+        .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
         .collect();
-    templates.sort();
-    templates
+    ids.sort();
+    ids.into_iter().map(|id| (id.clone(), template(&id))).collect()
 }
 
 /// The header, the CoSimulation capabilities and the placeholders.
 #[test]
 fn the_header_says_fmi_3_with_the_placeholders_of_the_template() {
-    let xml = model_description(NOMOTO).unwrap();
+    let xml = model_description(&template("NomotoShip")).unwrap();
     assert!(xml.contains("fmiVersion=\"3.0\""), "{xml}");
     assert!(xml.contains("instantiationToken=\"@GUID@\""));
     assert!(xml.contains("generationTool=\"@GENERATION_TOOL@\"") && xml.contains("generationDateAndTime=\"@GENERATION_DATE@\""));
@@ -38,7 +45,7 @@ fn the_header_says_fmi_3_with_the_placeholders_of_the_template() {
 /// Typed elements, value references in the blocks of `vr`, start values as written.
 #[test]
 fn variables_are_typed_with_unique_value_references() {
-    let xml = model_description(NOMOTO).unwrap();
+    let xml = model_description(&template("NomotoShip")).unwrap();
     let line = |name: &str| {
         xml.lines().find(|l| l.contains(&format!("name=\"{name}\" "))).unwrap_or_else(|| panic!("{name}")).trim().to_string()
     };
@@ -58,7 +65,7 @@ fn variables_are_typed_with_unique_value_references() {
 /// Outputs and initial unknowns by value reference, in the order of the variables.
 #[test]
 fn the_model_structure_is_by_value_reference() {
-    let xml = model_description(NOMOTO).unwrap();
+    let xml = model_description(&template("NomotoShip")).unwrap();
     let structure = &xml[xml.find("<ModelStructure>").unwrap()..];
     assert!(structure.contains("<Output valueReference=\"1\" dependencies=\"\"/>"), "{structure}");
     assert!(structure.contains("<InitialUnknown valueReference=\"40\"/>"), "{structure}");

@@ -1,0 +1,159 @@
+use super::*;
+
+const PART: &str = r#"<Part name="Steering">
+  <UnitDefinitions>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Mode"><Enumeration><Item name="a" value="1"/><Item name="b" value="2"/></Enumeration></SimpleType>
+  </TypeDefinitions>
+  <Rules>
+    <Rule variable="limit" minExclusive="0"/>
+  </Rules>
+  <ModelVariables>
+    <ScalarVariable name="heading" description="the ship's heading" causality="input" variability="continuous"><Real unit="rad" start="0"/></ScalarVariable>
+    <ScalarVariable name="limit" causality="parameter" variability="tunable"><Real unit="rad" start="0.1"/></ScalarVariable>
+    <ScalarVariable name="mode" causality="parameter" variability="fixed"><Enumeration declaredType="Mode" start="1"/></ScalarVariable>
+    <ScalarVariable name="count" causality="output" variability="discrete" initial="exact"><Integer start="0"/></ScalarVariable>
+    <ScalarVariable name="alarm" causality="output" variability="discrete"><Boolean/></ScalarVariable>
+  </ModelVariables>
+</Part>"#;
+
+fn declaration(include: &str) -> String {
+    format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="@GUID@">
+  <CoSimulation modelIdentifier="M"/>
+  <UnitDefinitions>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+  </TypeDefinitions>
+  <Rules>
+  </Rules>
+  <ModelVariables>
+    <ScalarVariable name="gain" valueReference="0" causality="parameter" variability="tunable"><Real start="1"/></ScalarVariable>
+    {include}
+    <ScalarVariable name="rudder" valueReference="1" causality="output" variability="continuous"><Real unit="rad"/></ScalarVariable>
+    <ScalarVariable name="k" valueReference="9" causality="calculatedParameter" variability="fixed"><Real/></ScalarVariable>
+  </ModelVariables>
+</fmiModelDescription>
+"#
+    )
+}
+
+fn parts(name: &str) -> Result<String, String> {
+    match name {
+        "Steering" => Ok(PART.to_string()),
+        _ => Err(format!("no part {name}")),
+    }
+}
+
+const INCLUDE: &str = r#"<Include part="Steering" firstReal="10" firstInteger="4" firstBoolean="7"/>"#;
+
+#[test]
+fn an_include_is_the_parts_variables_numbered_per_family_in_place() {
+    let template = expand(&declaration(INCLUDE), &parts).unwrap();
+    let description = crate::parse(&template).unwrap();
+    let table: Vec<(&str, u32)> =
+        description.variables.iter().map(|v| (v.name.as_str(), v.value_reference)).collect();
+    assert_eq!(
+        table,
+        [("gain", 0), ("heading", 10), ("limit", 11), ("mode", 4), ("count", 5), ("alarm", 7), ("rudder", 1), ("k", 9)]
+    );
+    assert_eq!(description.variables[1].description, "the ship's heading");
+    // Pasted at the include's indentation, one per line.
+    assert!(template.contains("\n    <ScalarVariable name=\"limit\" valueReference=\"11\""), "{template}");
+}
+
+#[test]
+fn the_parts_units_types_and_rules_join_the_declarations() {
+    let template = expand(&declaration(INCLUDE), &parts).unwrap();
+    let units = section(&template, "UnitDefinitions").unwrap();
+    assert!(units.contains("<Unit name=\"m\">") && units.contains("<Unit name=\"rad\">"), "{units}");
+    assert!(section(&template, "TypeDefinitions").unwrap().contains("<SimpleType name=\"Mode\">"));
+    assert!(template.contains("  <Rules>\n    <Rule variable=\"limit\" minExclusive=\"0\"/>\n  </Rules>"), "{template}");
+    // A unit the declaration has already, written the same, is kept once.
+    let with_rad = declaration(INCLUDE).replace(
+        "<Unit name=\"m\"><BaseUnit m=\"1\"/></Unit>",
+        "<Unit name=\"rad\"><BaseUnit rad=\"1\"/>\n      <DisplayUnit name=\"deg\" factor=\"57.29577951308232\"/></Unit>",
+    );
+    let template = expand(&with_rad, &parts).unwrap();
+    assert_eq!(template.matches("<Unit name=\"rad\">").count(), 1, "{template}");
+}
+
+#[test]
+fn a_unit_of_the_same_name_written_otherwise_is_an_error() {
+    let clash = declaration(INCLUDE)
+        .replace("<Unit name=\"m\"><BaseUnit m=\"1\"/></Unit>", "<Unit name=\"rad\"><BaseUnit rad=\"2\"/></Unit>");
+    let error = expand(&clash, &parts).unwrap_err();
+    assert!(error.contains("Steering") && error.contains("name=\"rad\"") && error.contains("differs"), "{error}");
+    let no_rules = declaration(INCLUDE).replace("  <Rules>\n  </Rules>\n", "");
+    let error = expand(&no_rules, &parts).unwrap_err();
+    assert!(error.contains("<Rules>"), "{error}");
+}
+
+#[test]
+fn an_override_gives_the_variable_this_fmus_description() {
+    let include = r#"<Include part="Steering" firstReal="10" firstInteger="4" firstBoolean="7">
+      <Override variable="heading" description="heading &amp; more"/>
+      <Override variable="limit" description="the limit" start="0.25"/>
+    </Include>"#;
+    let description = crate::parse(&expand(&declaration(include), &parts).unwrap()).unwrap();
+    assert_eq!(description.variables[1].description, "heading & more");
+    assert_eq!(description.variables[1].start, Some(crate::StartValue::Real(0.0)));
+    assert_eq!(description.variables[2].description, "the limit");
+    assert_eq!(description.variables[2].start, Some(crate::StartValue::Real(0.25)));
+    let empty = include.replace(" description=\"the limit\" start=\"0.25\"", "");
+    let error = expand(&declaration(&empty), &parts).unwrap_err();
+    assert!(error.contains("neither"), "{error}");
+    let unknown = include.replace("variable=\"limit\"", "variable=\"limits\"");
+    let error = expand(&declaration(&unknown), &parts).unwrap_err();
+    assert!(error.contains("limits") && error.contains("no such variable"), "{error}");
+}
+
+#[test]
+fn the_model_structure_is_derived_from_causality_and_initial() {
+    let template = expand(&declaration(INCLUDE), &parts).unwrap();
+    let structure = section(&template, "ModelStructure").unwrap();
+    // Outputs: count (5th), alarm (6th), rudder (7th); initial unknowns: alarm, rudder
+    // (count is exact) and the calculated parameter k (8th).
+    let outputs = section(structure, "Outputs").unwrap();
+    let initial = section(structure, "InitialUnknowns").unwrap();
+    let indices = |text: &str| -> Vec<String> {
+        elements(text, "Unknown").unwrap().into_iter().map(|e| attribute(e, "index").unwrap()).collect()
+    };
+    assert_eq!(indices(outputs), ["5", "6", "7"]);
+    assert_eq!(indices(initial), ["6", "7", "8"]);
+    assert_eq!(outputs.matches("dependencies=\"\"").count(), 3);
+    assert!(template.trim_end().ends_with("</ModelStructure>\n</fmiModelDescription>"), "{template}");
+}
+
+#[test]
+fn what_can_be_derived_is_not_written() {
+    let written = declaration(INCLUDE).replace("</ModelVariables>", "</ModelVariables>\n  <ModelStructure/>");
+    assert!(expand(&written, &parts).unwrap_err().contains("ModelStructure"));
+    let numbered = PART.replace("name=\"limit\"", "name=\"limit\" valueReference=\"3\"");
+    let error = expand(&declaration(INCLUDE), &|_| Ok(numbered.clone())).unwrap_err();
+    assert!(error.contains("limit") && error.contains("valueReference"), "{error}");
+    let no_boolean = INCLUDE.replace(" firstBoolean=\"7\"", "");
+    let error = expand(&declaration(&no_boolean), &parts).unwrap_err();
+    assert!(error.contains("alarm") && error.contains("firstBoolean"), "{error}");
+    let error = expand(&declaration(&INCLUDE.replace("Steering", "Other")), &parts).unwrap_err();
+    assert!(error.contains("no part Other"), "{error}");
+}
+
+#[test]
+fn value_references_that_collide_after_the_include_are_refused() {
+    let colliding = INCLUDE.replace("firstReal=\"10\"", "firstReal=\"0\"");
+    assert!(expand(&declaration(&colliding), &parts).is_err());
+}
+
+#[test]
+fn a_declaration_without_includes_gets_its_model_structure_only() {
+    let plain = declaration("");
+    let template = expand(&plain, &parts).unwrap();
+    let (before, structure) = template.split_at(template.find("  <!-- Derived").unwrap());
+    assert_eq!(before, &plain[..plain.rfind("</fmiModelDescription>").unwrap()]);
+    assert!(structure.contains("<Unknown index=\"2\" dependencies=\"\"/>"), "{structure}");
+}
