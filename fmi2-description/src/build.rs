@@ -56,6 +56,24 @@ pub fn declared_model_identifier(manifest: &str) -> Result<Option<String>, Strin
     }
 }
 
+/// The `inputs = "path::To::Inputs"` line of the `[package.metadata.fmu]` table: a struct
+/// with the inputs' fields that the model keeps (one it shares with other FMUs), used by
+/// the generated binding instead of a struct of its own. `None` without that line.
+pub fn declared_shared_inputs(manifest: &str) -> Option<String> {
+    let mut in_table = false;
+    for line in manifest.lines().map(str::trim) {
+        if line.starts_with('[') {
+            in_table = line == METADATA_TABLE;
+            continue;
+        }
+        let Some((key, value)) = line.split_once('=').filter(|_| in_table) else { continue };
+        if key.trim() == "inputs" {
+            return value.trim().strip_prefix('"').and_then(|v| v.strip_suffix('"')).map(str::to_string);
+        }
+    }
+    None
+}
+
 /// The declaration `model-descriptions/<identifier>.xml` under the workspace root `root`.
 pub fn template_path(root: &Path, model_identifier: &str) -> PathBuf {
     root.join("model-descriptions").join(format!("{model_identifier}.xml"))
@@ -63,7 +81,12 @@ pub fn template_path(root: &Path, model_identifier: &str) -> PathBuf {
 
 /// The Rust text of `interface.rs` for the template written at `path`, whose declared
 /// identifier is `model_identifier`.
-pub fn interface_code(path: &Path, template: &str, model_identifier: &str) -> Result<String, String> {
+pub fn interface_code(
+    path: &Path,
+    template: &str,
+    model_identifier: &str,
+    shared_inputs: Option<&str>,
+) -> Result<String, String> {
     let description = crate::parse(template).map_err(|e| format!("{}: {e}", path.display()))?;
     if description.model_identifier != model_identifier {
         return Err(format!(
@@ -76,6 +99,9 @@ pub fn interface_code(path: &Path, template: &str, model_identifier: &str) -> Re
     let mut code = crate::rust_constants(&description, &guid);
     code.push_str("/// The parameters of the model description as a typed struct (see\n/// `fmi2_description::rust_parameters`); a model that keeps its own uses none of it.\n#[allow(dead_code)]\npub mod parameters {\n");
     code.push_str(&crate::rust_parameters(&description));
+    code.push_str("}\n");
+    code.push_str("/// The model's FMI variables as typed structs and enums, and the get/set dispatch by\n/// value reference over them (see `fmi2_description::rust_binding`).\n#[allow(dead_code)]\npub mod binding {\n");
+    code.push_str(&crate::rust_binding(&description, shared_inputs));
     code.push_str("}\n");
     code.push_str(&format!(
         "/// The model description template, `{}`.\npub const MODEL_DESCRIPTION: &str = include_str!({:?});\n",
@@ -103,7 +129,8 @@ pub fn write_interface() {
     let out_dir = PathBuf::from(std::env::var("OUT_DIR").expect("OUT_DIR"));
     let path = out_dir.join("modelDescription.xml");
     std::fs::write(&path, &template).unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display()));
-    let code = interface_code(&path, &template, &model_identifier).unwrap_or_else(|e| panic!("{e}"));
+    let shared_inputs = declared_shared_inputs(&manifest);
+    let code = interface_code(&path, &template, &model_identifier, shared_inputs.as_deref()).unwrap_or_else(|e| panic!("{e}"));
     let out = out_dir.join("interface.rs");
     std::fs::write(&out, code).unwrap_or_else(|e| panic!("cannot write {}: {e}", out.display()));
 }
@@ -117,6 +144,9 @@ mod tests {
         let manifest = "[package]\nname = \"x\"\nmodel-identifier = \"Wrong\"\n\n[package.metadata.fmu]\n# the FMU\nmodel-identifier = \"NomotoShip\"\n\n[dependencies]\nmodel-identifier = \"AlsoWrong\"\n";
         assert_eq!(declared_model_identifier(manifest).unwrap().as_deref(), Some("NomotoShip"));
         assert_eq!(declared_model_identifier("[package]\nname = \"x\"\n").unwrap(), None);
+        assert_eq!(declared_shared_inputs(manifest), None);
+        let shared = "[package]\ninputs = \"no\"\n[package.metadata.fmu]\nmodel-identifier = \"A\"\ninputs = \"hc::signals::Inputs\"\n";
+        assert_eq!(declared_shared_inputs(shared).as_deref(), Some("hc::signals::Inputs"));
     }
 
     #[test]
@@ -139,11 +169,11 @@ mod tests {
   <ModelStructure><Outputs><Unknown index="1"/></Outputs></ModelStructure>
 </fmiModelDescription>"#;
         let path = Path::new("/w/model-descriptions/M.xml");
-        let code = interface_code(path, template, "M").unwrap();
+        let code = interface_code(path, template, "M", None).unwrap();
         assert!(code.contains("pub const SPEED_OVER_GROUND: u32 = 7;"), "{code}");
         assert!(code.contains("include_str!(\"/w/model-descriptions/M.xml\")"), "{code}");
         assert!(code.contains(&format!("pub const GUID: &str = {:?};", crate::guid_of_template(template))));
-        let error = interface_code(path, template, "N").unwrap_err();
+        let error = interface_code(path, template, "N", None).unwrap_err();
         assert!(error.contains("\"M\"") && error.contains("\"N\""), "{error}");
     }
 

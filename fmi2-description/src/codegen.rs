@@ -43,21 +43,6 @@ pub fn rust_constants(description: &ModelDescription, guid: &str) -> String {
         ));
     }
     out.push_str("}\n");
-    out.push_str("/// The value references of the calculated parameters, per type family.\n#[allow(dead_code)]\npub mod calculated_parameters {\n");
-    for (family, bases) in [
-        ("REAL", &[BaseType::Real][..]),
-        ("INTEGER", &[BaseType::Integer, BaseType::Enumeration][..]),
-        ("BOOLEAN", &[BaseType::Boolean][..]),
-    ] {
-        let references: Vec<String> = description
-            .variables
-            .iter()
-            .filter(|v| v.causality == Causality::CalculatedParameter && bases.contains(&v.base_type))
-            .map(|v| v.value_reference.to_string())
-            .collect();
-        out.push_str(&format!("    pub const {family}: &[u32] = &[{}];\n", references.join(", ")));
-    }
-    out.push_str("}\n");
     out
 }
 
@@ -82,6 +67,21 @@ fn literal(start: &StartValue) -> String {
         StartValue::Boolean(b) => format!("{b}"),
         StartValue::String(s) => format!("{s:?}"),
     }
+}
+
+/// The `Bounds` of a variable as a Rust expression; `path` is how the code names the
+/// module of `Bounds` and `Rule` (`""` where they are imported).
+pub(crate) fn bounds_literal(v: &crate::Variable, path: &str) -> String {
+    let r = v.rule;
+    format!(
+        "{path}Bounds {{ min: {}, max: {}, rule: {path}Rule {{ min_exclusive: {}, max_exclusive: {}, excluded: {} }}, unit: {} }}",
+        option_f64(v.min),
+        option_f64(v.max),
+        r.min_exclusive,
+        r.max_exclusive,
+        option_f64(r.excluded),
+        v.unit.as_ref().map_or("None".into(), |u| format!("Some({u:?})")),
+    )
 }
 
 fn option_f64(x: Option<f64>) -> String {
@@ -206,17 +206,7 @@ pub fn rust_parameters(description: &ModelDescription) -> String {
         if v.base_type == BaseType::Boolean {
             continue;
         }
-        let r = v.rule;
-        out.push_str(&format!(
-            "    pub const {}: Bounds<'static> = Bounds {{ min: {}, max: {}, rule: Rule {{ min_exclusive: {}, max_exclusive: {}, excluded: {} }}, unit: {} }};\n",
-            constant_name(&v.name),
-            option_f64(v.min),
-            option_f64(v.max),
-            r.min_exclusive,
-            r.max_exclusive,
-            option_f64(r.excluded),
-            v.unit.as_ref().map_or("None".into(), |u| format!("Some({u:?})")),
-        ));
+        out.push_str(&format!("    pub const {}: Bounds<'static> = {};\n", constant_name(&v.name), bounds_literal(v, "")));
     }
     out.push_str("}\n");
     out

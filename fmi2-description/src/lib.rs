@@ -9,12 +9,14 @@
 //! the template text, so the binary and the packaged XML always agree, and any change
 //! of the interface gives a new GUID.
 
+mod binding;
 pub mod build;
 mod codegen;
 pub mod declaration;
 mod guid;
 mod parse;
 
+pub use binding::rust_binding;
 pub use codegen::{rust_constants, rust_parameters};
 pub use guid::{fnv1a, guid_of_template, FNV_OFFSET_BASIS};
 pub use parse::{parse, ParseError};
@@ -82,6 +84,8 @@ pub struct Variable {
     pub max: Option<f64>,
     /// For an enumeration: the allowed item values.
     pub enumeration_items: Vec<(String, i32)>,
+    /// The `declaredType` of the type element (an enumeration's SimpleType).
+    pub declared_type: Option<String>,
     pub unit: Option<String>,
     pub display_unit: Option<String>,
     /// What the XML attributes cannot say, from
@@ -386,7 +390,6 @@ lines"><Real start="0"/></ScalarVariable>
   </ModelVariables>
 </fmiModelDescription>"#;
         let code = rust_constants(&parse(xml).unwrap(), "{g}");
-        assert!(code.contains("pub mod calculated_parameters {\n    pub const REAL: &[u32] = &[7, 4];\n    pub const INTEGER: &[u32] = &[];\n    pub const BOOLEAN: &[u32] = &[2];\n}\n"), "{code}");
         assert!(code.contains("pub const GUID: &str = \"{g}\";\n"), "{code}");
         assert!(code.contains("pub const MODEL_IDENTIFIER: &str = \"Ship\";\n"), "{code}");
         assert!(code.contains("pub mod vr {\n"), "{code}");

@@ -286,9 +286,10 @@ fn build_variable(
     let mut min = type_attrs.get("min").map(|t| parse_f64(t, &what("min"))).transpose()?;
     let mut max = type_attrs.get("max").map(|t| parse_f64(t, &what("max"))).transpose()?;
     let mut enumeration_items = Vec::new();
+    let declared_type = type_attrs.get("declaredType").cloned();
     if base_type == BaseType::Enumeration {
-        let type_name = type_attrs
-            .get("declaredType")
+        let type_name = declared_type
+            .as_ref()
             .ok_or_else(|| ParseError(format!("{name}: enumeration without declaredType")))?;
         enumeration_items = enumerations
             .get(type_name)
@@ -311,6 +312,7 @@ fn build_variable(
         min,
         max,
         enumeration_items,
+        declared_type,
         unit: type_attrs.get("unit").cloned(),
         display_unit: type_attrs.get("displayUnit").cloned(),
         rule: Rule::default(),

@@ -117,6 +117,34 @@ pub fn not_settable(value_reference: u32, known: bool) -> String {
     }
 }
 
+/// The getters and setters of an `impl Model` from the generated binding of the model
+/// description (`fmi2_description::rust_binding`), whose `Variables` the model
+/// implements: `fmi2_export::variables_from!(crate::binding);` inside the impl. The
+/// model's FMI face is then its lifecycle only.
+#[macro_export]
+macro_rules! variables_from {
+    ($($binding:ident)::+) => {
+        fn get_real(&self, value_reference: u32) -> Option<f64> {
+            $($binding)::+::get_real(self, value_reference)
+        }
+        fn get_integer(&self, value_reference: u32) -> Option<i32> {
+            $($binding)::+::get_integer(self, value_reference)
+        }
+        fn get_boolean(&self, value_reference: u32) -> Option<bool> {
+            $($binding)::+::get_boolean(self, value_reference)
+        }
+        fn set_real(&mut self, value_reference: u32, value: f64) -> Result<(), String> {
+            $($binding)::+::set_real(self, value_reference, value)
+        }
+        fn set_integer(&mut self, value_reference: u32, value: i32) -> Result<(), String> {
+            $($binding)::+::set_integer(self, value_reference, value)
+        }
+        fn set_boolean(&mut self, value_reference: u32, value: bool) -> Result<(), String> {
+            $($binding)::+::set_boolean(self, value_reference, value)
+        }
+    };
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

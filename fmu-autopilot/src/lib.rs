@@ -20,7 +20,7 @@
 mod interface {
     include!(concat!(env!("OUT_DIR"), "/interface.rs"));
 }
-pub use interface::{calculated_parameters, vr};
+pub use interface::{binding, vr};
 pub use interface::{GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
 
 // Shared with PidAutopilot (crate heading-control); re-exported under their old paths.

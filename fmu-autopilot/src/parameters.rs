@@ -20,15 +20,10 @@ pub const TUNED_PARAMETERS: [&str; 5] = [
 ];
 
 /// The steering modes of the wave-filtering autopilot (the `SteeringMode` items of the
-/// XML): a lower LF observer bandwidth behind the wave filter asks for less rudder in
-/// waves and holds the course less tightly. The calm-water turn is set by the reference
-/// model and feed-forward.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SteeringMode {
-    Economy = 1,
-    Normal = 2,
-    Precise = 3,
-}
+/// XML, generated from it): a lower LF observer bandwidth behind the wave filter asks
+/// for less rudder in waves and holds the course less tightly. The calm-water turn is set
+/// by the reference model and feed-forward.
+pub use crate::binding::SteeringMode;
 
 impl SteeringMode {
     /// The LF observer bandwidth wo of the wave observer [rad/s]: chosen on the
@@ -72,11 +67,7 @@ impl Parameters {
     /// steeringMode as a mode. The XML's items are 1..3 (its min and max), which
     /// `validate` and the export layer keep; any other value counts as normal.
     pub fn mode(&self) -> SteeringMode {
-        match self.steering_mode {
-            1 => SteeringMode::Economy,
-            3 => SteeringMode::Precise,
-            _ => SteeringMode::Normal,
-        }
+        SteeringMode::from_item(self.steering_mode).unwrap_or(SteeringMode::Normal)
     }
 }
 

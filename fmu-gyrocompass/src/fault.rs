@@ -4,34 +4,14 @@
 use crate::Parameters;
 use heading_control::clock::TOLERANCE;
 
-/// The items of the `GyroFault` enumeration of GyroCompass.xml.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Fault {
-    None,
-    /// heading and rateOfTurn held, flags valid.
-    Freeze,
-    /// headingValid and rateOfTurnValid false, heading and rateOfTurn held.
-    Invalid,
-    /// heading plus faultSize [rad].
-    Jump,
-    /// heading plus faultSize [rad/s] times the time since faultTime.
-    Drift,
-}
+/// The items of the `GyroFault` enumeration of GyroCompass.xml, generated from it:
+/// `None`; `Freeze` (heading and rateOfTurn held, flags valid); `Invalid`
+/// (headingValid and rateOfTurnValid false, heading and rateOfTurn held); `Jump`
+/// (heading plus faultSize [rad]); `Drift` (heading plus faultSize [rad/s] times the
+/// time since faultTime).
+pub use crate::binding::GyroFault as Fault;
 
 impl Fault {
-    /// The fault of the `fault` item value; `None` for a value that is no item (the
-    /// export layer refuses those).
-    pub fn from_item(value: i32) -> Option<Fault> {
-        Some(match value {
-            0 => Fault::None,
-            1 => Fault::Freeze,
-            2 => Fault::Invalid,
-            3 => Fault::Jump,
-            4 => Fault::Drift,
-            _ => return None,
-        })
-    }
-
     /// The fault of the parameters.
     pub fn of(parameters: &Parameters) -> Result<Fault, String> {
         Fault::from_item(parameters.fault).ok_or_else(|| format!("fault: {} is no item of GyroFault", parameters.fault))

@@ -25,43 +25,14 @@ mod restored;
 #[cfg(test)]
 mod tests;
 
-/// The inputs, as the master set them last.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Inputs {
-    /// `trueHeading` [rad], any range.
-    pub true_heading: f64,
-    /// `yawRate` [rad/s].
-    pub yaw_rate: f64,
-    /// `speed` [m/s].
-    pub speed: f64,
-}
+/// The inputs, as the master set them last, and the outputs of the last update: the
+/// structs generated from GyroCompass.xml (`heading` in [0, 2 pi), `headingError` the
+/// heading less the true heading of the same update, in [-pi, pi)).
+pub use crate::binding::{Inputs, Outputs};
 
-impl Default for Inputs {
-    /// The start values of GyroCompass.xml.
-    fn default() -> Self {
-        Self { true_heading: 0.0, yaw_rate: 0.0, speed: 7.7 }
-    }
-}
-
-/// The outputs of the last update.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Outputs {
-    /// `heading` [rad], in [0, 2 pi).
-    pub heading: f64,
-    pub heading_valid: bool,
-    /// `rateOfTurn` [rad/s].
-    pub rate_of_turn: f64,
-    pub rate_of_turn_valid: bool,
-    /// `headingError` [rad]: heading less the true heading of the same update, in [-pi, pi).
-    pub heading_error: f64,
-    /// `speedError` [rad].
-    pub speed_error: f64,
-}
-
-impl Default for Outputs {
-    fn default() -> Self {
-        Self { heading: 0.0, heading_valid: true, rate_of_turn: 0.0, rate_of_turn_valid: true, heading_error: 0.0, speed_error: 0.0 }
-    }
+/// The outputs before the first update: zero, both flags valid.
+pub(crate) fn outputs_before_initialization() -> Outputs {
+    Outputs { heading_valid: true, rate_of_turn_valid: true, ..Outputs::default() }
 }
 
 /// What an initialized gyro keeps between updates.
@@ -96,7 +67,7 @@ impl GyroCompass {
     }
 
     pub fn with_parameters(parameters: Parameters) -> Self {
-        Self { parameters, inputs: Inputs::default(), outputs: Outputs::default(), run: None }
+        Self { parameters, inputs: Inputs::default(), outputs: outputs_before_initialization(), run: None }
     }
 
     pub fn parameters(&self) -> &Parameters {

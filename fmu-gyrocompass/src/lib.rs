@@ -39,7 +39,7 @@ pub mod gyro;
 pub use fault::Fault;
 pub use gyro::{GyroCompass, Inputs, Outputs};
 pub use interface::parameters::Parameters;
-pub use interface::{vr, GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
+pub use interface::{binding, vr, GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
 
 // The FMI 2.0 Co-Simulation C API of GyroCompass.
 fmi2_export::export_fmi2!(crate::GyroCompass);

@@ -1,12 +1,47 @@
-//! The ship behind the export layer's [`Model`] trait: the input, the outputs and the
-//! calculated parameters of Kvlcc2Ship.xml matched to the ship, every parameter
-//! delegated to the generated struct (`Parameters::get_real`, `set_real`, ...), which
-//! keeps the XML's rules. Real and Integer value references are separate namespaces.
+//! The ship behind the export layer's [`Model`] trait: its variables through the binding
+//! generated from Kvlcc2Ship.xml (the `Variables` below hands it the input, the outputs,
+//! the parameters and the calculated ones; the generated `Parameters` keeps the XML's
+//! rules), and the ship's lifecycle.
 
-use crate::parameters::check_real;
+use crate::binding::{CalculatedParameters, Inputs, Outputs, Variables};
+use crate::parameters::Parameters;
 use crate::ship::Kvlcc2Ship;
-use crate::vr;
-use fmi2_export::model::{not_settable, BaseType, Model, Restored};
+use fmi2_export::model::{BaseType, Model, Restored};
+
+impl Variables for Kvlcc2Ship {
+    fn fmi_inputs(&self) -> &Inputs {
+        &self.inputs
+    }
+
+    fn fmi_inputs_mut(&mut self) -> &mut Inputs {
+        &mut self.inputs
+    }
+
+    fn fmi_outputs(&self) -> Outputs {
+        crate::binding::outputs_from_methods!(self)
+    }
+
+    fn fmi_parameters(&self) -> &Parameters {
+        self.parameters()
+    }
+
+    fn fmi_set_parameters(&mut self, parameters: Parameters) -> Result<(), String> {
+        self.set_parameters(parameters)
+    }
+
+    fn fmi_calculated_parameters(&self) -> CalculatedParameters {
+        let c = self.calculated();
+        CalculatedParameters {
+            ship_length: c.length,
+            service_speed: c.service_speed,
+            effective_propeller_speed: c.propeller_speed,
+            effective_rudder_rate_limit: c.rudder_rate_limit,
+            effective_steering_time_constant: c.steering_time_constant,
+            wave_peak_frequency: c.waves.peak_frequency,
+            wave_gain: c.waves.gain,
+        }
+    }
+}
 
 impl Model for Kvlcc2Ship {
     const MODEL_DESCRIPTION: &'static str = crate::MODEL_DESCRIPTION;
@@ -15,53 +50,7 @@ impl Model for Kvlcc2Ship {
         Kvlcc2Ship::new()
     }
 
-    fn get_real(&self, value_reference: u32) -> Option<f64> {
-        let c = self.calculated();
-        Some(match value_reference {
-            vr::RUDDER_COMMAND => self.rudder_command(),
-            vr::HEADING => self.heading(),
-            vr::YAW_RATE => self.yaw_rate(),
-            vr::RUDDER_ANGLE => self.rudder_angle(),
-            vr::LOW_FREQUENCY_HEADING => self.low_frequency_heading(),
-            vr::WAVE_HEADING => self.wave_heading(),
-            vr::WAVE_YAW_ACCELERATION => self.wave_yaw_acceleration(),
-            vr::LOW_FREQUENCY_YAW_RATE => self.low_frequency_yaw_rate(),
-            vr::WAVE_ELEVATION_RESPONSE => self.wave_elevation_response(),
-            vr::PEAK_ENCOUNTER_FREQUENCY => self.peak_encounter_frequency(),
-            vr::SURGE_VELOCITY => self.surge_velocity(),
-            vr::SWAY_VELOCITY => self.sway_velocity(),
-            vr::SPEED => self.speed(),
-            vr::DRIFT_ANGLE => self.drift_angle(),
-            vr::NORTH_POSITION => self.north_position(),
-            vr::EAST_POSITION => self.east_position(),
-            vr::CONTINUOUS_HEADING => self.continuous_heading(),
-            vr::SHIP_LENGTH => c.length,
-            vr::SERVICE_SPEED => c.service_speed,
-            vr::EFFECTIVE_PROPELLER_SPEED => c.propeller_speed,
-            vr::EFFECTIVE_RUDDER_RATE_LIMIT => c.rudder_rate_limit,
-            vr::EFFECTIVE_STEERING_TIME_CONSTANT => c.steering_time_constant,
-            vr::WAVE_PEAK_FREQUENCY => c.waves.peak_frequency,
-            vr::WAVE_GAIN => c.waves.gain,
-            other => return self.parameters().get_real(other),
-        })
-    }
-
-    fn get_integer(&self, value_reference: u32) -> Option<i32> {
-        self.parameters().get_integer(value_reference)
-    }
-
-    fn set_real(&mut self, value_reference: u32, value: f64) -> Result<(), String> {
-        if value_reference == vr::RUDDER_COMMAND {
-            return check_real(value_reference, value).map(|()| self.set_rudder_command(value));
-        }
-        self.set_parameter(|p| p.set_real(value_reference, value))
-            .unwrap_or_else(|| Err(not_settable(value_reference, self.get_real(value_reference).is_some())))
-    }
-
-    fn set_integer(&mut self, value_reference: u32, value: i32) -> Result<(), String> {
-        self.set_parameter(|p| p.set_integer(value_reference, value))
-            .unwrap_or_else(|| Err(not_settable(value_reference, false)))
-    }
+    fmi2_export::variables_from!(crate::binding);
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         Kvlcc2Ship::initialize(self, start_time)
@@ -90,6 +79,7 @@ impl Model for Kvlcc2Ship {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::vr;
     use fmi2_export::testing;
 
     #[test]

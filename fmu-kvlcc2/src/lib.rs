@@ -43,7 +43,7 @@ pub mod steering;
 #[cfg(test)]
 mod tests;
 
-pub use interface::{vr, GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
+pub use interface::{binding, vr, GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
 pub use parameters::{CalculatedParameters, Parameters};
 pub use ship::Kvlcc2Ship;
 

@@ -4,10 +4,13 @@
 //! sqrt(lambda), speeds by sqrt(lambda), so the non-dimensional MMG model and every
 //! manoeuvre measured in ship lengths and degrees are the same at both scales.
 
-/// `scale` = model7m: the 7 m model of the free-running tests.
-pub const MODEL_7M: i32 = 1;
+use crate::binding::Scale;
+
+/// `scale` = model7m: the 7 m model of the free-running tests (the item value of the
+/// XML's `Scale`, through its generated enum).
+pub const MODEL_7M: i32 = Scale::Model7m as i32;
 /// `scale` = fullScale: the 320 m ship, Froude-scaled from the model.
-pub const FULL_SCALE: i32 = 2;
+pub const FULL_SCALE: i32 = Scale::FullScale as i32;
 
 /// Length between perpendiculars of the full-scale ship [m].
 pub const FULL_SCALE_LENGTH: f64 = 320.0;

@@ -13,6 +13,7 @@
 //! cell, cells counted as an integer, any communication step integrated segment by
 //! segment without crossing a cell boundary.
 
+use crate::binding::Inputs;
 use crate::motion::{along_wave_speed, MotionState};
 use crate::parameters::{self, CalculatedParameters, Parameters};
 use serde::{Deserialize, Serialize};
@@ -37,7 +38,8 @@ mod tests;
 pub struct Kvlcc2Ship {
     pub(crate) parameters: Parameters,
     pub(crate) calculated: CalculatedParameters,
-    rudder_command: f64,
+    /// The input, `rudderCommand` [rad]; held over each step.
+    pub(crate) inputs: Inputs,
     pub(crate) state: MotionState,
     /// The sea and the clock (serialized in line with the fields above).
     #[serde(flatten)]
@@ -63,7 +65,7 @@ impl Kvlcc2Ship {
         let mut ship = Self {
             parameters,
             calculated,
-            rudder_command: 0.0,
+            inputs: Inputs::default(),
             state: MotionState::default(),
             seaway,
         };
@@ -139,11 +141,11 @@ impl Kvlcc2Ship {
     /// The commanded rudder angle [rad]; positive turns to increasing heading
     /// (starboard), the sign of the MMG paper's delta.
     pub fn set_rudder_command(&mut self, rudder_command: f64) {
-        self.rudder_command = rudder_command;
+        self.inputs.rudder_command = rudder_command;
     }
 
     pub fn rudder_command(&self) -> f64 {
-        self.rudder_command
+        self.inputs.rudder_command
     }
 
     pub fn check_step(&self, step_size: f64) -> Result<(), String> {
@@ -157,7 +159,7 @@ impl Kvlcc2Ship {
     pub fn step(&mut self, step_size: f64) -> Result<(), String> {
         let model = parameters::model(&self.parameters, &self.calculated);
         let dt = self.parameters.internal_step_size;
-        self.seaway.step(&model, &mut self.state, self.rudder_command, step_size, dt)
+        self.seaway.step(&model, &mut self.state, self.inputs.rudder_command, step_size, dt)
     }
 
     /// The ship's velocity along the waves' direction chi at its heading psi.

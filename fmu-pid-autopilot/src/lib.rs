@@ -19,7 +19,7 @@
 mod interface {
     include!(concat!(env!("OUT_DIR"), "/interface.rs"));
 }
-pub use interface::vr;
+pub use interface::{binding, vr};
 pub use interface::{GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
 
 pub mod autopilot;

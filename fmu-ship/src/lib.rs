@@ -44,7 +44,7 @@ mod tests;
 pub use ship_waves::{cells, harmonics, jonswap, noise, waves};
 
 pub use dynamics::{ShipDynamics, ShipState};
-pub use interface::{vr, GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
+pub use interface::{binding, vr, GUID, MODEL_DESCRIPTION, MODEL_IDENTIFIER};
 pub use loading::{LoadingCondition, LOADING_CONDITIONS};
 pub use parameters::{CalculatedParameters, Parameters};
 pub use ship::Ship;

@@ -19,8 +19,9 @@ pub struct LoadingCondition {
     pub nomoto_time_constant: f64,
 }
 
-/// The enumeration value that selects the user's `nomotoGain` and `nomotoTimeConstant`.
-pub const CUSTOM: i32 = 0;
+/// The enumeration value that selects the user's `nomotoGain` and `nomotoTimeConstant`
+/// (the item value of the XML's `LoadingCondition`, through its generated enum).
+pub const CUSTOM: i32 = crate::binding::LoadingCondition::Custom as i32;
 
 const fn row(
     name: &'static str,
@@ -128,5 +129,9 @@ mod tests {
             expected.push((condition.name.to_string(), i as i32 + 1));
         }
         assert_eq!(variable.enumeration_items, expected);
+        // The generated enum has the same items, in the same order.
+        let generated: Vec<(String, i32)> =
+            crate::binding::LoadingCondition::ITEMS.iter().map(|item| (item.name().to_string(), item.item())).collect();
+        assert_eq!(generated, expected);
     }
 }

@@ -29,6 +29,7 @@
 //! hulls share, in ship-waves ([`ship_waves::hull`], where the reasons are), so that
 //! trajectories do not depend on the communication step.
 
+use crate::binding::Inputs;
 use crate::dynamics::ShipState;
 use crate::harmonics::HarmonicSea;
 use crate::parameters::{self, CalculatedParameters, Parameters};
@@ -53,8 +54,8 @@ mod tests;
 pub struct Ship {
     pub(crate) parameters: Parameters,
     pub(crate) calculated: CalculatedParameters,
-    /// delta_r, the input [rad]; held over each step.
-    rudder_command: f64,
+    /// The input, delta_r = `rudderCommand` [rad]; held over each step.
+    pub(crate) inputs: Inputs,
     pub(crate) state: ShipState,
     /// The sea and the clock (serialized in line with the fields above).
     #[serde(flatten)]
@@ -81,7 +82,7 @@ impl Ship {
         let mut ship = Self {
             parameters,
             calculated,
-            rudder_command: 0.0,
+            inputs: Inputs::default(),
             state: ShipState::default(),
             seaway,
         };
@@ -160,11 +161,11 @@ impl Ship {
     /// Sets the commanded rudder angle delta_r [rad] (any time; the steering machine
     /// limits it to +-rudderLimit).
     pub fn set_rudder_command(&mut self, rudder_command: f64) {
-        self.rudder_command = rudder_command;
+        self.inputs.rudder_command = rudder_command;
     }
 
     pub fn rudder_command(&self) -> f64 {
-        self.rudder_command
+        self.inputs.rudder_command
     }
 
     /// Whether a step of `step_size` is one the ship takes: bounded work per call (and
@@ -181,7 +182,7 @@ impl Ship {
     pub fn step(&mut self, step_size: f64) -> Result<(), String> {
         let dynamics = parameters::dynamics(&self.parameters, &self.calculated);
         let dt = self.parameters.internal_step_size;
-        self.seaway.step(&dynamics, &mut self.state, self.rudder_command, step_size, dt)
+        self.seaway.step(&dynamics, &mut self.state, self.inputs.rudder_command, step_size, dt)
     }
 
     /// Whether the harmonic sea is the one the parameters make, run on, or absent

@@ -9,8 +9,9 @@
 //! - `zoh`: the exact zero-order-hold discretization and a small matrix exponential;
 //! - `alarm`: the off-heading alarm of IMO A.342(IX);
 //! - `clock`: the integer sample clock of a sampled-data controller inside doStep;
-//! - `signals`: the connection contract (inputs) and what the system reports, and
-//!   `contract`: its FMI mapping;
+//! - `signals`: the connection contract (inputs: the struct both autopilots' generated
+//!   FMI binding uses, `inputs = ".."` in their `[package.metadata.fmu]`) and what the
+//!   system reports;
 //! - `turn`: turns at a set rate of turn or radius (`turnMode`), and `speed`: the
 //!   design scheduled on the ship's speed by the Nomoto scaling;
 //! - `system`: the heading control system around a control law (heading in use,
@@ -22,7 +23,6 @@
 pub mod alarm;
 pub mod angles;
 pub mod clock;
-pub mod contract;
 pub mod reference;
 pub mod rudder;
 pub mod signals;

@@ -3,7 +3,7 @@
 //! again on its fields, so that an edited and re-sealed state is refused instead of
 //! giving outputs no gyro of these parameters gives.
 
-use super::{GyroCompass, Outputs, Run};
+use super::{GyroCompass, Run};
 use crate::delay::{delay_in_updates, DelayLine};
 use crate::fault::Fault;
 use fmi2_export::{time_tolerance, Restored};
@@ -18,7 +18,7 @@ impl GyroCompass {
         let Some(run) = &self.run else {
             return match restored {
                 Restored::Initialized { .. } => Err("the gyro is not initialized, but its FMI state says it is".into()),
-                _ if self.outputs != Outputs::default() => Err("before initialization the outputs must be the defaults".into()),
+                _ if self.outputs != super::outputs_before_initialization() => Err("before initialization the outputs must be the defaults".into()),
                 _ => Ok(()),
             };
         };

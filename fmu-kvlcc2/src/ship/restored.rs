@@ -39,7 +39,7 @@ impl Kvlcc2Ship {
         match restored {
             Restored::BeforeInitialization => {
                 let mut fresh = Kvlcc2Ship::with_parameters(self.parameters.clone())?;
-                fresh.rudder_command = self.rudder_command;
+                fresh.inputs = self.inputs.clone();
                 if fresh != *self {
                     return Err("before initialization the ship must be in the initial state of its parameters".into());
                 }

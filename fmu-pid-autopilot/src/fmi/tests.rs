@@ -168,3 +168,22 @@ fn the_model_keeps_its_model_description() {
     // Every variable answered, defaults = XML start values, steps and serializes.
     fmi2_export::testing::check_model::<PidAutopilot>(0.1);
 }
+
+/// heading-control's own enums, which both autopilots' laws use, are the Enumerations
+/// of the HeadingControl part item by item (the generated enums are that part's).
+#[test]
+fn the_heading_control_enums_are_the_declarations() {
+    use heading_control::signals::HeadingSource;
+    use heading_control::turn::TurnMode;
+    let sources = [HeadingSource::Primary, HeadingSource::Second, HeadingSource::DeadReckoning, HeadingSource::None];
+    let generated: Vec<String> = crate::binding::HeadingSource::ITEMS.iter().map(|item| format!("{item:?}={}", item.item())).collect();
+    let shared: Vec<String> = sources.iter().map(|source| format!("{source:?}={}", *source as i32)).collect();
+    assert_eq!(shared, generated);
+    let modes = [TurnMode::Heading, TurnMode::RateOfTurn, TurnMode::Radius];
+    let generated: Vec<String> = crate::binding::TurnMode::ITEMS.iter().map(|item| format!("{item:?}={}", item.item())).collect();
+    let shared: Vec<String> = modes.iter().map(|mode| format!("{mode:?}={}", *mode as i32)).collect();
+    assert_eq!(shared, generated);
+    for mode in modes {
+        assert_eq!(TurnMode::from_item(mode as i32), mode);
+    }
+}

@@ -36,7 +36,7 @@ impl Ship {
             // initialization the ship is the one its parameters give.
             Restored::BeforeInitialization => {
                 let mut fresh = Ship::with_parameters(self.parameters.clone())?;
-                fresh.rudder_command = self.rudder_command;
+                fresh.inputs = self.inputs.clone();
                 if fresh != *self {
                     return Err("before initialization the ship must be in the initial state of its parameters".into());
                 }
