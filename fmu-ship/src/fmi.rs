@@ -82,6 +82,16 @@ mod tests {
     use crate::vr;
     use fmi2_export::testing;
 
+    /// ship-waves' own item values, which both hulls' seas use, are the JonswapSea
+    /// part's (the generated enum is that part's).
+    #[test]
+    fn the_sea_items_are_the_declarations() {
+        use crate::binding::WaveSpectrum;
+        assert_eq!(WaveSpectrum::ITEMS, [WaveSpectrum::LinearModel, WaveSpectrum::Jonswap]);
+        assert_eq!(WaveSpectrum::LinearModel.item(), ship_waves::hull::LINEAR_MODEL);
+        assert_eq!(WaveSpectrum::Jonswap.item(), ship_waves::hull::JONSWAP);
+    }
+
     #[test]
     fn every_variable_of_the_description_answers() {
         testing::check_every_variable_is_answered::<Ship>();
