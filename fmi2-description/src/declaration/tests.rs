@@ -63,7 +63,26 @@ fn an_include_is_the_parts_variables_numbered_per_family_in_place() {
     );
     assert_eq!(description.variables[1].description, "the ship's heading");
     // Pasted at the include's indentation, one per line.
-    assert!(template.contains("\n    <ScalarVariable name=\"limit\" valueReference=\"11\""), "{template}");
+    assert!(
+        template.contains("</ScalarVariable>\n    <ScalarVariable name=\"limit\" valueReference=\"11\""),
+        "{template}"
+    );
+    assert!(template.contains("\n    <ScalarVariable name=\"heading\" valueReference=\"10\""), "{template}");
+}
+
+#[test]
+fn a_template_is_read_from_the_declaration_and_its_parts_folder() {
+    let root = std::env::temp_dir().join(format!("fmi2-description-template-{}", std::process::id()));
+    let parts_folder = parts_path(&root);
+    std::fs::create_dir_all(&parts_folder).unwrap();
+    assert_eq!(parts_folder, root.join("model-descriptions").join("parts"));
+    std::fs::write(root.join("model-descriptions").join("M.xml"), declaration(INCLUDE)).unwrap();
+    std::fs::write(parts_folder.join("Steering.xml"), PART).unwrap();
+    let read = template(&root, "M");
+    let missing = template(&root, "N");
+    std::fs::remove_dir_all(&root).unwrap();
+    assert_eq!(read.unwrap(), expand(&declaration(INCLUDE), &parts).unwrap());
+    assert!(missing.unwrap_err().contains("N.xml"));
 }
 
 #[test]
