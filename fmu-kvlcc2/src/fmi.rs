@@ -53,7 +53,7 @@ impl Model for Kvlcc2Ship {
     fmi2_export::variables_from!(crate::binding);
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        Kvlcc2Ship::initialize(self, start_time)
+        self.0.initialize(start_time)
     }
 
     /// Before initialization the ship already holds its initial state and calculated
@@ -63,16 +63,16 @@ impl Model for Kvlcc2Ship {
     }
 
     fn check_restored(&self, restored: Restored) -> Result<(), String> {
-        Kvlcc2Ship::check_restored(self, restored)
+        self.0.check_restored(restored)
     }
 
     /// `time` is not used: the ship keeps its own clock in whole cells.
     fn check_step(&self, _time: f64, step_size: f64) -> Result<(), String> {
-        Kvlcc2Ship::check_step(self, step_size)
+        self.0.check_step(step_size)
     }
 
     fn step(&mut self, _time: f64, step_size: f64) -> Result<(), String> {
-        Kvlcc2Ship::step(self, step_size)
+        self.0.step(step_size)
     }
 }
 
@@ -188,8 +188,8 @@ mod tests {
             };
             Model::check_restored(&restored, at).unwrap();
             for _ in 0..50 {
-                ship.step(0.1).unwrap();
-                restored.step(0.1).unwrap();
+                ship.0.step(0.1).unwrap();
+                restored.0.step(0.1).unwrap();
             }
             assert_eq!(restored, ship);
             let edited = text.replace("\"initialized\":true", "\"initialized\":false");
@@ -218,7 +218,7 @@ mod tests {
         let dt = ship.get_real(vr::INTERNAL_STEP_SIZE).unwrap();
         assert_eq!(Model::check_step(&ship, 0.0, dt), Ok(()));
         let error = Model::check_step(&ship, 0.0, 1e7).unwrap_err();
-        assert_eq!(Err(error), ship.check_step(1e7));
+        assert_eq!(Err(error), ship.0.check_step(1e7));
     }
 
     /// Each output read through the layer is its definition on the state, in a

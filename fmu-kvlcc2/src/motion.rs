@@ -48,6 +48,11 @@ pub struct MotionState {
 const STATES: usize = 9;
 
 impl MotionState {
+    /// The speed through the water U = sqrt(u^2 + vm^2) [m/s].
+    pub fn speed(&self) -> f64 {
+        self.surge_velocity.hypot(self.sway_velocity)
+    }
+
     fn to_array(self) -> [f64; STATES] {
         [
             self.surge_velocity,

@@ -52,7 +52,7 @@ impl Model for Ship {
     fmi2_export::variables_from!(crate::binding);
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        Ship::initialize(self, start_time)
+        self.0.initialize(start_time)
     }
 
     /// Before initialization the ship already holds its initial state and calculated
@@ -63,16 +63,16 @@ impl Model for Ship {
     }
 
     fn check_restored(&self, restored: Restored) -> Result<(), String> {
-        Ship::check_restored(self, restored)
+        self.0.check_restored(restored)
     }
 
     /// `time` is not used: the ship keeps its own clock in whole noise cells.
     fn check_step(&self, _time: f64, step_size: f64) -> Result<(), String> {
-        Ship::check_step(self, step_size)
+        self.0.check_step(step_size)
     }
 
     fn step(&mut self, _time: f64, step_size: f64) -> Result<(), String> {
-        Ship::step(self, step_size)
+        self.0.step(step_size)
     }
 }
 

@@ -7,7 +7,10 @@
 //! * [`noise`]: the deterministic Gaussian white noise that drives the linear model;
 //! * [`cells`]: the ship's clock in whole cells of the internal grid;
 //! * [`hull`]: what a hull in this sea needs besides its own equations: its sea and
-//!   clock ([`hull::Seaway`]), stepping through whole cells, RK4, the restored-state checks.
+//!   clock ([`hull::Seaway`]), stepping through whole cells, RK4, the restored-state checks;
+//! * [`shell`]: the ship around a hull's equations ([`shell::HullShell`]): parameters,
+//!   rudder input, state, lifecycle, the outputs every hull has, the restored-state
+//!   rules; a hull brings its own through [`shell::HullModel`].
 //!
 //! Plain Rust, no FFI; the ships own their equations and decide how the wave output
 //! y_w reaches their motion.
@@ -17,4 +20,5 @@ pub mod harmonics;
 pub mod hull;
 pub mod jonswap;
 pub mod noise;
+pub mod shell;
 pub mod waves;
