@@ -32,6 +32,7 @@ mod restored;
 
 pub use heading_control::clock::MAX_SAMPLES_PER_STEP;
 use heading_control::clock::SampleClock;
+use heading_control::run::{self, SampledRun};
 use heading_control::signals::SystemOutputs;
 use heading_control::speed::SpeedSchedule;
 use heading_control::system::steering_gear::{Gear};
@@ -50,19 +51,7 @@ pub struct Autopilot {
 }
 
 /// The sample clock and controller state, from `initialize` on.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-struct Run {
-    /// Started at the start time with the sample period (fixed).
-    clock: SampleClock,
-    /// The design of the last sample taken (or of the preview, before the first).
-    design: Design,
-    /// None until the first sample.
-    state: Option<ControllerState>,
-    /// The heading control system around the LADRC law.
-    system: HeadingControlSystem,
-    /// The speed ratio the design is scheduled at.
-    speed: SpeedSchedule,
-}
+type Run = SampledRun<Design, ControllerState>;
 
 impl Default for Autopilot {
     fn default() -> Self {
@@ -166,12 +155,12 @@ impl Autopilot {
 
     /// How many samples have been taken.
     pub fn samples_taken(&self) -> u64 {
-        self.run.as_ref().map_or(0, |run| run.clock.next_sample())
+        self.run.as_ref().map_or(0, Run::samples_taken)
     }
 
     /// The time of the next sample (None before `initialize`).
     pub fn next_sample_time(&self) -> Option<f64> {
-        self.run.as_ref().map(|run| run.clock.next_sample_time())
+        self.run.as_ref().map(Run::next_sample_time)
     }
 
     /// Starts the sample clock at `start_time` and computes the outputs the first
@@ -192,22 +181,13 @@ impl Autopilot {
         }
         self.outputs = preview;
         self.calculated = Some(calculated);
-        self.run = Some(Run {
-            clock,
-            design,
-            state: None,
-            system: HeadingControlSystem::default(),
-            speed,
-        });
+        self.run = Some(Run::new(clock, design, speed));
         Ok(())
     }
 
     /// Takes every sample due in [time, time + step_size) (see the module comment).
     pub fn step(&mut self, time: f64, step_size: f64) -> Result<(), String> {
-        let Some(run) = self.run.as_ref() else {
-            return Err("step before initialize".into());
-        };
-        let due = run.clock.samples_due(time, step_size)?;
+        let due = run::samples_due(self.run.as_ref(), time, step_size)?;
         if due > 0 {
             self.check_inputs()?;
         }
@@ -219,10 +199,7 @@ impl Autopilot {
 
     /// Whether [`Autopilot::step`] takes this step (bounded work per call).
     pub fn check_step(&self, time: f64, step_size: f64) -> Result<(), String> {
-        match self.run.as_ref() {
-            Some(run) => run.clock.samples_due(time, step_size).map(|_| ()),
-            None => Ok(()),
-        }
+        run::check_step(self.run.as_ref(), time, step_size)
     }
 
     /// The controller state left by the last sample (for tests of the crate).
@@ -244,7 +221,7 @@ impl Autopilot {
     /// What the heading control system reported at the last sample (all false and
     /// the primary heading before the first).
     pub fn system_outputs(&self) -> SystemOutputs {
-        self.run.as_ref().map_or_else(SystemOutputs::default, |run| run.system.outputs())
+        self.run.as_ref().map_or_else(SystemOutputs::default, Run::system_outputs)
     }
 
     fn take_sample(&mut self) -> Result<(), String> {
@@ -273,8 +250,7 @@ impl Autopilot {
                 run.clock.next_sample()
             ));
         }
-        run.state = Some(state);
-        run.clock.advance();
+        run.record(state);
         self.outputs = outputs;
         Ok(())
     }

@@ -13,6 +13,7 @@
 use serde::{Deserialize, Serialize};
 
 use heading_control::clock::SampleClock;
+use heading_control::run::{self, SampledRun};
 use heading_control::signals::SystemOutputs;
 use heading_control::speed::SpeedSchedule;
 use heading_control::system::steering_gear::{Gear, GEAR_TIME_CONSTANT};
@@ -36,18 +37,7 @@ pub struct PidAutopilot {
 }
 
 /// The sample clock and controller state, from `initialize` on.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-struct Run {
-    clock: SampleClock,
-    /// The design of the last sample taken (or of the preview, before the first).
-    design: Design,
-    /// None until the first sample.
-    state: Option<ControllerState>,
-    /// The heading control system around the PID law.
-    system: HeadingControlSystem,
-    /// The speed ratio the design is scheduled at.
-    speed: SpeedSchedule,
-}
+type Run = SampledRun<Design, ControllerState>;
 
 impl Default for PidAutopilot {
     fn default() -> Self {
@@ -121,12 +111,12 @@ impl PidAutopilot {
 
     /// How many samples have been taken.
     pub fn samples_taken(&self) -> u64 {
-        self.run.as_ref().map_or(0, |run| run.clock.next_sample())
+        self.run.as_ref().map_or(0, Run::samples_taken)
     }
 
     /// The time of the next sample (None before `initialize`).
     pub fn next_sample_time(&self) -> Option<f64> {
-        self.run.as_ref().map(|run| run.clock.next_sample_time())
+        self.run.as_ref().map(Run::next_sample_time)
     }
 
     /// Starts the sample clock at `start_time` and computes the outputs the first
@@ -144,22 +134,13 @@ impl PidAutopilot {
             return Err("the initial outputs are not finite".into());
         }
         self.outputs = preview;
-        self.run = Some(Run {
-            clock,
-            design,
-            state: None,
-            system: HeadingControlSystem::default(),
-            speed,
-        });
+        self.run = Some(Run::new(clock, design, speed));
         Ok(())
     }
 
     /// Takes every sample due in [time, time + step_size) (see the module comment).
     pub fn step(&mut self, time: f64, step_size: f64) -> Result<(), String> {
-        let Some(run) = self.run.as_ref() else {
-            return Err("step before initialize".into());
-        };
-        let due = run.clock.samples_due(time, step_size)?;
+        let due = run::samples_due(self.run.as_ref(), time, step_size)?;
         if due > 0 {
             self.check_inputs()?;
         }
@@ -169,12 +150,12 @@ impl PidAutopilot {
         Ok(())
     }
 
-    /// For `restored`: the clock, whether the last sample's design is the one its
-    /// parameters give, and whether a controller state exists.
-    pub(crate) fn run_summary(&self) -> Option<(&SampleClock, bool, bool)> {
+    /// For `restored`: the run, and whether the last sample's design is the one its
+    /// parameters give.
+    pub(crate) fn run_summary(&self) -> Option<(&Run, bool)> {
         self.run.as_ref().map(|run| {
             let current = run.design.parameters.validate().is_ok() && run.design == Design::new(&run.design.parameters);
-            (&run.clock, current, run.state.is_some())
+            (run, current)
         })
     }
 
@@ -186,10 +167,7 @@ impl PidAutopilot {
 
     /// Whether [`PidAutopilot::step`] takes this step (bounded work per call).
     pub fn check_step(&self, time: f64, step_size: f64) -> Result<(), String> {
-        match self.run.as_ref() {
-            Some(run) => run.clock.samples_due(time, step_size).map(|_| ()),
-            None => Ok(()),
-        }
+        run::check_step(self.run.as_ref(), time, step_size)
     }
 
     fn check_inputs(&self) -> Result<(), String> {
@@ -199,7 +177,7 @@ impl PidAutopilot {
     /// What the heading control system reported at the last sample (all false and
     /// the primary heading before the first).
     pub fn system_outputs(&self) -> SystemOutputs {
-        self.run.as_ref().map_or_else(SystemOutputs::default, |run| run.system.outputs())
+        self.run.as_ref().map_or_else(SystemOutputs::default, Run::system_outputs)
     }
 
     fn take_sample(&mut self) -> Result<(), String> {
@@ -212,8 +190,7 @@ impl PidAutopilot {
         if !outputs.all_finite() {
             return Err(format!("sample {index}: the outputs are not finite"));
         }
-        run.state = Some(state);
-        run.clock.advance();
+        run.record(state);
         self.outputs = outputs;
         Ok(())
     }

@@ -15,7 +15,9 @@
 //! - `turn`: turns at a set rate of turn or radius (`turnMode`), and `speed`: the
 //!   design scheduled on the ship's speed by the Nomoto scaling;
 //! - `system`: the heading control system around a control law (heading in use,
-//!   heading monitor, manual steering, steering failure).
+//!   heading monitor, manual steering, steering failure);
+//! - `run`: the run of a sampled autopilot from `initialize` on (clock, design, law
+//!   state, system, speed schedule) and the rules of a restored run.
 //!
 //! The rules parameter values keep live in the FMUs' model descriptions (`min`, `max`
 //! and the fmi2-export `Rule` annotation), read by the code the build scripts generate.
@@ -25,6 +27,7 @@ pub mod angles;
 pub mod clock;
 pub mod reference;
 pub mod rudder;
+pub mod run;
 pub mod signals;
 pub mod speed;
 pub mod system;

@@ -4,7 +4,6 @@
 //! refused instead of hanging a step (a negative sample period) or silently freezing
 //! the controller (a sample clock that is not at the communication point).
 
-use fmi2_export::time_tolerance;
 use fmi2_export::Restored;
 
 use super::Autopilot;
@@ -42,13 +41,7 @@ impl Autopilot {
         let Some(calculated) = self.calculated.as_ref() else {
             return Err("a sample clock without calculated parameters".into());
         };
-        // The clock's own rules, run again, and the clock at the communication point.
-        let (start_time, time) = match restored {
-            Restored::Initialized { start_time, time, .. } => (start_time, Some(time)),
-            _ => (run.clock.sample_time(0), None),
-        };
-        let rounding = time.map_or(0.0, |t| 2.0 * time_tolerance(t, start_time));
-        run.clock.check_restored(self.parameters.sample_period, start_time, time, rounding)?;
+        run.check_restored_clock(self.parameters.sample_period, restored)?;
         if calculated.auto_tuned != self.parameters.auto_tune {
             return Err("the calculated parameters do not follow autoTune".into());
         }
@@ -66,16 +59,13 @@ impl Autopilot {
         {
             return Err("the design of the last sample is not the one its parameters give".into());
         }
-        if run.state.is_none() != (run.clock.next_sample() == 0) {
-            return Err("the controller state does not match the samples taken".into());
-        }
         if let Some(state) = run.state.as_ref() {
             state.check_wave_state(&run.design)?;
         }
-        if !run.speed.is_consistent() || run.design.speed_ratio() != run.speed.ratio {
-            return Err("the speed ratio of the design is outside its bounds or not the schedule's".into());
+        if run.design.speed_ratio() != run.speed.ratio {
+            return Err("the speed ratio of the design is not the schedule's".into());
         }
-        run.system.check_restored()
+        run.check_restored_run()
     }
 }
 
@@ -163,6 +153,10 @@ mod tests {
         let mut wave = filtered.clone();
         wave.run.as_mut().unwrap().state.as_mut().unwrap().wave = None;
         refused(at(&wave, 0.5), "waveFilter is on, but the controller has no wave state");
+        // The speed schedule: the design's ratio is the schedule's, within its bounds.
+        let mut unscheduled = filtered.clone();
+        unscheduled.run.as_mut().unwrap().speed.ratio = 1.5;
+        refused(at(&unscheduled, 0.5), "the speed ratio of the design is not the schedule's");
     }
 
     /// With autoTune on: the gains in use (autoTune's, held in the calculated

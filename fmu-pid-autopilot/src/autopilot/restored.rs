@@ -3,7 +3,6 @@
 //! `step` keep, run again on its fields, so that an edited and re-sealed state is
 //! refused instead of hanging a step or freezing the controller.
 
-use fmi2_export::time_tolerance;
 use fmi2_export::Restored;
 
 use super::PidAutopilot;
@@ -13,7 +12,7 @@ impl PidAutopilot {
     /// produce in the FMI state that `restored` describes.
     pub(crate) fn check_restored(&self, restored: Restored) -> Result<(), String> {
         self.parameters().validate()?;
-        let Some((clock, design_is_current, has_state)) = self.run_summary() else {
+        let Some((run, design_is_current)) = self.run_summary() else {
             return match restored {
                 Restored::Initialized { .. } => Err("the autopilot is not initialized, but its FMI state says it is".into()),
                 _ => Ok(()),
@@ -22,24 +21,11 @@ impl PidAutopilot {
         if matches!(restored, Restored::BeforeInitialization) {
             return Err("the autopilot is initialized, but its FMI state says it is not".into());
         }
-        // The clock's own rules, run again, and the clock at the communication point.
-        let (start_time, time) = match restored {
-            Restored::Initialized { start_time, time, .. } => (start_time, Some(time)),
-            _ => (clock.sample_time(0), None),
-        };
-        let rounding = time.map_or(0.0, |t| 2.0 * time_tolerance(t, start_time));
-        clock.check_restored(self.parameters().sample_period, start_time, time, rounding)?;
+        run.check_restored_clock(self.parameters().sample_period, restored)?;
         if !design_is_current {
             return Err("the design of the last sample is not the one its parameters give".into());
         }
-        if has_state != (clock.next_sample() > 0) {
-            return Err("the controller state does not match the samples taken".into());
-        }
-        match self.run.as_ref() {
-            Some(run) if !run.speed.is_consistent() => Err("the speed ratio of the design is outside its bounds".into()),
-            Some(run) => run.system.check_restored(),
-            None => Ok(()),
-        }
+        run.check_restored_run()
     }
 }
 
