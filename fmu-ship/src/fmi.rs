@@ -1,33 +1,15 @@
-//! The ship behind the export layer's [`Model`] trait: its variables through the binding
+//! The ship behind the export layer's [`Model`] trait (what every hull shell answers the
+//! same way: ship-waves' `shell_variables!` and `shell_lifecycle!`): its variables through the binding
 //! generated from NomotoShip.xml (the `Variables` below hands it the input, the outputs,
 //! the parameters and the calculated ones; the generated `Parameters` keeps the XML's
 //! rules), and the ship's lifecycle.
 
-use crate::binding::{CalculatedParameters, Inputs, Outputs, Variables};
-use crate::parameters::Parameters;
+use crate::binding::{CalculatedParameters, Variables};
 use crate::ship::Ship;
-use fmi2_export::model::{BaseType, Model, Restored};
+use fmi2_export::model::Model;
 
 impl Variables for Ship {
-    fn fmi_inputs(&self) -> &Inputs {
-        &self.inputs
-    }
-
-    fn fmi_inputs_mut(&mut self) -> &mut Inputs {
-        &mut self.inputs
-    }
-
-    fn fmi_outputs(&self) -> Outputs {
-        crate::binding::outputs_from_methods!(self)
-    }
-
-    fn fmi_parameters(&self) -> &Parameters {
-        self.parameters()
-    }
-
-    fn fmi_set_parameters(&mut self, parameters: Parameters) -> Result<(), String> {
-        self.set_parameters(parameters)
-    }
+    ship_waves::shell_variables!(crate::ship::NomotoHull, crate::binding);
 
     fn fmi_calculated_parameters(&self) -> CalculatedParameters {
         let c = self.calculated();
@@ -51,35 +33,14 @@ impl Model for Ship {
 
     fmi2_export::variables_from!(crate::binding);
 
-    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        self.0.initialize(start_time)
-    }
-
-    /// Before initialization the ship already holds its initial state and calculated
-    /// parameters (`set_parameters` restarts the state; `initialize` only adds the
-    /// internal-step rule): every value reads while that rule is broken (tested).
-    fn holds_initial_value(&self, _access: BaseType, _value_reference: u32) -> bool {
-        true
-    }
-
-    fn check_restored(&self, restored: Restored) -> Result<(), String> {
-        self.0.check_restored(restored)
-    }
-
-    /// `time` is not used: the ship keeps its own clock in whole noise cells.
-    fn check_step(&self, _time: f64, step_size: f64) -> Result<(), String> {
-        self.0.check_step(step_size)
-    }
-
-    fn step(&mut self, _time: f64, step_size: f64) -> Result<(), String> {
-        self.0.step(step_size)
-    }
+    ship_waves::shell_lifecycle!();
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::vr;
+    use fmi2_export::model::{BaseType, Restored};
     use fmi2_export::testing;
 
     /// ship-waves' own item values, which both hulls' seas use, are the JonswapSea

@@ -10,12 +10,14 @@
 //!   clock ([`hull::Seaway`]), stepping through whole cells, RK4, the restored-state checks;
 //! * [`shell`]: the ship around a hull's equations ([`shell::HullShell`]): parameters,
 //!   rudder input, state, lifecycle, the outputs every hull has, the restored-state
-//!   rules; a hull brings its own through [`shell::HullModel`].
+//!   rules; a hull brings its own through [`shell::HullModel`]; [`fmi`]: the FMI face
+//!   of the shell, as macros for the hull crates' impls.
 //!
 //! Plain Rust, no FFI; the ships own their equations and decide how the wave output
 //! y_w reaches their motion.
 
 pub mod cells;
+pub mod fmi;
 pub mod harmonics;
 pub mod hull;
 pub mod jonswap;
