@@ -1,24 +1,18 @@
 //! The FMI face of the autopilot: its variables through the binding generated from
 //! `LadrcAutopilot.xml` (the `Variables` below hands it the inputs, the outputs of the
 //! law and of the heading control system, the parameters and the calculated ones), and
-//! its lifecycle. The export layer does the FMI state machine and checks types,
+//! its lifecycle (what both autopilots answer the same way: heading-control's
+//! `shell_variables!` and `shell_lifecycle!`). The export layer does the FMI state machine and checks types,
 //! causality, variability, finiteness and min/max before calling these.
 
-use fmi2_export::model::{Model, Restored};
+use fmi2_export::model::Model;
 
 use crate::autopilot::Autopilot;
-use crate::binding::{self, HeadingSource, Inputs, Outputs, Variables};
+use crate::binding::{self, HeadingSource, Outputs, Variables};
 use crate::design::loop_analysis::Margin;
-use crate::parameters::Parameters;
 
 impl Variables for Autopilot {
-    fn fmi_inputs(&self) -> &Inputs {
-        &self.inputs
-    }
-
-    fn fmi_inputs_mut(&mut self) -> &mut Inputs {
-        &mut self.inputs
-    }
+    heading_control::shell_variables!(crate::autopilot::Ladrc);
 
     fn fmi_outputs(&self) -> Outputs {
         let o = self.outputs();
@@ -44,16 +38,6 @@ impl Variables for Autopilot {
             steering_failure_alarm: system.steering_failure_alarm,
             heading_source: HeadingSource::from_item(system.heading_source as i32).expect("the same items"),
         }
-    }
-
-    fn fmi_parameters(&self) -> &Parameters {
-        self.parameters()
-    }
-
-    /// Through `set_parameters`, which keeps the rules across parameters (autoTune's held
-    /// gains, its rudder limit) for the FMI path as for Rust.
-    fn fmi_set_parameters(&mut self, parameters: Parameters) -> Result<(), String> {
-        self.set_parameters(parameters)
     }
 
     /// All 0 (and false) before initialization; a margin that does not exist is 0, see
@@ -116,24 +100,10 @@ impl Model for Autopilot {
 
     fmi2_export::variables_from!(crate::binding);
 
-    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        Autopilot::initialize(self, start_time)
-    }
+    heading_control::shell_lifecycle!();
 
     fn initialization_warnings(&self) -> Vec<String> {
         self.calculated().map_or_else(Vec::new, |c| c.sampling_warnings(self.parameters().sample_period))
-    }
-
-    fn check_restored(&self, restored: Restored) -> Result<(), String> {
-        Autopilot::check_restored(self, restored)
-    }
-
-    fn check_step(&self, time: f64, step_size: f64) -> Result<(), String> {
-        Autopilot::check_step(self, time, step_size)
-    }
-
-    fn step(&mut self, time: f64, step_size: f64) -> Result<(), String> {
-        Autopilot::step(self, time, step_size)
     }
 }
 

@@ -1,7 +1,8 @@
-//! The sampled-data PID autopilot: parameters, inputs, held outputs and the sample clock
-//! (`heading_control::clock`: samples at startTime + k samplePeriod, an integer counter;
-//! `step(time, h)` takes every sample due in [time, time + h), so with h = samplePeriod
-//! exactly one, at the start of the step, with the inputs as set).
+//! The sampled-data PID autopilot: heading-control's [`AutopilotShell`] (parameters,
+//! inputs, held outputs, the sample clock and the run, the same for LadrcAutopilot)
+//! around the PID law ([`Pid`]). Samples at startTime + k samplePeriod, an integer
+//! counter; `step(time, h)` takes every sample due in [time, time + h), so with h =
+//! samplePeriod exactly one, at the start of the step, with the inputs as set.
 //!
 //! `initialize` takes no sample: it computes the outputs the first sample would give
 //! with the inputs and parameters as they are then (a preview); the first sample proper
@@ -12,186 +13,144 @@
 
 use serde::{Deserialize, Serialize};
 
-use heading_control::clock::SampleClock;
-use heading_control::run::{self, SampledRun};
-use heading_control::signals::SystemOutputs;
-use heading_control::speed::SpeedSchedule;
+use heading_control::run::SampledRun;
+use heading_control::shell::{AutopilotShell, ControlLaw};
 use heading_control::system::steering_gear::{Gear, GEAR_TIME_CONSTANT};
 use heading_control::system::{HeadingControlSystem, LawRun, SystemParameters};
 
-use crate::sampled::{sample, ControllerState, Design};
 use crate::gains::Gains;
 use crate::parameters::{Parameters, TUNABLE};
+use crate::sampled::{sample, ControllerState, Design};
 use crate::signals::{Inputs, Outputs};
 
+#[cfg(test)]
 mod restored;
 
-/// Fossen's PID heading autopilot with reference feed-forward and wave filter.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct PidAutopilot {
-    parameters: Parameters,
-    /// The inputs, read at each sample; set them freely between steps.
-    pub inputs: Inputs,
-    outputs: Outputs,
-    run: Option<Run>,
+/// Fossen's PID heading autopilot with reference feed-forward and wave filter: the
+/// [`Pid`] law in heading-control's [`AutopilotShell`], whose methods it has (`Deref`).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(transparent)]
+pub struct PidAutopilot(pub AutopilotShell<Pid>);
+
+impl std::ops::Deref for PidAutopilot {
+    type Target = AutopilotShell<Pid>;
+    fn deref(&self) -> &Self::Target {
+        &self.0
+    }
 }
 
-/// The sample clock and controller state, from `initialize` on.
-type Run = SampledRun<Design, ControllerState>;
-
-impl Default for PidAutopilot {
-    fn default() -> Self {
-        Self::new()
+impl std::ops::DerefMut for PidAutopilot {
+    fn deref_mut(&mut self) -> &mut Self::Target {
+        &mut self.0
     }
 }
 
 impl PidAutopilot {
-    /// An autopilot with the default parameters (`Parameters::default()`), inputs 0.
+    /// An autopilot with the default parameters (`Parameters::default()`), inputs at
+    /// their start values.
     pub fn new() -> Self {
-        Self {
-            parameters: Parameters::default(),
-            inputs: Inputs::default(),
-            outputs: Outputs::default(),
-            run: None,
-        }
+        Self::default()
     }
 
     /// An autopilot with `parameters`, or the first rule they break.
     pub fn with_parameters(parameters: Parameters) -> Result<Self, String> {
-        let mut autopilot = Self::new();
-        autopilot.set_parameters(parameters)?;
-        Ok(autopilot)
-    }
-
-    pub fn parameters(&self) -> &Parameters {
-        &self.parameters
-    }
-
-    /// Replaces all parameters; they take effect at the next sample. `Err` (and nothing
-    /// changed) if one breaks its rule, or if one that is not tunable changes after
-    /// `initialize`.
-    pub fn set_parameters(&mut self, parameters: Parameters) -> Result<(), String> {
-        parameters.validate()?;
-        if self.run.is_some() {
-            if let Some(name) = self
-                .parameters
-                .changed(&parameters)
-                .into_iter()
-                .find(|n| !TUNABLE.contains(n))
-            {
-                return Err(format!("{name}: is fixed after initialization"));
-            }
-        }
-        self.parameters = parameters;
-        Ok(())
-    }
-
-    /// For the FMI mapping: the export layer has already checked the variable's
-    /// variability, range and rule.
-    pub(crate) fn parameters_mut(&mut self) -> &mut Parameters {
-        &mut self.parameters
+        AutopilotShell::with_parameters(parameters).map(Self)
     }
 
     /// Kp, Kd, Ki of the design at nominalSpeed (the calculated parameters; the gains
     /// in use follow the speed, `Parameters::at_speed`).
     pub fn gains(&self) -> Gains {
-        let p = &self.parameters;
+        let p = self.parameters();
         Gains::pole_placement(p.ship_gain, p.ship_time_constant, p.design_natural_frequency, p.design_damping)
     }
 
-    /// The outputs of the last sample (of the preview after `initialize`; all zero and
-    /// false before).
-    pub fn outputs(&self) -> &Outputs {
-        &self.outputs
-    }
-
-    pub fn is_initialized(&self) -> bool {
-        self.run.is_some()
-    }
-
-    /// How many samples have been taken.
-    pub fn samples_taken(&self) -> u64 {
-        self.run.as_ref().map_or(0, Run::samples_taken)
-    }
-
-    /// The time of the next sample (None before `initialize`).
-    pub fn next_sample_time(&self) -> Option<f64> {
-        self.run.as_ref().map(Run::next_sample_time)
-    }
-
-    /// Starts the sample clock at `start_time` and computes the outputs the first
-    /// sample would give now. Resets the controller state if called again.
-    pub fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        self.parameters.validate()?;
-        let clock = SampleClock::new(start_time, self.parameters.sample_period)?;
-        self.check_inputs()?;
-        let mut speed = SpeedSchedule::default();
-        let design = Design::new(&self.parameters.at_speed(speed.update(self.inputs.ship_speed, self.parameters.nominal_speed)));
-        // The preview runs the system on a copy: the first sample proper starts afresh.
-        let mut system = HeadingControlSystem::default();
-        let (_, preview) = sample_in_system(&mut system, &design, None, None, &self.inputs, 0);
-        if !preview.all_finite() {
-            return Err("the initial outputs are not finite".into());
-        }
-        self.outputs = preview;
-        self.run = Some(Run::new(clock, design, speed));
-        Ok(())
-    }
-
-    /// Takes every sample due in [time, time + step_size) (see the module comment).
-    pub fn step(&mut self, time: f64, step_size: f64) -> Result<(), String> {
-        let due = run::samples_due(self.run.as_ref(), time, step_size)?;
-        if due > 0 {
-            self.check_inputs()?;
-        }
-        for _ in 0..due {
-            self.take_sample()?;
-        }
-        Ok(())
-    }
-
-    /// For `restored`: the run, and whether the last sample's design is the one its
-    /// parameters give.
-    pub(crate) fn run_summary(&self) -> Option<(&Run, bool)> {
-        self.run.as_ref().map(|run| {
-            let current = run.design.parameters.validate().is_ok() && run.design == Design::new(&run.design.parameters);
-            (run, current)
-        })
-    }
-
     /// The parameters of the design the last sample used (scheduled on the speed).
-    #[cfg(test)]
-    pub(crate) fn design_parameters(&self) -> Option<&Parameters> {
-        self.run.as_ref().map(|run| &run.design.parameters)
+    pub fn design_parameters(&self) -> Option<&Parameters> {
+        self.design().map(|design| &design.parameters)
+    }
+}
+
+/// The PID law (`sampled`): pole placement on the Nomoto model, reference
+/// feed-forward, the wave filter. It works out nothing at `initialize`: its gains
+/// follow from the parameters at every sample.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pid;
+
+/// What the PID law works out at `initialize`: nothing (a struct with braces, so that a
+/// serialized state tells "initialized" from "not yet": `{}` against null).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct NothingCalculated {}
+
+impl ControlLaw for Pid {
+    type Parameters = Parameters;
+    type Calculated = NothingCalculated;
+    type Design = Design;
+    type State = ControllerState;
+    type Outputs = Outputs;
+
+    const TUNABLE: &'static [&'static str] = &TUNABLE;
+
+    fn validate(parameters: &Parameters) -> Result<(), String> {
+        parameters.validate()
     }
 
-    /// Whether [`PidAutopilot::step`] takes this step (bounded work per call).
-    pub fn check_step(&self, time: f64, step_size: f64) -> Result<(), String> {
-        run::check_step(self.run.as_ref(), time, step_size)
+    fn changed(old: &Parameters, new: &Parameters) -> Vec<&'static str> {
+        old.changed(new)
     }
 
-    fn check_inputs(&self) -> Result<(), String> {
-        self.inputs.check()
+    fn sample_period(parameters: &Parameters) -> f64 {
+        parameters.sample_period
     }
 
-    /// What the heading control system reported at the last sample (all false and
-    /// the primary heading before the first).
-    pub fn system_outputs(&self) -> SystemOutputs {
-        self.run.as_ref().map_or_else(SystemOutputs::default, Run::system_outputs)
+    fn nominal_speed(parameters: &Parameters) -> f64 {
+        parameters.nominal_speed
     }
 
-    fn take_sample(&mut self) -> Result<(), String> {
-        let run = self.run.as_mut().expect("initialized");
-        let in_use = self.parameters.at_speed(run.speed.update(self.inputs.ship_speed, self.parameters.nominal_speed));
-        let previous_design = (run.design.parameters != in_use).then(|| std::mem::replace(&mut run.design, Design::new(&in_use)));
-        let index = run.clock.next_sample();
-        let (state, outputs) =
-            sample_in_system(&mut run.system, &run.design, previous_design.as_ref(), run.state.as_ref(), &self.inputs, index);
-        if !outputs.all_finite() {
-            return Err(format!("sample {index}: the outputs are not finite"));
+    fn calculate(_parameters: &Parameters) -> Result<NothingCalculated, String> {
+        Ok(NothingCalculated {})
+    }
+
+    fn in_use(parameters: &Parameters, _calculated: Option<&NothingCalculated>) -> Parameters {
+        parameters.clone()
+    }
+
+    fn at_speed(parameters: &Parameters, ratio: f64) -> Parameters {
+        parameters.at_speed(ratio)
+    }
+
+    /// The speed is in the parameters scheduled at it.
+    fn design(parameters: &Parameters, _ratio: f64) -> Design {
+        Design::new(parameters)
+    }
+
+    fn is_design_of(design: &Design, parameters: &Parameters, _ratio: f64) -> bool {
+        design.parameters == *parameters
+    }
+
+    fn sample_in_system(
+        system: &mut HeadingControlSystem,
+        design: &Design,
+        previous_design: Option<&Design>,
+        previous: Option<&ControllerState>,
+        inputs: &Inputs,
+        index: u64,
+    ) -> (ControllerState, Outputs) {
+        sample_in_system(system, design, previous_design, previous, inputs, index)
+    }
+
+    fn outputs_finite(outputs: &Outputs) -> bool {
+        outputs.all_finite()
+    }
+
+    /// The design of the last sample is the one its (valid) parameters give.
+    fn check_restored_law(
+        _autopilot: &AutopilotShell<Self>,
+        _calculated: &NothingCalculated,
+        run: &SampledRun<Design, ControllerState>,
+    ) -> Result<(), String> {
+        if run.design.parameters.validate().is_err() || run.design != Design::new(&run.design.parameters) {
+            return Err("the design of the last sample is not the one its parameters give".into());
         }
-        run.record(state);
-        self.outputs = outputs;
         Ok(())
     }
 }

@@ -1,23 +1,18 @@
 //! The FMI face of the autopilot: its variables through the binding generated from
 //! `PidAutopilot.xml` (the `Variables` below hands it the inputs, the outputs of the law
-//! and of the heading control system, the parameters and the gains), and its lifecycle.
+//! and of the heading control system, the parameters and the gains), and its lifecycle
+//! (what both autopilots answer the same way: heading-control's `shell_variables!` and
+//! `shell_lifecycle!`).
 //! The export layer does the FMI state machine and checks types, causality, variability
 //! (fixed parameters stay fixed after initialization), finiteness and min/max first.
 
 use fmi2_export::model::Model;
 
 use crate::autopilot::PidAutopilot;
-use crate::binding::{CalculatedParameters, HeadingSource, Inputs, Outputs, Variables};
-use crate::parameters::Parameters;
+use crate::binding::{CalculatedParameters, HeadingSource, Outputs, Variables};
 
 impl Variables for PidAutopilot {
-    fn fmi_inputs(&self) -> &Inputs {
-        &self.inputs
-    }
-
-    fn fmi_inputs_mut(&mut self) -> &mut Inputs {
-        &mut self.inputs
-    }
+    heading_control::shell_variables!(crate::autopilot::Pid);
 
     fn fmi_outputs(&self) -> Outputs {
         let o = self.outputs();
@@ -41,15 +36,6 @@ impl Variables for PidAutopilot {
         }
     }
 
-    fn fmi_parameters(&self) -> &Parameters {
-        self.parameters()
-    }
-
-    fn fmi_set_parameters(&mut self, parameters: Parameters) -> Result<(), String> {
-        *self.parameters_mut() = parameters;
-        Ok(())
-    }
-
     /// The gains: computed in initialization mode from the parameters as they are (a
     /// preview), fixed from fmi2ExitInitializationMode on.
     fn fmi_calculated_parameters(&self) -> CalculatedParameters {
@@ -71,21 +57,7 @@ impl Model for PidAutopilot {
 
     fmi2_export::variables_from!(crate::binding);
 
-    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
-        PidAutopilot::initialize(self, start_time)
-    }
-
-    fn check_step(&self, time: f64, step_size: f64) -> Result<(), String> {
-        PidAutopilot::check_step(self, time, step_size)
-    }
-
-    fn step(&mut self, time: f64, step_size: f64) -> Result<(), String> {
-        PidAutopilot::step(self, time, step_size)
-    }
-
-    fn check_restored(&self, restored: fmi2_export::Restored) -> Result<(), String> {
-        PidAutopilot::check_restored(self, restored)
-    }
+    heading_control::shell_lifecycle!();
 }
 
 #[cfg(test)]

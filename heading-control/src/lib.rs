@@ -17,7 +17,10 @@
 //! - `system`: the heading control system around a control law (heading in use,
 //!   heading monitor, manual steering, steering failure);
 //! - `run`: the run of a sampled autopilot from `initialize` on (clock, design, law
-//!   state, system, speed schedule) and the rules of a restored run.
+//!   state, system, speed schedule) and the rules of a restored run;
+//! - `shell`: the sampled-data autopilot around a control law (`AutopilotShell`: the
+//!   lifecycle, parameters, inputs, held outputs, the restored-state rules), which both
+//!   autopilots are; a law brings its own through `ControlLaw`.
 //!
 //! The rules parameter values keep live in the FMUs' model descriptions (`min`, `max`
 //! and the fmi2-export `Rule` annotation), read by the code the build scripts generate.
@@ -28,6 +31,7 @@ pub mod clock;
 pub mod reference;
 pub mod rudder;
 pub mod run;
+pub mod shell;
 pub mod signals;
 pub mod speed;
 pub mod system;

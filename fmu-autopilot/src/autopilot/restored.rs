@@ -1,78 +1,49 @@
-//! The rules an autopilot read from a serialized FMU state must keep (the export
-//! layer's `Model::check_restored`): those that `set_parameters`, `initialize` and
-//! `step` keep, run again on its fields, so that an edited and re-sealed state is
-//! refused instead of hanging a step (a negative sample period) or silently freezing
-//! the controller (a sample clock that is not at the communication point).
+//! The rules a LadrcAutopilot read from a serialized FMU state must keep that are the
+//! LADRC law's own; heading-control's `AutopilotShell::check_restored` runs those both
+//! laws share (the FMI state, the clock at the communication point, the run) around them.
 
-use fmi2_export::Restored;
+use heading_control::run::SampledRun;
+use heading_control::shell::AutopilotShell;
 
-use super::Autopilot;
-use crate::sampled::Design;
-use crate::signals::Outputs;
+use super::{check_rudder_limit_against_the_tuning, Ladrc};
+use crate::calculated::CalculatedParameters;
+use crate::sampled::{ControllerState, Design};
 
-impl Autopilot {
-    /// `Err` with the broken rule unless this autopilot is one the normal path can
-    /// produce in the FMI state that `restored` describes.
-    pub(crate) fn check_restored(&self, restored: Restored) -> Result<(), String> {
-        self.parameters.validate()?;
-        let initialized = self.run.is_some();
-        match restored {
-            Restored::BeforeInitialization if initialized || self.calculated.is_some() => {
-                return Err(
-                    "the autopilot is initialized, but its FMI state says it is not".into(),
-                );
-            }
-            Restored::BeforeInitialization if self.outputs != Outputs::default() => {
-                return Err("before initialization the outputs must be 0 and false".into());
-            }
-            Restored::Initialized { .. } if !initialized => {
-                return Err(
-                    "the autopilot is not initialized, but its FMI state says it is".into(),
-                );
-            }
-            _ => {}
-        }
-        let Some(run) = self.run.as_ref() else {
-            return match self.calculated {
-                Some(_) => Err("calculated parameters without a sample clock".into()),
-                None => Ok(()),
-            };
-        };
-        let Some(calculated) = self.calculated.as_ref() else {
-            return Err("a sample clock without calculated parameters".into());
-        };
-        run.check_restored_clock(self.parameters.sample_period, restored)?;
-        if calculated.auto_tuned != self.parameters.auto_tune {
-            return Err("the calculated parameters do not follow autoTune".into());
-        }
-        self.parameters_in_use()
-            .validate()
-            .map_err(|rule| format!("the gains in use: {rule}"))?;
-        self.check_rudder_limit_against_the_tuning()
-            .map_err(|rule| format!("rudderLimit: {rule}"))?;
-        run.design
-            .parameters
-            .validate()
-            .map_err(|rule| format!("the design of the last sample: {rule}"))?;
-        if run.design.parameters.sample_period != run.clock.sample_period()
-            || run.design != Design::scheduled(&run.design.parameters, run.design.speed_ratio())
-        {
-            return Err("the design of the last sample is not the one its parameters give".into());
-        }
-        if let Some(state) = run.state.as_ref() {
-            state.check_wave_state(&run.design)?;
-        }
-        if run.design.speed_ratio() != run.speed.ratio {
-            return Err("the speed ratio of the design is not the schedule's".into());
-        }
-        run.check_restored_run()
+/// The LADRC law's rules of a restored run (heading-control's
+/// `AutopilotShell::check_restored` runs the rules both laws share around them): the
+/// calculated parameters follow autoTune, the gains in use and the rudder limit keep
+/// their rules, the design of the last sample is the one its parameters and speed ratio
+/// give, the wave state is there exactly when the wave filter is on.
+pub(super) fn check_law(
+    autopilot: &AutopilotShell<Ladrc>,
+    calculated: &CalculatedParameters,
+    run: &SampledRun<Design, ControllerState>,
+) -> Result<(), String> {
+    if calculated.auto_tuned != autopilot.parameters.auto_tune {
+        return Err("the calculated parameters do not follow autoTune".into());
     }
+    autopilot.parameters_in_use().validate().map_err(|rule| format!("the gains in use: {rule}"))?;
+    check_rudder_limit_against_the_tuning(autopilot)?;
+    run.design.parameters.validate().map_err(|rule| format!("the design of the last sample: {rule}"))?;
+    if run.design.parameters.sample_period != run.clock.sample_period()
+        || run.design != Design::scheduled(&run.design.parameters, run.design.speed_ratio())
+    {
+        return Err("the design of the last sample is not the one its parameters give".into());
+    }
+    if let Some(state) = run.state.as_ref() {
+        state.check_wave_state(&run.design)?;
+    }
+    if run.design.speed_ratio() != run.speed.ratio {
+        return Err("the speed ratio of the design is not the schedule's".into());
+    }
+    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Parameters;
+    use crate::{Autopilot, Parameters};
+    use fmi2_export::Restored;
 
     fn initialized(parameters: Parameters, samples: usize) -> Autopilot {
         let mut autopilot = Autopilot::with_parameters(parameters).unwrap();

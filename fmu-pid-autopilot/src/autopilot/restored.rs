@@ -1,72 +1,42 @@
-//! The rules a PidAutopilot read from a serialized FMU state must keep (the export
-//! layer's `Model::check_restored`): those that `set_parameters`, `initialize` and
-//! `step` keep, run again on its fields, so that an edited and re-sealed state is
-//! refused instead of hanging a step or freezing the controller.
+//! The restored-state rules of a PidAutopilot (heading-control's
+//! `AutopilotShell::check_restored`, with the PID law's own: its design is the one its
+//! parameters give), each refusing the edit that breaks it.
 
+use crate::{Parameters, PidAutopilot};
 use fmi2_export::Restored;
 
-use super::PidAutopilot;
+#[test]
+fn a_restored_autopilot_must_match_the_fmi_state_it_claims() {
+    let fresh = PidAutopilot::new();
+    assert_eq!(fresh.check_restored(Restored::BeforeInitialization), Ok(()));
+    let error = fresh.check_restored(Restored::Initialized { start_time: 0.0, time: 0.0, drift: 0.0 }).unwrap_err();
+    assert!(error.contains("not initialized"), "{error}");
 
-impl PidAutopilot {
-    /// `Err` with the broken rule unless this autopilot is one the normal path can
-    /// produce in the FMI state that `restored` describes.
-    pub(crate) fn check_restored(&self, restored: Restored) -> Result<(), String> {
-        self.parameters().validate()?;
-        let Some((run, design_is_current)) = self.run_summary() else {
-            return match restored {
-                Restored::Initialized { .. } => Err("the autopilot is not initialized, but its FMI state says it is".into()),
-                _ => Ok(()),
-            };
-        };
-        if matches!(restored, Restored::BeforeInitialization) {
-            return Err("the autopilot is initialized, but its FMI state says it is not".into());
-        }
-        run.check_restored_clock(self.parameters().sample_period, restored)?;
-        if !design_is_current {
-            return Err("the design of the last sample is not the one its parameters give".into());
-        }
-        run.check_restored_run()
+    let mut run = PidAutopilot::new();
+    run.initialize(0.0).unwrap();
+    // Initialized, no sample taken yet: no controller state, and that is right.
+    assert_eq!(run.check_restored(Restored::Initialized { start_time: 0.0, time: 0.0, drift: 0.0 }), Ok(()));
+    let mut time = 0.0;
+    for _ in 0..5 {
+        run.step(time, 0.1).unwrap();
+        time += 0.1;
     }
-}
+    let at = |start_time: f64, time: f64| run.check_restored(Restored::Initialized { start_time, time, drift: 0.0 });
+    assert_eq!(at(0.0, time), Ok(()));
+    assert!(at(0.0, 0.7).unwrap_err().contains("not at the communication point"));
+    assert!(at(0.0, 0.3).unwrap_err().contains("not at the communication point"));
+    assert!(at(1.0, time).unwrap_err().contains("started at 0 s"));
+    assert!(run.check_restored(Restored::BeforeInitialization).unwrap_err().contains("is initialized"));
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::Parameters;
+    let mut broken = run.clone();
+    broken.set_parameters(Parameters { rudder_limit: 0.3, ..run.parameters().clone() }).unwrap();
+    broken.run.as_mut().unwrap().state = None;
+    let error = broken.check_restored(Restored::Initialized { start_time: 0.0, time, drift: 0.0 }).unwrap_err();
+    assert!(error.contains("does not match the samples taken"), "{error}");
 
-    #[test]
-    fn a_restored_autopilot_must_match_the_fmi_state_it_claims() {
-        let fresh = PidAutopilot::new();
-        assert_eq!(fresh.check_restored(Restored::BeforeInitialization), Ok(()));
-        let error = fresh.check_restored(Restored::Initialized { start_time: 0.0, time: 0.0, drift: 0.0 }).unwrap_err();
-        assert!(error.contains("not initialized"), "{error}");
-
-        let mut run = PidAutopilot::new();
-        run.initialize(0.0).unwrap();
-        // Initialized, no sample taken yet: no controller state, and that is right.
-        assert_eq!(run.check_restored(Restored::Initialized { start_time: 0.0, time: 0.0, drift: 0.0 }), Ok(()));
-        let mut time = 0.0;
-        for _ in 0..5 {
-            run.step(time, 0.1).unwrap();
-            time += 0.1;
-        }
-        let at = |start_time: f64, time: f64| run.check_restored(Restored::Initialized { start_time, time, drift: 0.0 });
-        assert_eq!(at(0.0, time), Ok(()));
-        assert!(at(0.0, 0.7).unwrap_err().contains("not at the communication point"));
-        assert!(at(0.0, 0.3).unwrap_err().contains("not at the communication point"));
-        assert!(at(1.0, time).unwrap_err().contains("started at 0 s"));
-        assert!(run.check_restored(Restored::BeforeInitialization).unwrap_err().contains("is initialized"));
-
-        let mut broken = run.clone();
-        broken.set_parameters(Parameters { rudder_limit: 0.3, ..run.parameters().clone() }).unwrap();
-        broken.run.as_mut().unwrap().state = None;
-        let error = broken.check_restored(Restored::Initialized { start_time: 0.0, time, drift: 0.0 }).unwrap_err();
-        assert!(error.contains("does not match the samples taken"), "{error}");
-
-        // A design whose gains are not those of its (valid) parameters.
-        let mut edited = run.clone();
-        edited.run.as_mut().unwrap().design.gains.proportional *= 2.0;
-        let error = edited.check_restored(Restored::Initialized { start_time: 0.0, time, drift: 0.0 }).unwrap_err();
-        assert!(error.contains("is not the one its parameters give"), "{error}");
-    }
+    // A design whose gains are not those of its (valid) parameters.
+    let mut edited = run.clone();
+    edited.run.as_mut().unwrap().design.gains.proportional *= 2.0;
+    let error = edited.check_restored(Restored::Initialized { start_time: 0.0, time, drift: 0.0 }).unwrap_err();
+    assert!(error.contains("is not the one its parameters give"), "{error}");
 }
