@@ -27,6 +27,9 @@ use crate::signals::{Inputs, SystemOutputs};
 use crate::speed::SpeedSchedule;
 use crate::system::HeadingControlSystem;
 
+#[cfg(test)]
+mod tests;
+
 /// What a control law brings to the [`AutopilotShell`]. Implemented by a marker type
 /// (the derives of the shell want it `Clone`, `Debug` and `PartialEq`).
 pub trait ControlLaw: Clone + Debug + PartialEq {
