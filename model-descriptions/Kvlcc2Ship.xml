@@ -64,9 +64,6 @@
          excluded value), read and enforced by this project's export layer, fmi2-export. -->
     <Tool name="fmi2-export">
       <Rules>
-        <Rule variable="steeringTimeConstant" minExclusive="true"/>
-        <Rule variable="rudderLimit" minExclusive="true"/>
-        <Rule variable="rudderRateLimit" minExclusive="true"/>
       </Rules>
     </Tool>
   </VendorAnnotations>
@@ -79,9 +76,9 @@
       <Override variable="waveYawAcceleration" description="Low-frequency wave yaw-acceleration disturbance w(t) = waveYawGain * y_w added to the yaw acceleration r' (the gain Froude-scaled to the chosen scale)"/>
       <Override variable="lowFrequencyYawRate" description="Yaw rate r of the MMG model"/>
     </Include>
-    <ScalarVariable name="peakEncounterFrequency" valueReference="9" causality="output" variability="continuous" initial="calculated" description="Frequency at which the ship meets the spectrum's peak now, |wp - wp^2 V / g| with V the ship's velocity along the waves (jonswap); wavePeakFrequency for linearModel; 0 in calm water">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
+    <Include part="Seaway" only="peakEncounterFrequency" firstReal="9">
+      <Override variable="peakEncounterFrequency" description="Frequency at which the ship meets the spectrum's peak now, |wp - wp^2 V / g| with V the ship's velocity along the waves (jonswap); wavePeakFrequency for linearModel; 0 in calm water"/>
+    </Include>
     <ScalarVariable name="surgeVelocity" valueReference="10" causality="output" variability="continuous" initial="calculated" description="Surge velocity u (forward)">
       <Real unit="m/s"/>
     </ScalarVariable>
@@ -109,26 +106,22 @@
     <ScalarVariable name="propellerSpeed" valueReference="20" causality="parameter" variability="fixed" description="Propeller speed n at the chosen scale; 0 = the self-propulsion point at the approach speed (10.4 1/s for the 7 m model, 1.538 1/s at full scale)">
       <Real unit="1/s" start="0" min="0" max="200"/>
     </ScalarVariable>
-    <ScalarVariable name="steeringTimeConstant" valueReference="22" causality="parameter" variability="fixed" description="Time constant of the steering gear's lag, given at full scale (Froude-scaled for the 7 m model)">
-      <Real unit="s" start="1" min="0" max="100"/>
-    </ScalarVariable>
-    <ScalarVariable name="rudderLimit" valueReference="23" causality="parameter" variability="fixed" description="Rudder angle limit (35 deg)">
-      <Real unit="rad" displayUnit="deg" start="0.6108652381980153" min="0" max="1.5707963267948966"/>
-    </ScalarVariable>
-    <ScalarVariable name="rudderRateLimit" valueReference="24" causality="parameter" variability="fixed" description="Rudder rate limit, given at full scale (IMO 2.32 deg/s; Froude-scaled for the 7 m model: 15.7 deg/s)">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.040491638646268445" min="0" max="1"/>
-    </ScalarVariable>
-    <Include part="Seaway" firstReal="25" firstInteger="0">
+    <Include part="Hull" only="steeringTimeConstant rudderLimit rudderRateLimit" firstReal="22">
+      <Override variable="steeringTimeConstant" description="Time constant of the steering gear's lag, given at full scale (Froude-scaled for the 7 m model)" start="1"/>
+      <Override variable="rudderLimit" description="Rudder angle limit (35 deg)"/>
+      <Override variable="rudderRateLimit" description="Rudder rate limit, given at full scale (IMO 2.32 deg/s; Froude-scaled for the 7 m model: 15.7 deg/s)" start="0.040491638646268445"/>
+    </Include>
+    <Include part="Seaway" only="significantWaveHeight waveDamping waveSeed waveHeadingGain waveYawGain" firstReal="25" firstInteger="0">
       <Override variable="significantWaveHeight" description="Significant wave height Hs of the sea at the chosen scale (Pierson-Moskowitz for linearModel, JONSWAP for jonswap); 0 = calm water"/>
       <Override variable="waveHeadingGain" description="Gain from y_w to the wave-frequency heading, given at full scale (default: NomotoShip's 0.0164 rad/m Froude-scaled from 185 m to 320 m; x 320/L at the chosen scale)" start="0.00948125"/>
       <Override variable="waveYawGain" description="Gain from y_w to the yaw-acceleration disturbance w(t), given at full scale (default: NomotoShip's 0.0003 Froude-scaled from 185 m to 320 m; x (320/L)^2 at the chosen scale)" start="0.00010026855468749999"/>
     </Include>
-    <ScalarVariable name="initialHeading" valueReference="29" causality="parameter" variability="fixed" description="Heading at the start time (within 10 turns either way); the ship starts straight ahead at the approach speed">
-      <Real unit="rad" displayUnit="deg" start="0" min="-62.83185307179586" max="62.83185307179586"/>
-    </ScalarVariable>
-    <ScalarVariable name="internalStepSize" valueReference="31" causality="parameter" variability="fixed" description="Fixed internal RK4 step and white-noise sample period; trajectories are identical for communication steps that are multiples of it">
-      <Real unit="s" start="0.05" min="0.0001" max="1"/>
-    </ScalarVariable>
+    <Include part="Hull" only="initialHeading" firstReal="29">
+      <Override variable="initialHeading" description="Heading at the start time (within 10 turns either way); the ship starts straight ahead at the approach speed"/>
+    </Include>
+    <Include part="Seaway" only="internalStepSize" firstReal="31">
+      <Override variable="internalStepSize" description="Fixed internal RK4 step and white-noise sample period; trajectories are identical for communication steps that are multiples of it" start="0.05"/>
+    </Include>
     <ScalarVariable name="shipLength" valueReference="40" causality="calculatedParameter" variability="fixed" initial="calculated" description="Length between perpendiculars L of the chosen scale">
       <Real unit="m"/>
     </ScalarVariable>
@@ -144,20 +137,15 @@
     <ScalarVariable name="effectiveSteeringTimeConstant" valueReference="46" causality="calculatedParameter" variability="fixed" initial="calculated" description="Steering time constant in use at the chosen scale">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="wavePeakFrequency" valueReference="44" causality="calculatedParameter" variability="fixed" initial="calculated" description="Peak frequency wp of the spectrum (the same for both spectra; 0 in calm water)">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="waveGain" valueReference="45" causality="calculatedParameter" variability="fixed" initial="calculated" description="Gain Kw = 2 lambda wp sqrt(S(wp)) of the linear wave model (0 in calm water)">
-      <Real/>
-    </ScalarVariable>
-    <Include part="JonswapSea" firstReal="32" firstInteger="2">
+    <Include part="Seaway" only="wavePeakFrequency waveGain" firstReal="44">
+      <Override variable="wavePeakFrequency" description="Peak frequency wp of the spectrum (the same for both spectra; 0 in calm water)"/>
+    </Include>
+    <Include part="JonswapSea" only="waveSpectrum jonswapGamma waveComponents" firstReal="32" firstInteger="2">
       <Override variable="waveSpectrum" description="The sea: linearModel (default) or jonswap (harmonics at their encounter frequencies)"/>
       <Override variable="jonswapGamma" description="Peak enhancement factor gamma of the JONSWAP spectrum (1 = Pierson-Moskowitz; used when waveSpectrum = jonswap)"/>
       <Override variable="waveComponents" description="Number of harmonics of the JONSWAP sea, one per equal-energy band (used when waveSpectrum = jonswap)"/>
     </Include>
-    <ScalarVariable name="waveDirection" valueReference="34" causality="parameter" variability="fixed" description="Direction the waves travel towards, in the heading frame (0 = north, clockwise); pi with heading 0 is head seas (used when waveSpectrum = jonswap)">
-      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
-    </ScalarVariable>
+    <Include part="JonswapSea" only="waveDirection" firstReal="34"/>
   </ModelVariables>
 
 </fmiModelDescription>

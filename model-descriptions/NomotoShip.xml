@@ -74,9 +74,6 @@
       <Rules>
         <Rule variable="nomotoGain" minExclusive="true"/>
         <Rule variable="nomotoTimeConstant" minExclusive="true"/>
-        <Rule variable="steeringTimeConstant" minExclusive="true"/>
-        <Rule variable="rudderLimit" minExclusive="true"/>
-        <Rule variable="rudderRateLimit" minExclusive="true"/>
       </Rules>
     </Tool>
   </VendorAnnotations>
@@ -92,25 +89,17 @@
     <ScalarVariable name="nomotoTimeConstant" valueReference="21" causality="parameter" variability="fixed" description="Nomoto time constant T, used when loadingCondition = custom">
       <Real unit="s" start="141.6738" min="0" max="100000"/>
     </ScalarVariable>
-    <ScalarVariable name="steeringTimeConstant" valueReference="22" causality="parameter" variability="fixed" description="Time constant T_E of the steering machine (eq. 5)">
-      <Real unit="s" start="2.5" min="0" max="100"/>
-    </ScalarVariable>
-    <ScalarVariable name="rudderLimit" valueReference="23" causality="parameter" variability="fixed" description="Mechanical rudder angle limit">
-      <Real unit="rad" displayUnit="deg" start="0.6108652381980153" min="0" max="1.5707963267948966"/>
-    </ScalarVariable>
-    <ScalarVariable name="rudderRateLimit" valueReference="24" causality="parameter" variability="fixed" description="Mechanical rudder rate limit (3..6 deg/s on real ships)">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.06981317007977318" min="0" max="1"/>
-    </ScalarVariable>
-    <Include part="Seaway" firstReal="25" firstInteger="0"/>
-    <ScalarVariable name="initialHeading" valueReference="29" causality="parameter" variability="fixed" description="Low-frequency heading at the start time (within 10 turns either way)">
-      <Real unit="rad" displayUnit="deg" start="0" min="-62.83185307179586" max="62.83185307179586"/>
-    </ScalarVariable>
+    <Include part="Hull" only="steeringTimeConstant rudderLimit rudderRateLimit" firstReal="22">
+      <Override variable="steeringTimeConstant" description="Time constant T_E of the steering machine (eq. 5)"/>
+    </Include>
+    <Include part="Seaway" only="significantWaveHeight waveDamping waveSeed waveHeadingGain waveYawGain" firstReal="25" firstInteger="0"/>
+    <Include part="Hull" only="initialHeading" firstReal="29">
+      <Override variable="initialHeading" description="Low-frequency heading at the start time (within 10 turns either way)"/>
+    </Include>
     <ScalarVariable name="initialYawRate" valueReference="30" causality="parameter" variability="fixed" description="Low-frequency yaw rate at the start time">
       <Real unit="rad/s" displayUnit="deg/s" start="0" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="internalStepSize" valueReference="31" causality="parameter" variability="fixed" description="Fixed internal integration step and white-noise sample period; trajectories are identical for communication steps that are multiples of it">
-      <Real unit="s" start="0.01" min="0.0001" max="1"/>
-    </ScalarVariable>
+    <Include part="Seaway" only="internalStepSize" firstReal="31"/>
     <ScalarVariable name="effectiveNomotoGain" valueReference="40" causality="calculatedParameter" variability="fixed" initial="calculated" description="Nomoto gain K in use (from the loading condition, or nomotoGain when custom)">
       <Real unit="1/s"/>
     </ScalarVariable>
@@ -123,22 +112,13 @@
     <ScalarVariable name="loadingConditionSpeed" valueReference="43" causality="calculatedParameter" variability="fixed" initial="calculated" description="Speed of the loading condition in Table 5 (0 when custom); the encounter frequency uses shipSpeed">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wavePeakFrequency" valueReference="44" causality="calculatedParameter" variability="fixed" initial="calculated" description="Peak frequency wp of the spectrum (eq. 9, the same for both spectra; 0 in calm water)">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="waveGain" valueReference="45" causality="calculatedParameter" variability="fixed" initial="calculated" description="Gain Kw = 2 lambda wp sqrt(S(wp)) of the linear wave model (0 in calm water)">
-      <Real/>
-    </ScalarVariable>
-    <Include part="JonswapSea" firstReal="32" firstInteger="2"/>
+    <Include part="Seaway" only="wavePeakFrequency waveGain" firstReal="44"/>
+    <Include part="JonswapSea" only="waveSpectrum jonswapGamma waveComponents" firstReal="32" firstInteger="2"/>
     <ScalarVariable name="shipSpeed" valueReference="33" causality="parameter" variability="fixed" description="Speed through the water U for the encounter frequency of the JONSWAP sea (default: 6.945 m/s, the default loading condition's speed in Table 5; at most 25 m/s, about 50 kn, beyond any displacement ship)">
       <Real unit="m/s" start="6.945" min="0" max="25"/>
     </ScalarVariable>
-    <ScalarVariable name="waveDirection" valueReference="34" causality="parameter" variability="fixed" description="Direction the waves travel towards, in the heading frame (0 = north, clockwise); pi with heading 0 is head seas (used when waveSpectrum = jonswap)">
-      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
-    </ScalarVariable>
-    <ScalarVariable name="peakEncounterFrequency" valueReference="9" causality="output" variability="continuous" initial="calculated" description="Frequency at which the ship meets the spectrum's peak now, |wp - wp^2 U cos(beta) / g| (jonswap); wavePeakFrequency for linearModel (no encounter shift); 0 in calm water">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
+    <Include part="JonswapSea" only="waveDirection" firstReal="34"/>
+    <Include part="Seaway" only="peakEncounterFrequency" firstReal="9"/>
   </ModelVariables>
 
 </fmiModelDescription>

@@ -12,6 +12,10 @@
 //!   and `Rules` join the declaration's; one of the same name must be the same.
 //!   `<Override variable="rudderAngle" description="..." start="..."/>` inside the
 //!   `Include` gives that variable this FMU's own description or start value.
+//!   `only="rudderLimit rudderRateLimit"` includes just those of the part's variables
+//!   (in the part's order, numbered from the `first...` attributes as above), so that a
+//!   part whose variables stand in several places of the FMUs is included in pieces,
+//!   each where it belongs; a part's rule joins with its variable.
 //! - `<ModelStructure>` is not written: every output is an `Outputs` entry with
 //!   `dependencies=""` (the export layer computes outputs only inside fmi2DoStep and
 //!   fmi2ExitInitializationMode, so no output depends directly on an input), and the
@@ -55,7 +59,7 @@ pub fn expand(declaration: &str, read_part: &dyn Fn(&str) -> Result<String, Stri
         let (end, include) = element_at(&text, start, "Include")?;
         let name = attribute(include, "part").ok_or("an <Include> needs part=\"...\"")?;
         let part = read_part(&name)?;
-        let variables = part_variables(&part, include).map_err(|e| format!("part {name}: {e}"))?;
+        let (variables, included) = part_variables(&part, include).map_err(|e| format!("part {name}: {e}"))?;
         let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
         let indent = text[line_start..start].to_string();
         let replacement = variables.join(&format!("\n{indent}"));
@@ -63,7 +67,9 @@ pub fn expand(declaration: &str, read_part: &dyn Fn(&str) -> Result<String, Stri
         for (section, tag, key) in
             [("UnitDefinitions", "Unit", "name"), ("TypeDefinitions", "SimpleType", "name"), ("Rules", "Rule", "variable")]
         {
-            merge_section(&mut text, &part, section, tag, key).map_err(|e| format!("part {name}: {e}"))?;
+            // A rule joins with its variable (a part included in pieces brings each rule once).
+            let wanted = |element: &str| tag != "Rule" || attribute(element, key).is_some_and(|v| included.contains(&v));
+            merge_section(&mut text, &part, section, tag, key, &wanted).map_err(|e| format!("part {name}: {e}"))?;
         }
     }
     let structure = model_structure(&text)?;
@@ -105,10 +111,11 @@ fn model_structure(template: &str) -> Result<String, String> {
     Ok(out)
 }
 
-/// The `ScalarVariable` elements of a part, each with its value reference and the
-/// include's overrides.
-fn part_variables(part: &str, include: &str) -> Result<Vec<String>, String> {
+/// The `ScalarVariable` elements of a part that the include takes, each with its value
+/// reference and the include's overrides, and their names.
+fn part_variables(part: &str, include: &str) -> Result<(Vec<String>, Vec<String>), String> {
     let section = section(part, "ModelVariables").ok_or("no <ModelVariables>")?;
+    let only: Option<Vec<String>> = attribute(include, "only").map(|list| list.split_whitespace().map(str::to_string).collect());
     let overrides: Vec<Override> = elements(include, "Override")?
         .into_iter()
         .map(|element| {
@@ -131,9 +138,13 @@ fn part_variables(part: &str, include: &str) -> Result<Vec<String>, String> {
         })
         .collect::<Result<_, String>>()?;
     let mut variables = Vec::new();
+    let mut names = Vec::new();
     let mut used = vec![false; overrides.len()];
     for element in elements(section, "ScalarVariable")? {
         let name = attribute(element, "name").ok_or("a ScalarVariable without name")?;
+        if only.as_ref().is_some_and(|only| !only.contains(&name)) {
+            continue;
+        }
         if element.contains("valueReference=") {
             return Err(format!("{name}: a part's variable gets its valueReference from the <Include>"));
         }
@@ -160,11 +171,15 @@ fn part_variables(part: &str, include: &str) -> Result<Vec<String>, String> {
             used[i] = true;
         }
         variables.push(element);
+        names.push(name);
+    }
+    if let Some(missing) = only.iter().flatten().find(|wanted| !names.contains(wanted)) {
+        return Err(format!("only=\"...\" names {missing}, which the part does not declare"));
     }
     if let Some(i) = used.iter().position(|used| !used) {
-        return Err(format!("<Override variable=\"{}\">: the part has no such variable", overrides[i].variable));
+        return Err(format!("<Override variable=\"{}\">: the included variables have no such variable", overrides[i].variable));
     }
-    Ok(variables)
+    Ok((variables, names))
 }
 
 /// What an `<Override>` changes of one of the part's variables.
@@ -174,11 +189,18 @@ struct Override {
     start: Option<String>,
 }
 
-/// The part's `<tag>` elements of `section` join the template's; one whose `key`
-/// attribute the template has already must be the same text.
-fn merge_section(template: &mut String, part: &str, section_name: &str, tag: &str, key: &str) -> Result<(), String> {
+/// The part's `<tag>` elements of `section` that `keep` keeps join the template's; one
+/// whose `key` attribute the template has already must be the same text.
+fn merge_section(
+    template: &mut String,
+    part: &str,
+    section_name: &str,
+    tag: &str,
+    key: &str,
+    keep: &dyn Fn(&str) -> bool,
+) -> Result<(), String> {
     let Some(part_section) = section(part, section_name) else { return Ok(()) };
-    let wanted = elements(part_section, tag)?;
+    let wanted: Vec<&str> = elements(part_section, tag)?.into_iter().filter(|element| keep(element)).collect();
     if wanted.is_empty() {
         return Ok(());
     }

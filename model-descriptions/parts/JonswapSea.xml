@@ -1,8 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The choice of the sea's spectrum and the JONSWAP sea's shape and harmonics (crate ship-waves).
-     Included in a declaration by <Include part="JonswapSea" firstReal=".." ...>: see
+<!-- The choice of the sea's spectrum, the JONSWAP sea's shape and harmonics and the waves' direction (crate ship-waves).
+     Included in a declaration in pieces by <Include part="JonswapSea" only=".." firstReal=".." ...>: see
      model-descriptions/README.md. -->
 <Part name="JonswapSea">
+  <UnitDefinitions>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
+  </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="WaveSpectrum" description="How the sea is made">
       <Enumeration>
@@ -20,6 +23,9 @@
     </ScalarVariable>
     <ScalarVariable name="waveComponents" causality="parameter" variability="fixed" description="Number of harmonics of the JONSWAP sea, one per equal-energy band (used when waveSpectrum = jonswap): fewer than 100 give a visibly lumpy spectrum, more than 5000 cost 25 times the default for nothing">
       <Integer start="200" min="100" max="5000"/>
+    </ScalarVariable>
+    <ScalarVariable name="waveDirection" causality="parameter" variability="fixed" description="Direction the waves travel towards, in the heading frame (0 = north, clockwise); pi with heading 0 is head seas (used when waveSpectrum = jonswap)">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
   </ModelVariables>
 </Part>

@@ -176,3 +176,36 @@ fn a_declaration_without_includes_gets_its_model_structure_only() {
     assert_eq!(before, &plain[..plain.rfind("</fmiModelDescription>").unwrap()]);
     assert!(structure.contains("<Unknown index=\"2\" dependencies=\"\"/>"), "{structure}");
 }
+
+/// A part included in pieces: each piece where it stands, numbered from its own first
+/// value references, in the part's order; the rule joins with its variable once.
+#[test]
+fn a_part_is_included_in_pieces_with_only() {
+    let pieces = concat!(
+        r#"<Include part="Steering" only="heading mode" firstReal="20" firstInteger="30"/>"#,
+        "\n    ",
+        r#"<Include part="Steering" only="alarm limit" firstReal="40" firstBoolean="50"><Override variable="limit" start="0.2"/></Include>"#,
+    );
+    let template = expand(&declaration(pieces), &parts).unwrap();
+    let description = crate::parse(&template).unwrap();
+    let table: Vec<(&str, u32)> =
+        description.variables.iter().map(|v| (v.name.as_str(), v.value_reference)).collect();
+    assert_eq!(table, [("gain", 0), ("heading", 20), ("mode", 30), ("limit", 40), ("alarm", 50), ("rudder", 1), ("k", 9)]);
+    assert!(template.contains("<ScalarVariable name=\"limit\" valueReference=\"40\" causality=\"parameter\" variability=\"tunable\"><Real unit=\"rad\" start=\"0.2\"/>"), "{template}");
+    assert_eq!(template.matches("<Rule variable=\"limit\"").count(), 1, "{template}");
+    assert_eq!(template.matches("<Unit name=\"rad\">").count(), 1, "{template}");
+    // A piece without the rule's variable brings no rule.
+    let without = expand(&declaration(r#"<Include part="Steering" only="heading" firstReal="20"/>"#), &parts).unwrap();
+    assert!(!without.contains("<Rule variable=\"limit\""), "{without}");
+}
+
+#[test]
+fn only_names_variables_of_the_part_and_overrides_stay_inside_the_piece() {
+    let unknown = expand(&declaration(r#"<Include part="Steering" only="heading speed" firstReal="20"/>"#), &parts);
+    assert_eq!(unknown.unwrap_err(), "part Steering: only=\"...\" names speed, which the part does not declare");
+    let outside = expand(
+        &declaration(r#"<Include part="Steering" only="heading" firstReal="20"><Override variable="limit" start="1"/></Include>"#),
+        &parts,
+    );
+    assert!(outside.unwrap_err().contains("<Override variable=\"limit\">: the included variables have no such variable"));
+}
