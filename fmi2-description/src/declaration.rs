@@ -163,7 +163,7 @@ fn part_variables(part: &str, include: &str) -> Result<(Vec<String>, Vec<String>
             }
             if let Some(start) = &overrides[i].start {
                 // The start value sits on the type element, the first child.
-                let child = element.find('>').map(|i| i + 1).and_then(|i| element[i..].find('<').map(|j| i + j));
+                let child = element.find('>').and_then(|i| element[i..].find('<').map(|j| i + j));
                 let child = child.ok_or_else(|| format!("{name}: no type element"))?;
                 let typed = with_attribute(&element[child..], "start", &escape(start))?;
                 element = format!("{}{typed}", &element[..child]);

@@ -209,3 +209,27 @@ fn only_names_variables_of_the_part_and_overrides_stay_inside_the_piece() {
     );
     assert!(outside.unwrap_err().contains("<Override variable=\"limit\">: the included variables have no such variable"));
 }
+
+/// The start value lands on the type element also when it stands on its own line, as in
+/// the project's parts.
+#[test]
+fn an_override_sets_the_start_of_a_type_element_on_its_own_line() {
+    let part = PART.replace(
+        r#"variability="tunable"><Real unit="rad" start="0.1"/>"#,
+        "variability=\"tunable\">\n      <Real unit=\"rad\" start=\"0.1\"/>\n    ",
+    );
+    let read = |name: &str| if name == "Steering" { Ok(part.clone()) } else { Err(format!("no part {name}")) };
+    let include = r#"<Include part="Steering" only="limit" firstReal="10"><Override variable="limit" start="0.25"/></Include>"#;
+    let template = expand(&declaration(include), &read).unwrap();
+    assert!(
+        template.contains("variability=\"tunable\">\n      <Real unit=\"rad\" start=\"0.25\"/>\n    </ScalarVariable>"),
+        "{template}"
+    );
+}
+
+#[test]
+fn a_section_is_the_text_between_its_tags() {
+    assert_eq!(section("<a><b x=\"1\">inner</b><b>next</b></a>", "b"), Some("inner"));
+    assert_eq!(section("<bc>no</bc><b>yes</b>", "b"), Some("yes"));
+    assert_eq!(section("<b>open", "b"), None);
+}
