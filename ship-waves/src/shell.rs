@@ -16,6 +16,9 @@ use crate::harmonics::HarmonicSea;
 use crate::hull::{Hull, SeaParameters, Seaway};
 use crate::waves::LinearWaveModel;
 
+#[cfg(test)]
+mod tests;
+
 /// `angle` wrapped to [0, 2 pi), like a gyrocompass: the one definition, shared with the
 /// autopilots.
 pub use heading_control::angles::wrap_to_two_pi;
