@@ -306,7 +306,7 @@ fn with_attribute(element: &str, name: &str, value: &str) -> Result<String, Stri
 
 /// The base type of a `ScalarVariable` element: its first type child.
 fn base_type(element: &str) -> Option<BaseType> {
-    let body = &element[element.find('>')? + 1..];
+    let body = &element[element.find('>')?..];
     [
         ("Real", BaseType::Real),
         ("Integer", BaseType::Integer),

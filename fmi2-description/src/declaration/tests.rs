@@ -233,3 +233,13 @@ fn a_section_is_the_text_between_its_tags() {
     assert_eq!(section("<bc>no</bc><b>yes</b>", "b"), Some("yes"));
     assert_eq!(section("<b>open", "b"), None);
 }
+
+#[test]
+fn an_attribute_is_found_by_its_whole_name() {
+    let element = r#"<V xname="a" name="b &amp; c" other="d"/>"#;
+    assert_eq!(attribute(element, "name").as_deref(), Some("b & c"));
+    assert_eq!(attribute(element, "other").as_deref(), Some("d"));
+    assert_eq!(attribute(element, "ame"), None);
+    assert_eq!(attribute(r#"<V a="1"><W name="x"/></V>"#, "name"), None, "only the start tag's");
+    assert_eq!(base_type(r#"<ScalarVariable name="x">\n  <Integer start="1"/></ScalarVariable>"#), Some(BaseType::Integer));
+}
