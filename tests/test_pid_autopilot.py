@@ -43,13 +43,13 @@ def test_closed_loop_takes_it_like_ladrc_autopilot(ship_fmu, pid_autopilot_fmu):
 
 
 @pytest.mark.parametrize("condition,t98,overshoot", [
-    # condition, time to 98 % [s], overshoot [deg] (measured: 192.5 s and 0.059 deg at
-    # full load; in ballast (2) and at 9.5 m (4) the loop has about 18 deg of phase
-    # margin: no overshoot, but the ship swings about the reference and 98 % comes late
-    # (245.2 s) or early (187.5 s)).
-    (9, (191.5, 193.5), 0.1),
-    (4, (185.0, 190.0), 0.05),
-    (2, (243.0, 248.0), 0.05),
+    # condition, time to 98 % [s], overshoot [deg] (measured with the integral held in
+    # the turn: 202.0 s and 0.003 deg at full load; at 9.5 m (4) and in ballast (2) the
+    # feed-forward sized for the full-load ship turns the lighter ship ahead of the
+    # reference: 173.7 s and 0.10 deg, 164.4 s and 0.16 deg).
+    (9, (201.0, 203.0), 0.05),
+    (4, (172.5, 175.0), 0.15),
+    (2, (163.0, 166.0), 0.25),
 ])
 def test_calm_water_20_deg_turn(condition, t98, overshoot):
     f = pid_autopilot.run(condition, 0.0, 1, settle=300.0, keep=1.0, turn=900.0)
@@ -60,7 +60,7 @@ def test_calm_water_20_deg_turn(condition, t98, overshoot):
 # Per sea: the seeds run here and the bounds (LF error RMS [deg], travel [deg/h]); measured
 # at full load over seeds 1-5: Hs 3 0.067-0.078 deg, 197-218 deg/h; Hs 5 0.164-0.192 deg,
 # 296-331 deg/h; Hs 7 0.298-0.347 deg, 426-476 deg/h; never at the rate limit; turn
-# overshoot at most 0.20, 0.42, 0.73 deg.
+# overshoot at most 0.15, 0.36, 0.66 deg, 98 % of the turn after 167-236 s.
 SEAS = {
     3.0: ([1], (0.060, 0.085), (185, 230), 0.3),
     5.0: ([1], (0.155, 0.200), (285, 340), 0.5),
@@ -77,7 +77,7 @@ def test_seaway_figures_at_full_load(hs, seed):
     assert f["at_rate_limit"] == 0.0, f
     assert f["limit_reached"] == 0.0, f
     assert f["turn_overshoot"] <= overshoot, f
-    assert 160.0 <= f["turn_98"] <= 230.0, f
+    assert 160.0 <= f["turn_98"] <= 240.0, f
 
 
 def test_without_the_wave_filter_the_rudder_runs_at_its_rate_limit():

@@ -52,7 +52,7 @@ use crate::sampled::observer::DiscreteObserver;
 use crate::parameters::{Parameters, SteeringMode};
 use crate::reference::{DesiredHeading, ReferenceState};
 use heading_control::speed::speed_in_use;
-use heading_control::turn::{commanded_turn, SetpointShaper, TurnDesign, TurnMode};
+use heading_control::turn::{commanded_turn, rudder_limited_turn, SetpointShaper, TurnDesign, TurnMode};
 use crate::signals::{Inputs, Outputs};
 use crate::sampled::wave_frequency::{EstimatorDesign, FrequencyEstimator, INITIAL_FREQUENCY};
 use crate::sampled::wave_observer::{WaveObserver, STATES};
@@ -175,7 +175,7 @@ impl WaveState {
             estimates: [heading, 0.0, 0.0, 0.0, 0.0, heading, 0.0],
             measurement: [heading, 0.0],
             estimator: FrequencyEstimator::new(start),
-            observer: design.wave_observer(start, false)?,
+            observer: design.wave_observer(start, Turn::None)?,
             seaway: false,
         })
     }
@@ -195,7 +195,7 @@ impl ControllerState {
                     Err("the wave filter's state is not finite".into())
                 } else if !(frequency > 0.0 && frequency <= 3.0 && wave.estimator.frequency > 0.0 && wave.estimator.frequency <= 3.0) {
                     Err(format!("the wave frequency {frequency} rad/s is outside (0, 3]"))
-                } else if ![false, true].iter().any(|&turning| design.wave_observer(frequency, turning).as_ref() == Some(&wave.observer)) {
+                } else if !Turn::ALL.iter().any(|&turn| design.wave_observer(frequency, turn).as_ref() == Some(&wave.observer)) {
                     Err("the wave observer is not the one the design gives for its frequency".into())
                 } else {
                     Ok(())
@@ -203,7 +203,7 @@ impl ControllerState {
             }
             // No wave observer can be designed for these parameters (WaveState::new): the
             // paper's LESO steers alone.
-            (None, true) if design.wave_observer(start_frequency(&design.parameters), false).is_none() => Ok(()),
+            (None, true) if design.wave_observer(start_frequency(&design.parameters), Turn::None).is_none() => Ok(()),
             (None, true) => Err("waveFilter is on, but the controller has no wave state".into()),
             (Some(_), false) => Err("waveFilter is off, but the controller has a wave state".into()),
         }
@@ -211,33 +211,62 @@ impl ControllerState {
 }
 
 impl Design {
-    /// The wave observer's LF bandwidth: the steering mode's, and during a turn at
-    /// least the precise mode's, so that the estimate of the disturbance, which changes
-    /// as the ship turns, keeps up (the turn's overshoot in a seaway). Changing the
-    /// observer's gain moves no estimate: the switch is bumpless by itself.
-    fn wave_observer_bandwidth(&self, turning: bool) -> f64 {
+    /// The wave observer's LF bandwidth: the steering mode's; during a turn at least
+    /// the precise mode's, so that the estimate of the disturbance, which changes as the
+    /// ship turns, keeps up; in a rudder-limited turn [`RUDDER_LIMITED_TURN_BANDWIDTH`].
+    /// Changing the observer's gain moves no estimate: the switch is bumpless by itself.
+    fn wave_observer_bandwidth(&self, turn: Turn) -> f64 {
         let mode = self.parameters.mode().observer_bandwidth();
-        let bandwidth = if turning { mode.max(SteeringMode::Precise.observer_bandwidth()) } else { mode };
+        let bandwidth = match turn {
+            Turn::None => mode,
+            Turn::Turning => mode.max(SteeringMode::Precise.observer_bandwidth()),
+            Turn::RudderLimited => mode.max(RUDDER_LIMITED_TURN_BANDWIDTH),
+        };
         bandwidth * self.speed_ratio
     }
 
-    fn wave_observer(&self, wave_frequency: f64, turning: bool) -> Option<WaveObserver> {
+    fn wave_observer(&self, wave_frequency: f64, turn: Turn) -> Option<WaveObserver> {
         let p = &self.parameters;
-        WaveObserver::new(self.wave_observer_bandwidth(turning), p.control_gain, wave_frequency, p.sample_period)
+        WaveObserver::new(self.wave_observer_bandwidth(turn), p.control_gain, wave_frequency, p.sample_period)
     }
 
     /// `observer` if it is designed for these parameters, the turn or its absence and
     /// (within `REDESIGN_FRACTION`) this wave frequency, else a new one.
-    fn wave_observer_for(&self, observer: &WaveObserver, wave_frequency: f64, turning: bool) -> WaveObserver {
+    fn wave_observer_for(&self, observer: &WaveObserver, wave_frequency: f64, turn: Turn) -> WaveObserver {
         let p = &self.parameters;
-        let same = observer.is_for(self.wave_observer_bandwidth(turning), p.control_gain, p.sample_period)
+        let same = observer.is_for(self.wave_observer_bandwidth(turn), p.control_gain, p.sample_period)
             && (wave_frequency / observer.wave_frequency - 1.0).abs() <= REDESIGN_FRACTION;
         if same {
             observer.clone()
         } else {
-            self.wave_observer(wave_frequency, turning).unwrap_or_else(|| observer.clone())
+            self.wave_observer(wave_frequency, turn).unwrap_or_else(|| observer.clone())
         }
     }
+}
+
+/// The wave observer's LF bandwidth in a rudder-limited turn
+/// (`heading_control::turn::rudder_limited_turn`) [rad/s]. The ship then accelerates as
+/// hard as the rudder lets it, a = K delta_max / T (3e-4 rad/s^2 for the full-load bulk
+/// carrier), and an estimate that is to lag the heading by no more than e = 0.2 deg needs
+/// a bandwidth of about sqrt(a / e) = 0.3 rad/s. Measured on NomotoShip at Hs 7 m (10
+/// seeds, loading conditions 2, 4, 9, 20 deg and 1 rad turns of the heading mode): the
+/// worst overshoot is 1.76 deg with the precise mode's 0.15, 0.97 with 0.2, 0.84 with
+/// 0.25 and 0.41 with 0.3. A turn the rudder follows (the turn modes, which ramp their
+/// rate in over 2 T) keeps the precise mode's: more lets the waves into the rudder.
+pub const RUDDER_LIMITED_TURN_BANDWIDTH: f64 = 0.3;
+
+/// How far a turn is under way, for the wave observer's bandwidth.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Turn {
+    None,
+    /// A commanded turn (`still_turning`).
+    Turning,
+    /// A rudder-limited one (`ControllerState::rudder_limited_turn`).
+    RudderLimited,
+}
+
+impl Turn {
+    pub const ALL: [Turn; 3] = [Turn::None, Turn::Turning, Turn::RudderLimited];
 }
 
 /// A turn, for the wave observer's bandwidth: a commanded turn, until the desired
@@ -274,6 +303,10 @@ pub struct ControllerState {
     /// Accumulated |d delta| of the measured rudder [rad], and the rudder as measured.
     pub rudder_travel: f64,
     pub measured_rudder: f64,
+    /// The commanded turn under way is rudder-limited
+    /// (`heading_control::turn::rudder_limited_turn`).
+    #[serde(default)]
+    pub rudder_limited_turn: bool,
 }
 
 /// Observer update, setpoint and reference, and the unlimited demand of one sample.
@@ -359,7 +392,11 @@ fn estimate(design: &Design, previous: Option<&ControllerState>, inputs: &Inputs
         (Some(estimator_design), Some(previous)) => {
             // The wave-filtering observer (wave_observer.rs) on the filtered heading;
             // the heading measured now enters the filter for the next sample.
-            let turn = still_turning(&state.reference, setpoint);
+            let turn = match (still_turning(&state.reference, setpoint), state.rudder_limited_turn) {
+                (false, _) => Turn::None,
+                (true, false) => Turn::Turning,
+                (true, true) => Turn::RudderLimited,
+            };
             let observer = design.wave_observer_for(&previous.observer, previous.observer.wave_frequency, turn);
             let predicted = observer.predict(&previous.estimates, state.rudder);
             let estimates = observer.correct(&predicted, previous.measurement[0]);
@@ -475,7 +512,10 @@ pub fn sample(
         rudder_rate_limited: design.servo.is_rate_limited(inputs.rudder_angle, demand),
         rudder_travel,
     };
+    let turn = commanded_turn(&now.reference, now.setpoint);
+    let limited_turn = rudder_limited_turn(previous.is_some_and(|s| s.rudder_limited_turn), turn, limit_reached);
     let state = ControllerState {
+        rudder_limited_turn: limited_turn,
         z: now.z,
         reference: design.reference.advance(&now.reference, now.setpoint, design.speed(inputs)),
         setpoint: now.setpoint,

@@ -146,6 +146,11 @@ pub struct SetpointShaper {
 }
 
 impl SetpointShaper {
+    /// How this shaper turns: `heading` (the reference model) or its turn design's mode.
+    pub fn mode(&self) -> TurnMode {
+        self.turn.as_ref().map_or(TurnMode::Heading, |turn| turn.mode)
+    }
+
     /// The reference model (xi, wn) at `sample_period`, and the turn design unless the
     /// mode is `heading`.
     pub fn new(damping: f64, natural_frequency: f64, sample_period: f64, turn: Option<TurnDesign>) -> Self {
@@ -189,6 +194,17 @@ impl SetpointShaper {
 /// for as long, since the heading lags the desired one by the turn's own dynamics.
 pub fn commanded_turn(reference: &ReferenceState, setpoint: f64) -> bool {
     reference.rate.abs() > 0.01_f64.to_radians() || (setpoint - reference.heading).abs() > 0.2_f64.to_radians()
+}
+
+/// Whether a commanded turn is rudder-limited: from the first sample of the turn at
+/// which the rudder demand reached its limit (`limit_reached`) until the turn ends,
+/// given whether the previous sample's was (`was`). In such a turn the desired heading
+/// outruns the ship (the paper's reference model asks a large course change of the
+/// full-load ship for more than the rudder limit), so the heading error is the turn's,
+/// not a disturbance's, and the ship accelerates as hard as it can: PidAutopilot holds
+/// its integral and LadrcAutopilot's wave observer widens its LF bandwidth.
+pub fn rudder_limited_turn(was: bool, commanded_turn: bool, limit_reached: bool) -> bool {
+    commanded_turn && (was || limit_reached)
 }
 
 #[cfg(test)]

@@ -65,16 +65,18 @@ fn a_restored_wave_state_must_be_one_the_design_leaves() {
         outside(edited(&filtered, |w| w.estimator.frequency = bad));
     }
     let at_the_top = edited(&filtered, |w| {
-        w.observer = on.wave_observer(3.0, false).unwrap();
+        w.observer = on.wave_observer(3.0, Turn::None).unwrap();
         w.estimator.frequency = 3.0;
     });
     assert_eq!(at_the_top.check_wave_state(&on), Ok(()));
 
-    // The observer must be the design's for its frequency, turning or not.
-    let turning = edited(&filtered, |w| w.observer = on.wave_observer(frequency, true).unwrap());
+    // The observer must be the design's for its frequency, in a turn of any kind or not.
+    let turning = edited(&filtered, |w| w.observer = on.wave_observer(frequency, Turn::Turning).unwrap());
+    let limited = edited(&filtered, |w| w.observer = on.wave_observer(frequency, Turn::RudderLimited).unwrap());
     assert_eq!(turning.check_wave_state(&on), Ok(()));
+    assert_eq!(limited.check_wave_state(&on), Ok(()));
     let other_gain = Design::new(&Parameters { control_gain: 2.0 * on.parameters.control_gain, ..on.parameters.clone() });
-    let foreign = edited(&filtered, |w| w.observer = other_gain.wave_observer(frequency, false).unwrap());
+    let foreign = edited(&filtered, |w| w.observer = other_gain.wave_observer(frequency, Turn::None).unwrap());
     assert_eq!(
         foreign.check_wave_state(&on),
         Err("the wave observer is not the one the design gives for its frequency".to_string())
@@ -106,22 +108,28 @@ fn a_turn_is_the_reference_moving_or_the_setpoint_away() {
 #[test]
 fn the_wave_observer_is_redesigned_when_the_frequency_or_the_turn_moves_it() {
     let on = design(true);
-    let old = on.wave_observer(0.5, false).unwrap();
-    let kept = |frequency: f64, turning: bool| on.wave_observer_for(&old, frequency, turning) == old;
+    let old = on.wave_observer(0.5, Turn::None).unwrap();
+    let kept = |frequency: f64, turn: Turn| on.wave_observer_for(&old, frequency, turn) == old;
     for within in [0.5, 0.5 * (1.0 + 0.8 * REDESIGN_FRACTION), 0.5 * (1.0 - 0.8 * REDESIGN_FRACTION)] {
-        assert!(kept(within, false), "{within}");
+        assert!(kept(within, Turn::None), "{within}");
     }
     for outside in [0.5 * (1.0 + 1.2 * REDESIGN_FRACTION), 0.5 * (1.0 - 1.2 * REDESIGN_FRACTION), 0.7] {
-        let new = on.wave_observer_for(&old, outside, false);
-        assert_eq!(new, on.wave_observer(outside, false).unwrap(), "{outside}");
+        let new = on.wave_observer_for(&old, outside, Turn::None);
+        assert_eq!(new, on.wave_observer(outside, Turn::None).unwrap(), "{outside}");
     }
-    // A turn widens the bandwidth (normal mode: to the precise mode's), at the same
-    // frequency.
-    assert!(on.wave_observer_bandwidth(true) > on.wave_observer_bandwidth(false));
-    assert!(!kept(0.5, true));
-    assert_eq!(on.wave_observer_for(&old, 0.5, true), on.wave_observer(0.5, true).unwrap());
-    let turning = on.wave_observer(0.5, true).unwrap();
-    assert_eq!(on.wave_observer_for(&turning, 0.501, true), turning);
+    // A turn widens the bandwidth, at the same frequency: to the precise mode's, and in
+    // a rudder-limited turn to RUDDER_LIMITED_TURN_BANDWIDTH; the speed schedule scales it.
+    assert_eq!(on.wave_observer_bandwidth(Turn::None), SteeringMode::Normal.observer_bandwidth());
+    assert_eq!(on.wave_observer_bandwidth(Turn::Turning), SteeringMode::Precise.observer_bandwidth());
+    assert_eq!(on.wave_observer_bandwidth(Turn::RudderLimited), RUDDER_LIMITED_TURN_BANDWIDTH);
+    let scheduled = Design::scheduled(&on.parameters, 0.5);
+    assert_eq!(scheduled.wave_observer_bandwidth(Turn::RudderLimited), 0.5 * RUDDER_LIMITED_TURN_BANDWIDTH);
+    for turn in [Turn::Turning, Turn::RudderLimited] {
+        assert!(!kept(0.5, turn));
+        assert_eq!(on.wave_observer_for(&old, 0.5, turn), on.wave_observer(0.5, turn).unwrap());
+        let turning = on.wave_observer(0.5, turn).unwrap();
+        assert_eq!(on.wave_observer_for(&turning, 0.501, turn), turning);
+    }
 }
 
 /// In a seaway from 0.01 deg RMS of wave motion, back in calm water below 0.005
@@ -358,4 +366,24 @@ fn the_first_demand_is_the_measured_rudder() {
             assert!((outputs.rudder_demand - 0.05).abs() < 1e-12, "{} {direction}", outputs.rudder_demand);
         }
     }
+}
+
+/// A turn is rudder-limited from the sample whose demand reaches the limit to the end of
+/// the turn; a turn the rudder follows is not.
+#[test]
+fn a_large_turn_is_rudder_limited_and_a_small_one_is_not() {
+    let design = design(true);
+    let on_course = Inputs { heading_setpoint: 0.2, heading: 0.2, ..Inputs::default() };
+    let start = run(&design, 10, |_| on_course);
+    assert!(!start.rudder_limited_turn);
+    for (degrees, limited) in [(2.0, false), (60.0, true)] {
+        let inputs = Inputs { heading_setpoint: 0.2 + f64::to_radians(degrees), ..on_course };
+        let (next, outputs) = sample(&design, Some(&design), Some(&start), &inputs, 10);
+        assert_eq!((outputs.rudder_limit_reached, next.rudder_limited_turn), (limited, limited), "{degrees} deg");
+    }
+    // On course again with the rudder at its limit (a hard-over order held): no turn.
+    let mut held = start.clone();
+    held.rudder_limited_turn = true;
+    let (next, _) = sample(&design, Some(&design), Some(&held), &on_course, 10);
+    assert!(!next.rudder_limited_turn);
 }
