@@ -118,6 +118,27 @@ mod tests {
         assert_eq!(check_step(Some(&run), 2.5, 1.0), Ok(()));
     }
 
+    /// The system's report is the run's: a primary heading flagged invalid with no other
+    /// source raises the heading sensor alarm.
+    #[test]
+    fn a_run_reports_what_its_system_reports() {
+        use crate::signals::Inputs;
+        use crate::system::steering_gear::{Gear, GEAR_TIME_CONSTANT};
+        use crate::system::SystemParameters;
+        let mut run = run(0);
+        assert_eq!(run.system_outputs(), SystemOutputs::default());
+        let p = SystemParameters {
+            heading_monitor_limit: 0.1,
+            steering_gear: Gear { rate: 0.04, time_constant: GEAR_TIME_CONSTANT },
+            rudder_limit: 0.6,
+        };
+        let lost = Inputs { heading_valid: false, ..Inputs::default() };
+        run.system.begin(0, &lost, &p, 0.5);
+        let outputs = run.system.end(0, &lost, &p, 0.5, 0.0);
+        assert!(outputs.heading_sensor_alarm);
+        assert_eq!(run.system_outputs(), outputs);
+    }
+
     #[test]
     fn a_restored_run_keeps_the_rules() {
         let at = |time: f64| Restored::Initialized { start_time: 1.0, time, drift: 0.0 };
