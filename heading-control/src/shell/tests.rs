@@ -164,6 +164,19 @@ fn initialize_previews_the_first_sample_with_what_it_worked_out() {
     assert_eq!(autopilot.controller_state(), None);
     assert_eq!(autopilot.design().map(|d| d.gain), Some(4.0));
     assert_eq!(autopilot.system_outputs(), SystemOutputs::default());
+    // What the run's system reports is the autopilot's.
+    let mut lost = autopilot.clone();
+    let p = crate::system::SystemParameters {
+        heading_monitor_limit: 0.1,
+        steering_gear: crate::system::steering_gear::Gear { rate: 0.04, time_constant: 1.0 },
+        rudder_limit: 0.6,
+    };
+    let invalid = Inputs { heading_valid: false, ..Inputs::default() };
+    let system = &mut lost.run.as_mut().unwrap().system;
+    system.begin(0, &invalid, &p, 0.5);
+    let reported = system.end(0, &invalid, &p, 0.5, 0.0);
+    assert!(reported.heading_sensor_alarm);
+    assert_eq!(lost.system_outputs(), reported);
 }
 
 #[test]
