@@ -216,7 +216,7 @@ fn a_step_integrates_the_hull_and_counts_the_time() {
     let ship = stepped(LINEAR_MODEL);
     assert!(ship.is_initialized());
     assert!((ship.time() - 12.0).abs() < 1e-9, "{}", ship.time());
-    assert_eq!(ship.rudder_angle(), 0.2);
+    assert_eq!((ship.rudder_command(), ship.rudder_angle()), (0.2, 0.2));
     // r = 0.2 (1 - e^-t): 10 s of it.
     assert!((ship.low_frequency_yaw_rate() - 0.2 * (1.0 - (-10.0_f64).exp())).abs() < 1e-6);
     assert_eq!(ship.check_step(1.0), Ok(()));
