@@ -481,6 +481,8 @@ pub fn sample(
         state.rudder_travel + (inputs.rudder_angle - state.measured_rudder).abs()
     });
 
+    let turn = commanded_turn(&now.reference, now.setpoint);
+    let limited_turn = rudder_limited_turn(previous.is_some_and(|s| s.rudder_limited_turn), turn, limit_reached);
     let mut alarm = previous.map(|s| s.alarm.clone()).unwrap_or_default();
     let deviation = smallest_signed_angle(inputs.heading - now.desired.heading);
     let alarm_raised = alarm.update_outside_turns(
@@ -489,7 +491,7 @@ pub fn sample(
         deviation,
         p.off_heading_limit,
         p.off_heading_delay,
-        commanded_turn(&now.reference, now.setpoint),
+        turn,
     );
 
     let outputs = Outputs {
@@ -512,8 +514,6 @@ pub fn sample(
         rudder_rate_limited: design.servo.is_rate_limited(inputs.rudder_angle, demand),
         rudder_travel,
     };
-    let turn = commanded_turn(&now.reference, now.setpoint);
-    let limited_turn = rudder_limited_turn(previous.is_some_and(|s| s.rudder_limited_turn), turn, limit_reached);
     let state = ControllerState {
         rudder_limited_turn: limited_turn,
         z: now.z,

@@ -209,8 +209,7 @@ pub fn sample(
     let growth = -g.integral * h * filtered;
     let turn = commanded_turn(&reference, setpoint);
     let limited_turn = rudder_limited_turn(previous.is_some_and(|s| s.rudder_limited_turn), turn, limit_reached);
-    let held = limited_turn;
-    let growth = if (limit_reached && growth * unlimited > 0.0) || held {
+    let growth = if (limit_reached && growth * unlimited > 0.0) || limited_turn {
         0.0
     } else {
         growth
@@ -225,7 +224,7 @@ pub fn sample(
         deviation,
         p.off_heading_limit,
         p.off_heading_delay,
-        commanded_turn(&reference, setpoint),
+        turn,
     );
 
     let direction = p.direction();

@@ -146,11 +146,6 @@ pub struct SetpointShaper {
 }
 
 impl SetpointShaper {
-    /// How this shaper turns: `heading` (the reference model) or its turn design's mode.
-    pub fn mode(&self) -> TurnMode {
-        self.turn.as_ref().map_or(TurnMode::Heading, |turn| turn.mode)
-    }
-
     /// The reference model (xi, wn) at `sample_period`, and the turn design unless the
     /// mode is `heading`.
     pub fn new(damping: f64, natural_frequency: f64, sample_period: f64, turn: Option<TurnDesign>) -> Self {

@@ -259,8 +259,9 @@ impl HarmonicSea {
     /// Whether `self` could be `design` run on: the same frequencies, wavenumbers,
     /// amplitude and cell bit for bit, phasors and rotations of unit length (to 1e-9,
     /// far above the rounding the renormalisation leaves) and a speed the ship can
-    /// have. For a state read back from outside (a serialized FMU state).
-    pub fn check_against(&self, design: &HarmonicSea, largest_speed: f64) -> Result<(), String> {
+    /// have (at most `largest_speed`, named `bound` in the error). For a state read back
+    /// from outside (a serialized FMU state).
+    pub fn check_against(&self, design: &HarmonicSea, largest_speed: f64, bound: &str) -> Result<(), String> {
         if self.frequency != design.frequency
             || self.wavenumber != design.wavenumber
             || self.amplitude.to_bits() != design.amplitude.to_bits()
@@ -287,7 +288,7 @@ impl HarmonicSea {
         }
         if !(self.rotation_speed.abs() <= largest_speed) {
             return Err(format!(
-                "the speed along the waves {} m/s exceeds shipSpeed",
+                "the speed along the waves {} m/s exceeds {bound}",
                 self.rotation_speed
             ));
         }

@@ -278,12 +278,12 @@ impl Seaway {
 
     /// Whether the harmonic sea is the one the parameters make, run on (see
     /// [`HarmonicSea::check_against`], with the largest along-wave speed the hull may
-    /// have), or absent where they make none: the check of the harmonics for a state
-    /// read back from outside (issue 12, item 2).
-    pub fn check_sea(&self, parameters: &SeaParameters, largest_speed: f64) -> Result<(), String> {
+    /// have and that bound's name), or absent where they make none: the check of the
+    /// harmonics for a state read back from outside.
+    pub fn check_sea(&self, parameters: &SeaParameters, largest_speed: f64, bound: &str) -> Result<(), String> {
         match (&self.sea, parameters.harmonic_sea()) {
             (None, None) => Ok(()),
-            (Some(sea), Some(design)) => sea.check_against(&design, largest_speed),
+            (Some(sea), Some(design)) => sea.check_against(&design, largest_speed, bound),
             (Some(_), None) => Err("the state holds harmonics the parameters do not make".into()),
             (None, Some(_)) => Err("the state lacks the harmonics of the JONSWAP sea".into()),
         }

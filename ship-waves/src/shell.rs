@@ -208,7 +208,7 @@ impl<M: HullModel> HullShell<M> {
     /// they make none (see [`Seaway::check_sea`]).
     pub fn check_sea(&self) -> Result<(), String> {
         let (largest, name) = M::largest_speed(&self.parameters, &self.calculated);
-        self.seaway.check_sea(&self.sea_parameters(), largest).map_err(|e| e.replace("shipSpeed", name))
+        self.seaway.check_sea(&self.sea_parameters(), largest, name)
     }
 
     /// The harmonic sea, when waveSpectrum = jonswap in a sea (Hs > 0).

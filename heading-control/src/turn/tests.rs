@@ -214,15 +214,6 @@ fn a_small_setpoint_change_is_a_small_triangle_and_a_tiny_one_is_taken_at_once()
 }
 
 #[test]
-fn a_shaper_says_how_it_turns() {
-    let shaper = |turn| SetpointShaper::new(1.0, 0.03, 0.1, turn);
-    assert_eq!(shaper(None).mode(), TurnMode::Heading);
-    assert_eq!(shaper(Some(design(TurnMode::RateOfTurn, 0.003))).mode(), TurnMode::RateOfTurn);
-    assert_eq!(shaper(Some(design(TurnMode::Radius, 0.003))).mode(), TurnMode::Radius);
-    assert_eq!(shaper(Some(design(TurnMode::Heading, 0.003))).mode(), TurnMode::Heading);
-}
-
-#[test]
 fn a_turn_is_rudder_limited_from_the_limit_to_its_end() {
     assert!(!rudder_limited_turn(false, true, false));
     assert!(rudder_limited_turn(false, true, true));

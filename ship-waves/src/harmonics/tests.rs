@@ -82,9 +82,9 @@ fn check_against_accepts_a_sea_run_on_and_refuses_edits() {
             index % RESYNC_CELLS == 0,
         );
     }
-    assert_eq!(run_on.check_against(&design, 7.0), Ok(()));
+    assert_eq!(run_on.check_against(&design, 7.0, "shipSpeed"), Ok(()));
     // The last speed along the waves was 6 cos(0.999) = 3.25 m/s.
-    assert!(run_on.check_against(&design, 3.0).is_err());
+    assert!(run_on.check_against(&design, 3.0, "shipSpeed").unwrap_err().ends_with("exceeds shipSpeed"));
     type Edit = fn(&mut HarmonicSea);
     let edits: [Edit; 5] = [
         |s| s.frequency[3] *= 1.0 + 1e-15,
@@ -98,7 +98,7 @@ fn check_against_accepts_a_sea_run_on_and_refuses_edits() {
     for edit in edits {
         let mut edited = run_on.clone();
         edit(&mut edited);
-        assert!(edited.check_against(&design, 7.0).is_err());
+        assert!(edited.check_against(&design, 7.0, "shipSpeed").is_err());
     }
 }
 
@@ -245,7 +245,7 @@ fn the_resync_renormalises_the_phasors() {
         restored.cos_phase[i] *= 1.0 + 4e-10;
         restored.sin_phase[i] *= 1.0 + 4e-10;
     }
-    assert_eq!(restored.check_against(&sea(0.01), 7.0), Ok(()));
+    assert_eq!(restored.check_against(&sea(0.01), 7.0, "shipSpeed"), Ok(()));
     restored.advance_full_cell(3.0, true);
     for (c, s) in restored.cos_phase.iter().zip(&restored.sin_phase) {
         assert!((c.hypot(*s) - 1.0).abs() < 1e-15, "|phasor| - 1 = {:e}", c.hypot(*s) - 1.0);
@@ -297,5 +297,5 @@ fn ten_million_part_cell_steps_keep_the_phasors_of_unit_length() {
     }
     largest = largest.max(largest_norm_error(&turned));
     assert!(largest < 1e-14, "| |phasor|^2 - 1 | reached {largest:e}");
-    assert_eq!(turned.check_against(&design, 7.0), Ok(()));
+    assert_eq!(turned.check_against(&design, 7.0, "shipSpeed"), Ok(()));
 }

@@ -88,8 +88,8 @@ fn the_jonswap_sea_has_harmonics_and_the_linear_model_none() {
     let sea = seaway.sea.as_ref().unwrap();
     assert_eq!(sea.frequencies().len(), 200);
     assert_eq!((y_w, seaway.noise_sample), (sea.elevation(), 0.0));
-    seaway.check_sea(&jonswap, 10.0).unwrap();
-    assert!(seaway.check_sea(&linear_sea(), 10.0).is_err());
+    seaway.check_sea(&jonswap, 10.0, "shipSpeed").unwrap();
+    assert!(seaway.check_sea(&linear_sea(), 10.0, "shipSpeed").is_err());
     let calm = SeaParameters { waves: LinearWaveModel::for_sea(0.0, 0.2567), ..jonswap };
     assert!(calm.harmonic_sea().is_none());
 }
