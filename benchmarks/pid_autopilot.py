@@ -4,7 +4,9 @@
 Prints per run: LF heading error RMS (NomotoShip's lowFrequencyHeading against the
 setpoint), rudder RMS, rudder travel per hour, the fraction of time the rudder moves at
 the steering gear's rate limit (both in the keeping window), and the 20 deg turn's time to
-98 % and overshoot (on the LF heading); and the calm-water turn per loading condition.
+98 % and overshoot (on the LF heading); the calm-water turn per loading condition; and the
+stability limit of the design natural frequency, with the low-pass at its default and
+raised in proportion.
 
     .venv/bin/python benchmarks/pid_autopilot.py                  # seeds 1-5, Hs 3/5/7, conditions 2/4/9
     .venv/bin/python benchmarks/pid_autopilot.py --seeds 3 --conditions 9 --frequency true
@@ -79,6 +81,19 @@ def run(condition, hs, seed, settle=300.0, keep=1800.0, turn=600.0, autopilot_pa
     }
 
 
+def limit_cycle(condition, parameters, change_deg=5.0, stop=3000.0, after=2000.0):
+    """A calm-water course change of `change_deg`: the largest LF heading error and rudder
+    angle [deg] after `after` s. A settled loop has both at zero; a loop past its
+    stability limit ends in a limit cycle bounded by the rudder limit."""
+    r = closed_loop(FMU_DIR / "NomotoShip.fmu", FMU_DIR / "PidAutopilot.fmu", stop_time=stop, step=STEP,
+                    setpoint=lambda t: math.radians(change_deg) if t >= 10.0 else 0.0,
+                    ship_parameters={"loadingCondition": condition, "significantWaveHeight": 0.0},
+                    autopilot_parameters=parameters, ship_outputs=SHIP_OUTPUTS, autopilot_outputs=AUTOPILOT_OUTPUTS)
+    late = r["time"] >= after
+    error = np.angle(np.exp(1j * (r["lowFrequencyHeading"] - math.radians(change_deg))))
+    return math.degrees(float(np.max(np.abs(error[late])))), math.degrees(float(np.max(np.abs(r["rudderAngle"][late]))))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seeds", type=int, default=5)
@@ -97,6 +112,16 @@ def main():
     for condition in args.conditions:
         f = run(condition, 0.0, 1, settle=300.0, keep=1.0, turn=900.0, autopilot_parameters=extra)
         print(f"| {condition} | {f['turn_98']:.1f} | {f['turn_overshoot']:.3f} |")
+    print()
+    print("stability limit: calm 5 deg course change, largest |LF error| and |rudder| after 2000 s")
+    print("| condition | designNaturalFrequency | lowPassFrequency | LF error [deg] | rudder [deg] |")
+    print("|---|---|---|---|---|")
+    for condition in args.conditions:
+        for multiple in (1.0, 1.2, 1.3, 1.5, 2.0):
+            for low_pass in (0.12, 0.12 * multiple) if multiple != 1.0 else (0.12,):
+                parameters = dict(extra, designNaturalFrequency=0.025 * multiple, lowPassFrequency=low_pass)
+                error, rudder = limit_cycle(condition, parameters)
+                print(f"| {condition} | {0.025 * multiple:.4f} | {low_pass:.3f} | {error:.3f} | {rudder:.2f} |", flush=True)
     print()
     print(f"seaway, notch at the {'default 0.5 rad/s' if args.frequency == 'default' else 'true peak frequency'}")
     print("| condition | Hs [m] | seed | LF error RMS [deg] | rudder RMS [deg] | travel [deg/h] | at rate limit | 20 deg turn: 98 % [s] | overshoot [deg] |")

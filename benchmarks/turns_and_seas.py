@@ -252,6 +252,34 @@ def sea_case(case):
                encounter=float(np.mean(run["peakEncounterFrequency"][keep])))
     if autopilot == "Ladrc":
         row["estimated"] = float(np.mean(run["estimatedWaveFrequency"][keep]))
+    row.update(_bands(lf[keep] - COURSE, rudder[keep]))
+    return row
+
+
+# Frequency bands [rad/s] of the LF heading error and of the rudder travel. The waves
+# are met at 0.3 rad/s and above in every direction of the seas part; in following and
+# quartering seas, harmonics near w = g / (U cos beta) are met at almost zero frequency
+# and move the LF heading in the control loop's own band.
+LF_BANDS = ((0.0, 0.02), (0.02, 0.05), (0.05, 0.1), (0.1, math.inf))
+WAVE_BAND = 0.1
+
+
+def _band_pass(x, low, high):
+    spectrum = np.fft.rfft(x - np.mean(x))
+    w = 2 * np.pi * np.fft.rfftfreq(len(x), STEP)
+    return np.fft.irfft(spectrum * ((w >= low) & (w < high)), len(x))
+
+
+def _bands(error, rudder):
+    """The RMS of the LF heading error [deg] in each of LF_BANDS (its mean goes with the
+    lowest), and the rudder travel [deg/h] below and above WAVE_BAND."""
+    hours = len(rudder) * STEP / 3600
+    row = {}
+    for low, high in LF_BANDS:
+        part = _band_pass(error, low, high) + (np.mean(error) if low == 0.0 else 0.0)
+        row[f"lf_{low:g}_{high:g}_deg"] = float(np.sqrt(np.mean(part**2))) / DEG
+    for name, (low, high) in (("travel_below_deg_h", (0.0, WAVE_BAND)), ("travel_above_deg_h", (WAVE_BAND, math.inf))):
+        row[name] = float(np.sum(np.abs(np.diff(_band_pass(rudder, low, high))))) / DEG / hours
     return row
 
 
@@ -337,6 +365,14 @@ def summary(rows):
                            f"travel at {ok} of {len(ks)} runs (LF mean {np.mean([ladrc[k]['lf_error_deg'] for k in ks]):.3f} / "
                            f"{np.mean([pid[k]['lf_error_deg'] for k in ks]):.3f} deg, travel "
                            f"{np.mean([ladrc[k]['travel_deg_h'] for k in ks]):.0f} / {np.mean([pid[k]['travel_deg_h'] for k in ks]):.0f} deg/h)")
+        for d in sorted({k[1] for k in ladrc}, reverse=True):
+            ks = [k for k in ladrc if k[1] == d and k in pid]
+            ratio = lambda name: np.exp(np.mean([np.log(ladrc[k][name] / pid[k][name]) for k in ks]))  # noqa: E731
+            lf = ", ".join(f"{low:g}-{high:g} rad/s {ratio(f'lf_{low:g}_{high:g}_deg'):.2f}" for low, high in LF_BANDS)
+            share = np.mean([1 - (pid[k][f"lf_{WAVE_BAND:g}_inf_deg"] / pid[k]["lf_error_deg"]) ** 2 for k in ks])
+            out.append(f"- seas {d} deg, by band (LADRC / PID, geometric mean over {len(ks)} runs): LF error {lf}; "
+                       f"travel below {WAVE_BAND:g} rad/s {ratio('travel_below_deg_h'):.2f}, above {ratio('travel_above_deg_h'):.2f}; "
+                       f"{100 * share:.0f} % of PID's LF error energy below {WAVE_BAND:g} rad/s")
         settings = sorted({r["setting"] for r in sea if r["autopilot"] == "Pid"})
         if len(settings) > 1:
             for d in sorted({r["direction"] for r in sea if r["autopilot"] == "Pid" and r["setting"] != 1.0}, reverse=True):
