@@ -1,4 +1,4 @@
-"""PidAutopilot steering NomotoShip, the issue-9 scenario: a 0.1 s Gauss-Seidel loop
+"""PidAutopilot steering NomotoShip in the paper's seaway: a 0.1 s Gauss-Seidel loop
 (shipcosim.closed_loop), `--settle` s to settle on course, `--keep` s of course keeping
 (the window of the sea figures), then a 20 deg course change watched for `--turn` s.
 Prints per run: LF heading error RMS (NomotoShip's lowFrequencyHeading against the
@@ -81,17 +81,18 @@ def run(condition, hs, seed, settle=300.0, keep=1800.0, turn=600.0, autopilot_pa
     }
 
 
-def limit_cycle(condition, parameters, change_deg=5.0, stop=3000.0, after=2000.0):
-    """A calm-water course change of `change_deg`: the largest LF heading error and rudder
-    angle [deg] after `after` s. A settled loop has both at zero; a loop past its
-    stability limit ends in a limit cycle bounded by the rudder limit."""
-    r = closed_loop(FMU_DIR / "NomotoShip.fmu", FMU_DIR / "PidAutopilot.fmu", stop_time=stop, step=STEP,
+def late_excursions(condition, parameters, change_deg=5.0, windows=((2000.0, 2500.0), (2500.0, 3000.0))):
+    """A calm-water course change of `change_deg` at 10 s: the largest |LF heading error|
+    and |rudder angle| [deg] in each of `windows`. A settled loop has all at zero; a
+    decaying swing is smaller in the later window; a loop past its stability limit
+    holds a limit cycle, bounded by the rudder limit."""
+    r = closed_loop(FMU_DIR / "NomotoShip.fmu", FMU_DIR / "PidAutopilot.fmu", stop_time=windows[-1][1], step=STEP,
                     setpoint=lambda t: math.radians(change_deg) if t >= 10.0 else 0.0,
                     ship_parameters={"loadingCondition": condition, "significantWaveHeight": 0.0},
                     autopilot_parameters=parameters, ship_outputs=SHIP_OUTPUTS, autopilot_outputs=AUTOPILOT_OUTPUTS)
-    late = r["time"] >= after
     error = np.angle(np.exp(1j * (r["lowFrequencyHeading"] - math.radians(change_deg))))
-    return math.degrees(float(np.max(np.abs(error[late])))), math.degrees(float(np.max(np.abs(r["rudderAngle"][late]))))
+    largest = lambda x, w: math.degrees(float(np.max(np.abs(x[(r["time"] >= w[0]) & (r["time"] < w[1])]))))  # noqa: E731
+    return [(largest(error, w), largest(r["rudderAngle"], w)) for w in windows]
 
 
 def main():
@@ -113,15 +114,20 @@ def main():
         f = run(condition, 0.0, 1, settle=300.0, keep=1.0, turn=900.0, autopilot_parameters=extra)
         print(f"| {condition} | {f['turn_98']:.1f} | {f['turn_overshoot']:.3f} |")
     print()
-    print("stability limit: calm 5 deg course change, largest |LF error| and |rudder| after 2000 s")
+    # The table sets designNaturalFrequency and lowPassFrequency itself (over any --set
+    # of them): multiples of the defaults, the low-pass at its default and raised in
+    # proportion. In calm water, so it shows the loop, not what a higher corner lets
+    # through from the waves.
+    print("stability limit: calm 5 deg course change, largest |LF error| and |rudder| in 2000-2500 s / 2500-3000 s")
     print("| condition | designNaturalFrequency | lowPassFrequency | LF error [deg] | rudder [deg] |")
     print("|---|---|---|---|---|")
     for condition in args.conditions:
         for multiple in (1.0, 1.2, 1.3, 1.5, 2.0):
             for low_pass in (0.12, 0.12 * multiple) if multiple != 1.0 else (0.12,):
                 parameters = dict(extra, designNaturalFrequency=0.025 * multiple, lowPassFrequency=low_pass)
-                error, rudder = limit_cycle(condition, parameters)
-                print(f"| {condition} | {0.025 * multiple:.4f} | {low_pass:.3f} | {error:.3f} | {rudder:.2f} |", flush=True)
+                (error, rudder), (later_error, later_rudder) = late_excursions(condition, parameters)
+                print(f"| {condition} | {0.025 * multiple:.4f} | {low_pass:.3f} | {error:.3f} / {later_error:.3f} | "
+                      f"{rudder:.2f} / {later_rudder:.2f} |", flush=True)
     print()
     print(f"seaway, notch at the {'default 0.5 rad/s' if args.frequency == 'default' else 'true peak frequency'}")
     print("| condition | Hs [m] | seed | LF error RMS [deg] | rudder RMS [deg] | travel [deg/h] | at rate limit | 20 deg turn: 98 % [s] | overshoot [deg] |")

@@ -23,7 +23,9 @@ Parts:
   loading conditions 2 and 9: defaults against defaults; in head, beam and following
   seas PidAutopilot at 0.5, 1, 1.5 and 2 times its natural frequency against
   LadrcAutopilot's three steering modes; the time at the rudder rate limit; the
-  estimated wave frequency against the hull's peakEncounterFrequency.
+  estimated wave frequency against the hull's peakEncounterFrequency; the LF heading
+  error and the rudder travel by frequency band. ``--components N`` realises the sea
+  with N harmonics instead of the hull's 200.
 
 Both autopilots run with their defaults (tuned for loading condition 9), on the hull
 they steer; Kvlcc2Ship's tuning is identified from its zig-zag (shipcosim.identify).
@@ -224,7 +226,9 @@ def speed_case(case):
 # ---------------------------------------------------------------- seas (NomotoShip)
 
 def sea_case(case):
-    autopilot, setting, condition, direction, hs, seed, *speed = case
+    """One course-keeping run; `speed` None is the loading condition's, `components` the
+    sea's waveComponents (None: the hull's default)."""
+    autopilot, setting, condition, direction, hs, seed, speed, components = case
     settle, hold = 600.0, 1800.0
     parameters = {}
     if autopilot == "Pid":
@@ -232,8 +236,10 @@ def sea_case(case):
     else:
         parameters["steeringMode"] = int(setting)
     ship = _nomoto(condition, hs, seed, waveDirection=_wrap(COURSE + direction * DEG))
-    if speed:
-        ship["shipSpeed"] = speed[0]
+    if speed is not None:
+        ship["shipSpeed"] = speed
+    if components is not None:
+        ship["waveComponents"] = components
     outputs = ("rudderCommand", "estimatedWaveFrequency") if autopilot == "Ladrc" else ("rudderCommand",)
     run = closed_loop(FMU / "NomotoShip.fmu", FMU / AUTOPILOTS[autopilot], stop_time=settle + hold, step=STEP,
                       setpoint=COURSE, ship_parameters=ship, autopilot_parameters=parameters,
@@ -245,7 +251,7 @@ def sea_case(case):
     rudder = run["rudderAngle"]
     rates = np.abs(np.diff(rudder)) / STEP
     limit = min(SERVO_RATE_LIMIT, SHIP_RATE_LIMIT) if autopilot == "Ladrc" else SHIP_RATE_LIMIT
-    row = dict(part="slow sea" if speed else "sea", ship_speed=ship["shipSpeed"], autopilot=autopilot, setting=setting, condition=condition, direction=direction, hs=hs, seed=seed,
+    row = dict(part="slow sea" if speed is not None else "sea", ship_speed=ship["shipSpeed"], autopilot=autopilot, setting=setting, condition=condition, direction=direction, hs=hs, seed=seed,
                lf_error_deg=float(np.sqrt(np.mean((lf[keep] - COURSE) ** 2))) / DEG,
                travel_deg_h=float(np.sum(np.abs(np.diff(rudder[keep])))) / DEG / (hold / 3600),
                rate_limited_pct=100 * float(np.mean(rates[keep[1:]] >= 0.95 * limit)),
@@ -261,10 +267,14 @@ def sea_case(case):
 # quartering seas, harmonics near w = g / (U cos beta) are met at almost zero frequency
 # and move the LF heading in the control loop's own band.
 LF_BANDS = ((0.0, 0.02), (0.02, 0.05), (0.05, 0.1), (0.1, math.inf))
-WAVE_BAND = 0.1
+WAVE_BAND_EDGE = 0.1
 
 
 def _band_pass(x, low, high):
+    """x with only its Fourier components in [low, high) rad/s, by the FFT of the whole
+    record: the bins are 2 pi / record length apart (0.0035 rad/s for 1800 s), so the
+    lowest band holds a few of them. The bands' RMS values add in quadrature to the
+    whole; travel is a sum of |steps| and does not add up over bands."""
     spectrum = np.fft.rfft(x - np.mean(x))
     w = 2 * np.pi * np.fft.rfftfreq(len(x), STEP)
     return np.fft.irfft(spectrum * ((w >= low) & (w < high)), len(x))
@@ -272,13 +282,13 @@ def _band_pass(x, low, high):
 
 def _bands(error, rudder):
     """The RMS of the LF heading error [deg] in each of LF_BANDS (its mean goes with the
-    lowest), and the rudder travel [deg/h] below and above WAVE_BAND."""
+    lowest), and the rudder travel [deg/h] below and above WAVE_BAND_EDGE."""
     hours = len(rudder) * STEP / 3600
     row = {}
     for low, high in LF_BANDS:
         part = _band_pass(error, low, high) + (np.mean(error) if low == 0.0 else 0.0)
         row[f"lf_{low:g}_{high:g}_deg"] = float(np.sqrt(np.mean(part**2))) / DEG
-    for name, (low, high) in (("travel_below_deg_h", (0.0, WAVE_BAND)), ("travel_above_deg_h", (WAVE_BAND, math.inf))):
+    for name, (low, high) in (("travel_below_deg_h", (0.0, WAVE_BAND_EDGE)), ("travel_above_deg_h", (WAVE_BAND_EDGE, math.inf))):
         row[name] = float(np.sum(np.abs(np.diff(_band_pass(rudder, low, high))))) / DEG / hours
     return row
 
@@ -369,30 +379,33 @@ def summary(rows):
             ks = [k for k in ladrc if k[1] == d and k in pid]
             ratio = lambda name: np.exp(np.mean([np.log(ladrc[k][name] / pid[k][name]) for k in ks]))  # noqa: E731
             lf = ", ".join(f"{low:g}-{high:g} rad/s {ratio(f'lf_{low:g}_{high:g}_deg'):.2f}" for low, high in LF_BANDS)
-            share = np.mean([1 - (pid[k][f"lf_{WAVE_BAND:g}_inf_deg"] / pid[k]["lf_error_deg"]) ** 2 for k in ks])
+            share = np.mean([1 - (pid[k][f"lf_{WAVE_BAND_EDGE:g}_inf_deg"] / pid[k]["lf_error_deg"]) ** 2 for k in ks])
             out.append(f"- seas {d} deg, by band (LADRC / PID, geometric mean over {len(ks)} runs): LF error {lf}; "
-                       f"travel below {WAVE_BAND:g} rad/s {ratio('travel_below_deg_h'):.2f}, above {ratio('travel_above_deg_h'):.2f}; "
-                       f"{100 * share:.0f} % of PID's LF error energy below {WAVE_BAND:g} rad/s")
+                       f"travel below {WAVE_BAND_EDGE:g} rad/s {ratio('travel_below_deg_h'):.2f}, above "
+                       f"{ratio('travel_above_deg_h'):.2f}; PID's LF error energy below {WAVE_BAND_EDGE:g} rad/s "
+                       f"{100 * share:.0f} % (mean over the runs)")
         settings = sorted({r["setting"] for r in sea if r["autopilot"] == "Pid"})
         if len(settings) > 1:
             for d in sorted({r["direction"] for r in sea if r["autopilot"] == "Pid" and r["setting"] != 1.0}, reverse=True):
-                total = beaten = 0
+                total, beaten = {s: 0 for s in settings}, {s: 0 for s in settings}
                 for k in [k for k in ladrc if k[1] == d]:
                     mine = [r for r in sea if r["autopilot"] == "Ladrc" and key(r) == k]
                     for s in settings:
                         theirs = [r for r in sea if r["autopilot"] == "Pid" and r["setting"] == s and key(r) == k]
                         if theirs:
-                            total += 1
-                            beaten += any(m["lf_error_deg"] <= theirs[0]["lf_error_deg"] and m["travel_deg_h"] <= theirs[0]["travel_deg_h"]
-                                          for m in mine)
-                out.append(f"- trade-off {d} deg: a LADRC mode matches or beats the PID setting on both counts at {beaten} of {total}")
+                            total[s] += 1
+                            beaten[s] += any(m["lf_error_deg"] <= theirs[0]["lf_error_deg"] and m["travel_deg_h"] <= theirs[0]["travel_deg_h"]
+                                             for m in mine)
+                per_setting = ", ".join(f"setting {s:g}: {beaten[s]} of {total[s]}" for s in settings)
+                out.append(f"- trade-off {d} deg: a LADRC mode matches or beats the PID setting on both counts at "
+                           f"{sum(beaten.values())} of {sum(total.values())} ({per_setting})")
         for a, default in (("Ladrc", 2), ("Pid", 1.0)):
             mine = [r for r in sea if r["autopilot"] == a]
             worst = max(mine, key=lambda r: r["rate_limited_pct"])
             worst_default = max((r for r in mine if r["setting"] == default), key=lambda r: r["rate_limited_pct"])
             out.append(f"- at the rudder rate limit, {a}: at most {worst_default['rate_limited_pct']:.2f} % of the time with its "
                        f"defaults, {worst['rate_limited_pct']:.2f} % over all its settings (setting {worst['setting']}, "
-                       f"{worst['direction']} deg, Hs {worst['hs']:g}; target 1 %)")
+                       f"LC {worst['condition']}, {worst['direction']} deg, Hs {worst['hs']:g}; target 1 %)")
         for d in sorted({r["direction"] for r in sea}, reverse=True):
             sel = [r for r in sea if r["autopilot"] == "Ladrc" and r["direction"] == d and "estimated" in r]
             if sel:
@@ -420,6 +433,8 @@ def main():
     parser.add_argument("--seeds", type=int, default=10)
     parser.add_argument("--workers", type=int, default=os.cpu_count())
     parser.add_argument("--csv", default=str(ROOT / "target" / "turns_and_seas.csv"))
+    parser.add_argument("--components", type=int, default=None,
+                        help="waveComponents of the sea in the seas and slow parts (default: the hull's, 200)")
     args = parser.parse_args()
     seeds = range(1, args.seeds + 1)
     rows = []
@@ -448,9 +463,10 @@ def main():
                             "overshoot_deg", "oscillation_deg", "crossings"]), "\n")
         rows += part
     if "seas" in args.parts:
-        cases = [(a, d_set, c, d, hs, s) for c in (2, 9) for d in (180, 135, 90, 45, 0) for hs in (5.0, 7.0) for s in seeds
-                 for a, d_set in (("Ladrc", 2), ("Pid", 1.0))]
-        cases += [(a, st, c, d, hs, s) for c in (2, 9) for d in (180, 90, 0) for hs in (5.0, 7.0) for s in seeds
+        n = args.components
+        cases = [(a, d_set, c, d, hs, s, None, n) for c in (2, 9) for d in (180, 135, 90, 45, 0) for hs in (5.0, 7.0)
+                 for s in seeds for a, d_set in (("Ladrc", 2), ("Pid", 1.0))]
+        cases += [(a, st, c, d, hs, s, None, n) for c in (2, 9) for d in (180, 90, 0) for hs in (5.0, 7.0) for s in seeds
                   for a, st in (("Ladrc", 1), ("Ladrc", 3), ("Pid", 0.5), ("Pid", 1.5), ("Pid", 2.0))]
         part = _run_all(sea_case, cases, args.workers)
         print(_table(sorted(part, key=lambda r: (r["condition"], -r["direction"], r["hs"], r["seed"], r["autopilot"], r["setting"])),
@@ -463,7 +479,7 @@ def main():
         def speed_for(hs):
             wp = 0.4 * math.sqrt(9.81 / hs)
             return 9.81 * (wp - 0.1) / wp**2
-        cases = [(a, d_set, 9, 0, hs, s, speed_for(hs)) for hs in (5.0, 7.0) for s in seeds
+        cases = [(a, d_set, 9, 0, hs, s, speed_for(hs), args.components) for hs in (5.0, 7.0) for s in seeds
                  for a, d_set in (("Ladrc", 2), ("Pid", 1.0))]
         part = _run_all(sea_case, cases, args.workers)
         print(_table(sorted(part, key=lambda r: (r["hs"], r["seed"], r["autopilot"])),
