@@ -156,6 +156,9 @@ impl ControlLaw for Ladrc {
         design.parameters == *parameters && design.speed_ratio() == ratio
     }
 
+    /// One sample of the LADRC law inside the heading control system. A restart (after
+    /// manual steering or a time without heading) starts the law afresh, bumplessly from
+    /// the measured rudder; the rudder travel carries on.
     fn sample_in_system(
         system: &mut HeadingControlSystem,
         design: &Design,
@@ -164,7 +167,35 @@ impl ControlLaw for Ladrc {
         inputs: &Inputs,
         index: u64,
     ) -> (ControllerState, Outputs) {
-        sample_in_system(system, design, previous_design, previous, inputs, index)
+        let p = &design.parameters;
+        let system_parameters = SystemParameters {
+            heading_monitor_limit: p.heading_monitor_limit,
+            steering_gear: Gear { rate: p.steering_gear_rate, time_constant: p.steering_time_constant },
+            rudder_limit: p.rudder_limit,
+        };
+        let law = |law_previous: Option<&ControllerState>, inputs: &Inputs, run: LawRun| {
+            let (mut state, mut outputs) = match (run, law_previous) {
+                (LawRun::Engage, Some(tracked)) => engage(design, previous_design, tracked, inputs, index),
+                _ => sample(design, previous_design, law_previous, inputs, index),
+            };
+            if let (None, Some(before)) = (law_previous, previous) {
+                state.rudder_travel = before.rudder_travel + (inputs.rudder_angle - before.measured_rudder).abs();
+                outputs.rudder_travel = state.rudder_travel;
+            }
+            if run == LawRun::Track {
+                state = track(design, state, inputs);
+            }
+            (state, outputs)
+        };
+        system.sample(
+            index,
+            inputs,
+            &system_parameters,
+            p.sample_period,
+            previous,
+            law,
+            |outputs| &mut outputs.rudder_command,
+        )
     }
 
     fn outputs_finite(outputs: &Outputs) -> bool {
@@ -186,38 +217,4 @@ impl ControlLaw for Ladrc {
     ) -> Result<(), String> {
         restored::check_law(autopilot, calculated, run)
     }
-}
-
-/// One sample of the LADRC law inside the heading control system. A restart (after
-/// manual steering or a time without heading) starts the law afresh, bumplessly from
-/// the measured rudder; the rudder travel carries on.
-fn sample_in_system(
-    system: &mut HeadingControlSystem,
-    design: &Design,
-    previous_design: Option<&Design>,
-    previous: Option<&ControllerState>,
-    inputs: &Inputs,
-    index: u64,
-) -> (ControllerState, Outputs) {
-    let p = &design.parameters;
-    let system_parameters = SystemParameters {
-        heading_monitor_limit: p.heading_monitor_limit,
-        steering_gear: Gear { rate: p.steering_gear_rate, time_constant: p.steering_time_constant },
-        rudder_limit: p.rudder_limit,
-    };
-    let law = |law_previous: Option<&ControllerState>, inputs: &Inputs, run: LawRun| {
-        let (mut state, mut outputs) = match (run, law_previous) {
-            (LawRun::Engage, Some(tracked)) => engage(design, previous_design, tracked, inputs, index),
-            _ => sample(design, previous_design, law_previous, inputs, index),
-        };
-        if let (None, Some(before)) = (law_previous, previous) {
-            state.rudder_travel = before.rudder_travel + (inputs.rudder_angle - before.measured_rudder).abs();
-            outputs.rudder_travel = state.rudder_travel;
-        }
-        if run == LawRun::Track {
-            state = track(design, state, inputs);
-        }
-        (state, outputs)
-    };
-    system.sample(index, inputs, &system_parameters, p.sample_period, previous, law, |outputs| &mut outputs.rudder_command)
 }

@@ -127,6 +127,7 @@ impl ControlLaw for Pid {
         design.parameters == *parameters
     }
 
+    /// One sample of the PID law inside the heading control system.
     fn sample_in_system(
         system: &mut HeadingControlSystem,
         design: &Design,
@@ -135,7 +136,27 @@ impl ControlLaw for Pid {
         inputs: &Inputs,
         index: u64,
     ) -> (ControllerState, Outputs) {
-        sample_in_system(system, design, previous_design, previous, inputs, index)
+        let p = &design.parameters;
+        let system_parameters = SystemParameters {
+            heading_monitor_limit: p.heading_monitor_limit,
+            steering_gear: Gear { rate: p.steering_gear_rate, time_constant: GEAR_TIME_CONSTANT },
+            rudder_limit: p.rudder_limit,
+        };
+        system.sample(
+            index,
+            inputs,
+            &system_parameters,
+            p.sample_period,
+            previous,
+            // The PID law follows the ship under manual steering by starting afresh at
+            // every sample, and starts afresh at engagement (its start is bumpless, with
+            // the setpoint approaching the input's).
+            |previous, inputs, run| {
+                let fresh = matches!(run, LawRun::Track | LawRun::Engage);
+                sample(design, previous_design, if fresh { None } else { previous }, inputs, index)
+            },
+            |outputs| &mut outputs.rudder_command,
+        )
     }
 
     fn outputs_finite(outputs: &Outputs) -> bool {
@@ -155,37 +176,6 @@ impl ControlLaw for Pid {
     }
 }
 
-/// One sample of the PID law inside the heading control system.
-fn sample_in_system(
-    system: &mut HeadingControlSystem,
-    design: &Design,
-    previous_design: Option<&Design>,
-    previous: Option<&ControllerState>,
-    inputs: &Inputs,
-    index: u64,
-) -> (ControllerState, Outputs) {
-    let p = &design.parameters;
-    let system_parameters = SystemParameters {
-        heading_monitor_limit: p.heading_monitor_limit,
-        steering_gear: Gear { rate: p.steering_gear_rate, time_constant: GEAR_TIME_CONSTANT },
-        rudder_limit: p.rudder_limit,
-    };
-    system.sample(
-        index,
-        inputs,
-        &system_parameters,
-        p.sample_period,
-        previous,
-        // The PID law follows the ship under manual steering by starting afresh at
-        // every sample, and starts afresh at engagement (its start is bumpless, with
-        // the setpoint approaching the input's).
-        |previous, inputs, run| {
-            let fresh = matches!(run, LawRun::Track | LawRun::Engage);
-            sample(design, previous_design, if fresh { None } else { previous }, inputs, index)
-        },
-        |outputs| &mut outputs.rudder_command,
-    )
-}
 
 #[cfg(test)]
 mod tests {
