@@ -218,3 +218,55 @@ impl ControlLaw for Ladrc {
         restored::check_law(autopilot, calculated, run)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn initialized() -> Autopilot {
+        let mut autopilot = Autopilot::new();
+        autopilot.inputs.heading_setpoint = 0.3;
+        autopilot.initialize(0.0).unwrap();
+        autopilot
+    }
+
+    /// Engaged after manual steering, the law takes over at the rudder as measured at
+    /// that very sample, even when the rudder has moved since the last tracked sample.
+    #[test]
+    fn engaging_puts_the_demand_where_the_rudder_is_now() {
+        let mut autopilot = initialized();
+        let h = autopilot.parameters().sample_period;
+        autopilot.inputs.autopilot_engaged = false;
+        autopilot.inputs.rudder_angle = 0.05;
+        autopilot.inputs.manual_rudder_command = 0.05;
+        autopilot.step(0.0, 30.0).unwrap();
+        let samples = autopilot.samples_taken();
+        autopilot.inputs.autopilot_engaged = true;
+        autopilot.inputs.rudder_angle = 0.08;
+        autopilot.step(30.0, h).unwrap();
+        assert_eq!(autopilot.samples_taken(), samples + 1);
+        let demand = autopilot.outputs().rudder_demand;
+        assert!((demand - 0.08).abs() < 1e-9, "demand {demand}");
+    }
+
+    /// The rudder travel goes on through a time without a heading, in which the law
+    /// restarts at every sample: it is the sum of the measured rudder's movements.
+    #[test]
+    fn the_rudder_travel_carries_on_through_restarts() {
+        let mut autopilot = initialized();
+        let h = autopilot.parameters().sample_period;
+        let rudder = |k: u64| 0.02 * (k as f64 * 0.7).sin() + 0.01;
+        let mut expected = 0.0;
+        for k in 0..200u64 {
+            autopilot.inputs.heading_valid = !(50..150).contains(&k);
+            autopilot.inputs.rudder_angle = rudder(k);
+            if k > 0 {
+                expected += (rudder(k) - rudder(k - 1)).abs();
+            }
+            autopilot.step(k as f64 * h, h).unwrap();
+            assert_eq!(autopilot.samples_taken(), k + 1);
+            let travel = autopilot.outputs().rudder_travel;
+            assert!((travel - expected).abs() < 1e-12, "sample {k}: travel {travel}, expected {expected}");
+        }
+    }
+}
